@@ -1,0 +1,112 @@
+// The constraint interface of generalised ADMM: a map D(q) with a cheap
+// Euclidean projection onto a simple set Z.  The problem is feasible when
+// D(q) lies in Z for every constraint.
+#ifndef VIGIL_CONSTRAINT_H_
+#define VIGIL_CONSTRAINT_H_
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace vigil {
+
+class Trajectory;
+
+// One position of the trajectory: agent index and step (0..T).
+struct PositionRef {
+  int agent = 0;
+  int step = 0;
+  bool operator==(const PositionRef&) const = default;
+};
+
+// A vector function of the trajectory made of small terms.
+//
+// Term t reads the positions of its stencil (a few agents x steps) and
+// writes term_rows(t) values; its Jacobian is dense over the stencil.
+// Keeping terms small keeps the Gauss-Newton normal matrix sparse.  The
+// term list is fixed after construction, except that a constraint's
+// UpdateTerms() may append terms (never remove or reorder them).
+class StencilFunction {
+ public:
+  explicit StencilFunction(int dimension) : dimension_(dimension) {}
+  virtual ~StencilFunction() = default;
+  StencilFunction(const StencilFunction&) = delete;
+  StencilFunction& operator=(const StencilFunction&) = delete;
+
+  int dimension() const { return dimension_; }
+  int num_terms() const { return static_cast<int>(row_offsets_.size()) - 1; }
+  int num_rows() const { return row_offsets_.back(); }
+  int term_rows(int t) const { return row_offsets_[t + 1] - row_offsets_[t]; }
+  int row_offset(int t) const { return row_offsets_[t]; }
+  std::span<const PositionRef> term_stencil(int t) const {
+    return {stencil_.data() + stencil_offsets_[t],
+            stencil_.data() + stencil_offsets_[t + 1]};
+  }
+
+  // Evaluates term t.  x holds the stencil's positions packed
+  // (stencil size x dimension).  Writes term_rows(t) values to d and, when
+  // jacobian is not null, the row-major term_rows(t) x (stencil size x
+  // dimension) Jacobian.  Must be thread-safe (const, no shared state).
+  virtual void EvaluateTerm(int t, const double* x, double* d,
+                            double* jacobian) const = 0;
+
+ protected:
+  // Registers a term reading `stencil` and writing `rows` values.
+  void AddTerm(std::span<const PositionRef> stencil, int rows) {
+    stencil_.insert(stencil_.end(), stencil.begin(), stencil.end());
+    stencil_offsets_.push_back(static_cast<int>(stencil_.size()));
+    row_offsets_.push_back(row_offsets_.back() + rows);
+  }
+
+ private:
+  int dimension_;
+  std::vector<PositionRef> stencil_;
+  std::vector<int> stencil_offsets_{0};
+  std::vector<int> row_offsets_{0};
+};
+
+// A named constraint D(q) in Z, D a StencilFunction.
+//
+// The projection onto Z acts on the whole of D at once, so a set like "some
+// step of the window is close" (a union) is projected exactly even though
+// its terms are separate.
+class Constraint : public StencilFunction {
+ public:
+  Constraint(std::string name, int dimension)
+      : StencilFunction(dimension), name_(std::move(name)) {}
+
+  const std::string& name() const { return name_; }
+  // Short kind name: "travel", "zone", "waypoint", "meeting", "bounds",
+  // "separation", or a user's own.
+  virtual std::string type() const = 0;
+
+  // Euclidean projection of v (num_rows() values) onto Z, written to z.
+  // z and v may be the same array.
+  virtual void Project(const double* v, double* z) const = 0;
+
+  // Appends terms that the current trajectory makes relevant (e.g. pairs of
+  // agents that came close).  Returns true when terms were added; the
+  // solver then re-analyses the sparsity pattern.
+  virtual bool UpdateTerms(const Trajectory& /*q*/) { return false; }
+
+ private:
+  std::string name_;
+};
+
+// A constraint whose set is a product of per-term sets, so that each term is
+// projected on its own (travel bounds, zones, keep-in boxes, separation).
+class SeparableConstraint : public Constraint {
+ public:
+  using Constraint::Constraint;
+  // Projection of term t's values v (term_rows(t)) onto its set.
+  virtual void ProjectTerm(int t, const double* v, double* z) const = 0;
+  void Project(const double* v, double* z) const override {
+    for (int t = 0; t < num_terms(); ++t) {
+      ProjectTerm(t, v + row_offset(t), z + row_offset(t));
+    }
+  }
+};
+
+}  // namespace vigil
+
+#endif  // VIGIL_CONSTRAINT_H_

@@ -1,0 +1,157 @@
+// The built-in constraints (paper section VI).  Most users add them through
+// Problem's Add* methods; the classes are public so that tools (verifier,
+// renderer) can read their parameters.
+#ifndef VIGIL_CONSTRAINTS_H_
+#define VIGIL_CONSTRAINTS_H_
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "vigil/constraint.h"
+#include "vigil/geometry.h"
+
+namespace vigil {
+
+// Inclusive range of steps [first, last].
+struct StepWindow {
+  int first = 0;
+  int last = 0;
+  int size() const { return last - first + 1; }
+  bool operator==(const StepWindow&) const = default;
+};
+
+// |q_{a,j} - q_{a,j-1}| <= max_step for j = 1..T (Eq. 21-23), including the
+// steps out of the fixed start and into the fixed goal.
+class TravelBoundConstraint : public SeparableConstraint {
+ public:
+  TravelBoundConstraint(std::string name, int dimension, int agent,
+                        int horizon, double max_step);
+  std::string type() const override { return "travel"; }
+  void EvaluateTerm(int t, const double* x, double* d,
+                    double* jacobian) const override;
+  void ProjectTerm(int t, const double* v, double* z) const override;
+  int agent() const { return agent_; }
+  double max_step() const { return max_step_; }
+
+ private:
+  int agent_;
+  double max_step_;
+};
+
+struct ZoneOptions {
+  double margin = 0.0;   // keep this far outside the zone (m)
+  bool segments = true;  // also keep each segment q_j -> q_{j+1} outside
+};
+
+// No agent inside a convex zone: at each position (Eq. 24-28) and, by
+// default, on each segment between consecutive positions.  A term's value is
+// the deepest penetration of its segment (or position), max over the
+// segment of min_k (b_k - n_k . p); Z = {d <= -margin}.
+class ZoneConstraint : public SeparableConstraint {
+ public:
+  ZoneConstraint(std::string name, ConvexZone zone, int num_agents,
+                 int horizon, ZoneOptions options = {});
+  std::string type() const override { return "zone"; }
+  void EvaluateTerm(int t, const double* x, double* d,
+                    double* jacobian) const override;
+  void ProjectTerm(int t, const double* v, double* z) const override;
+  const ConvexZone& zone() const { return zone_; }
+  const ZoneOptions& options() const { return options_; }
+
+ private:
+  ConvexZone zone_;
+  ZoneOptions options_;
+};
+
+// Waypoint with a flexible deadline (Eq. 29-31): one of `agents` passes
+// within `radius` of `point` on some segment q_j -> q_{j+1} with
+// window.first <= j < window.last (a single position when first == last).
+// Terms: one per (agent, segment), value = distance from point to segment;
+// Z = {d : min_t d_t <= radius}, projected exactly (the closest term moves).
+class WaypointConstraint : public Constraint {
+ public:
+  WaypointConstraint(std::string name, Eigen::VectorXd point, double radius,
+                     StepWindow window, std::vector<int> agents);
+  std::string type() const override { return "waypoint"; }
+  void EvaluateTerm(int t, const double* x, double* d,
+                    double* jacobian) const override;
+  void Project(const double* v, double* z) const override;
+  const Eigen::VectorXd& point() const { return point_; }
+  double radius() const { return radius_; }
+  StepWindow window() const { return window_; }
+  const std::vector<int>& agents() const { return agents_; }
+
+ private:
+  Eigen::VectorXd point_;
+  double radius_;
+  StepWindow window_;
+  std::vector<int> agents_;
+};
+
+// Introspection meeting (Eq. 32): |q_{a,j} - q_{b,j}| <= distance for some
+// step j in the window.  Terms: one per step, value q_{a,j} - q_{b,j};
+// Z = union over j of {|d_j| <= distance}, projected exactly.
+class MeetingConstraint : public Constraint {
+ public:
+  MeetingConstraint(std::string name, int dimension, int agent_a, int agent_b,
+                    StepWindow window, double distance);
+  std::string type() const override { return "meeting"; }
+  void EvaluateTerm(int t, const double* x, double* d,
+                    double* jacobian) const override;
+  void Project(const double* v, double* z) const override;
+  int agent_a() const { return agent_a_; }
+  int agent_b() const { return agent_b_; }
+  StepWindow window() const { return window_; }
+  double distance() const { return distance_; }
+
+ private:
+  int agent_a_, agent_b_;
+  StepWindow window_;
+  double distance_;
+};
+
+// Keep-in box min <= p <= max for every position of every agent (the box is
+// convex, so segments are inside too).
+class BoundsConstraint : public SeparableConstraint {
+ public:
+  BoundsConstraint(std::string name, Eigen::VectorXd min, Eigen::VectorXd max,
+                   int num_agents, int horizon);
+  std::string type() const override { return "bounds"; }
+  void EvaluateTerm(int t, const double* x, double* d,
+                    double* jacobian) const override;
+  void ProjectTerm(int t, const double* v, double* z) const override;
+  const Eigen::VectorXd& min() const { return min_; }
+  const Eigen::VectorXd& max() const { return max_; }
+
+ private:
+  Eigen::VectorXd min_, max_;
+};
+
+// Every pair of agents at least `distance` apart at every step and on every
+// segment (agents moving linearly and simultaneously between steps).  Terms
+// exist only for pairs that a broad phase (spatial hash) finds within reach;
+// UpdateTerms() appends pairs as the trajectory moves.
+class SeparationConstraint : public SeparableConstraint {
+ public:
+  SeparationConstraint(std::string name, int dimension, double distance,
+                       int num_agents, int horizon,
+                       std::vector<double> max_steps);
+  std::string type() const override { return "separation"; }
+  void EvaluateTerm(int t, const double* x, double* d,
+                    double* jacobian) const override;
+  void ProjectTerm(int t, const double* v, double* z) const override;
+  bool UpdateTerms(const Trajectory& q) override;
+  double distance() const { return distance_; }
+
+ private:
+  double distance_;
+  int num_agents_, horizon_;
+  std::vector<double> max_steps_;
+  std::vector<unsigned char> has_term_;  // per (pair, segment) key, lazily
+  std::vector<long long> term_keys_;
+};
+
+}  // namespace vigil
+
+#endif  // VIGIL_CONSTRAINTS_H_

@@ -1,0 +1,42 @@
+// Objective terms: smooth costs of the trajectory, minimised by the solver.
+// (Vigil maximises information by minimising its negative.)
+#ifndef VIGIL_OBJECTIVE_H_
+#define VIGIL_OBJECTIVE_H_
+
+#include <string>
+
+namespace vigil {
+
+class Trajectory;
+class StencilFunction;
+
+struct EvaluateOptions {
+  int num_threads = 1;  // results must be bit-identical for any value
+};
+
+class ObjectiveTerm {
+ public:
+  virtual ~ObjectiveTerm() = default;
+  virtual std::string name() const = 0;
+
+  // Cost at q.  When gradient is not null, ADDS dcost/dq to it (same layout
+  // and size as q.data(); entries of fixed positions are ignored by callers).
+  virtual double Evaluate(const Trajectory& q, double* gradient,
+                          const EvaluateOptions& options = {}) const = 0;
+
+  // ADDS a positive semi-definite approximation of the cost's Hessian,
+  // restricted to dimension x dimension blocks per position, to `blocks`:
+  // block of (agent, step) starts at blocks[q.Offset(agent, step) * dim],
+  // row-major.  The default adds nothing (the solver's damping then rules).
+  virtual void AddCurvature(const Trajectory& /*q*/, double* /*blocks*/,
+                            const EvaluateOptions& /*options*/ = {}) const {}
+
+  // Least-squares structure, when the cost is 1/2 |r(q)|^2 for a stencil
+  // function r: the solver then adds the Gauss-Newton matrix J_r^T J_r,
+  // coupling across positions included.  Null otherwise.
+  virtual const StencilFunction* residuals() const { return nullptr; }
+};
+
+}  // namespace vigil
+
+#endif  // VIGIL_OBJECTIVE_H_

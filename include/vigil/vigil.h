@@ -1,0 +1,18 @@
+// Umbrella header of the Vigil library.
+#ifndef VIGIL_VIGIL_H_
+#define VIGIL_VIGIL_H_
+
+#include "vigil/autodiff_constraint.h"
+#include "vigil/autodiff_objective.h"
+#include "vigil/constraint.h"
+#include "vigil/constraints.h"
+#include "vigil/geometry.h"
+#include "vigil/information_objective.h"
+#include "vigil/objective.h"
+#include "vigil/problem.h"
+#include "vigil/solver.h"
+#include "vigil/trajectory.h"
+#include "vigil/verifier.h"
+#include "vigil/version.h"
+
+#endif  // VIGIL_VIGIL_H_

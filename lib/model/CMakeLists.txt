@@ -1,0 +1,2 @@
+# Sources of the model part of libvigil.
+target_sources(vigil PRIVATE problem.cc version.cc)

@@ -1,0 +1,306 @@
+#include "vigil/problem.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "vigil/information_objective.h"
+
+namespace vigil {
+namespace {
+
+bool AllFinite(const Eigen::VectorXd& v) { return v.allFinite(); }
+
+std::string Describe(const Eigen::VectorXd& v) {
+  std::ostringstream out;
+  out << "[";
+  for (int i = 0; i < v.size(); ++i) out << (i ? ", " : "") << v[i];
+  out << "]";
+  return out.str();
+}
+
+}  // namespace
+
+Problem::Problem(int dimension, int horizon, double max_step)
+    : dimension_(dimension), horizon_(horizon), max_step_(max_step) {
+  if (dimension != 2 && dimension != 3) {
+    throw ProblemError("dimension = " + std::to_string(dimension) +
+                       ": must be 2 or 3");
+  }
+  if (horizon < 1) {
+    throw ProblemError("horizon = " + std::to_string(horizon) +
+                       ": must be at least 1");
+  }
+  if (!(std::isfinite(max_step) && max_step > 0.0)) {
+    throw ProblemError("max_step: must be a finite number > 0");
+  }
+}
+
+Problem::Problem(Problem&&) noexcept = default;
+Problem& Problem::operator=(Problem&&) noexcept = default;
+Problem::~Problem() = default;
+
+void Problem::CheckName(const std::string& name) const {
+  if (name.empty()) throw ProblemError("constraint name must not be empty");
+  if (FindConstraint(name) != nullptr) {
+    throw ProblemError("constraint name '" + name + "' is used twice");
+  }
+}
+
+void Problem::CheckWindow(const std::string& what, StepWindow window) const {
+  if (window.first < 0 || window.last > horizon_ ||
+      window.first > window.last) {
+    throw ProblemError(what + ": window [" + std::to_string(window.first) +
+                       ", " + std::to_string(window.last) +
+                       "] must satisfy 0 <= first <= last <= horizon (" +
+                       std::to_string(horizon_) + ")");
+  }
+}
+
+void Problem::CheckPoint(const std::string& what,
+                         const Eigen::VectorXd& p) const {
+  if (p.size() != dimension_) {
+    throw ProblemError(what + ": expected " + std::to_string(dimension_) +
+                       " coordinates, got " + std::to_string(p.size()));
+  }
+  if (!AllFinite(p)) throw ProblemError(what + ": non-finite coordinate");
+}
+
+int Problem::AddAgent(const Agent& agent) {
+  const std::string what = "agent '" + agent.name + "'";
+  if (agent.name.empty()) throw ProblemError("agent name must not be empty");
+  if (FindAgent(agent.name) >= 0) {
+    throw ProblemError(what + " is defined twice");
+  }
+  if (has_multi_agent_constraint_) {
+    throw ProblemError(what +
+                       ": add every agent before zones, bounds, separation "
+                       "and any-agent waypoints");
+  }
+  CheckPoint(what + " start", agent.start);
+  if (agent.goal) CheckPoint(what + " goal", *agent.goal);
+  if (agent.max_step &&
+      !(std::isfinite(*agent.max_step) && *agent.max_step > 0.0)) {
+    throw ProblemError(what + " max_step: must be a finite number > 0");
+  }
+  const int index = num_agents();
+  agents_.push_back(agent);
+  RebuildVariables();
+  const std::string travel_name = "travel/" + agent.name;
+  CheckName(travel_name);
+  constraints_.push_back(std::make_unique<TravelBoundConstraint>(
+      travel_name, dimension_, index, horizon_, max_step(index)));
+  return index;
+}
+
+int Problem::FindAgent(const std::string& name) const {
+  for (int i = 0; i < num_agents(); ++i) {
+    if (agents_[i].name == name) return i;
+  }
+  return -1;
+}
+
+double Problem::max_step(int agent) const {
+  return agents_[agent].max_step.value_or(max_step_);
+}
+
+bool Problem::IsFixed(int agent, int step) const {
+  return step == 0 || (step == horizon_ && agents_[agent].goal.has_value());
+}
+
+void Problem::RebuildVariables() {
+  variable_index_.assign(static_cast<size_t>(num_agents()) * (horizon_ + 1),
+                         -1);
+  num_variables_ = 0;
+  for (int a = 0; a < num_agents(); ++a) {
+    for (int j = 0; j <= horizon_; ++j) {
+      if (IsFixed(a, j)) continue;
+      variable_index_[static_cast<size_t>(a) * (horizon_ + 1) + j] =
+          num_variables_;
+      num_variables_ += dimension_;
+    }
+  }
+}
+
+int Problem::VariableIndex(int agent, int step) const {
+  return variable_index_[static_cast<size_t>(agent) * (horizon_ + 1) + step];
+}
+
+Constraint& Problem::AddConstraint(std::unique_ptr<Constraint> constraint) {
+  if (!constraint) throw ProblemError("AddConstraint: null constraint");
+  CheckName(constraint->name());
+  if (constraint->dimension() != dimension_) {
+    throw ProblemError("constraint '" + constraint->name() +
+                       "': dimension " +
+                       std::to_string(constraint->dimension()) +
+                       " does not match the problem's " +
+                       std::to_string(dimension_));
+  }
+  for (int t = 0; t < constraint->num_terms(); ++t) {
+    for (const PositionRef& p : constraint->term_stencil(t)) {
+      if (p.agent < 0 || p.agent >= num_agents() || p.step < 0 ||
+          p.step > horizon_) {
+        throw ProblemError("constraint '" + constraint->name() +
+                           "': term " + std::to_string(t) +
+                           " reads a position outside the problem");
+      }
+    }
+  }
+  constraints_.push_back(std::move(constraint));
+  return *constraints_.back();
+}
+
+ZoneConstraint& Problem::AddZone(const std::string& name,
+                                 const ConvexZone& zone, ZoneOptions options) {
+  CheckName(name);
+  if (zone.dimension() != dimension_) {
+    throw ProblemError("zone '" + name + "': dimension does not match");
+  }
+  if (!(std::isfinite(options.margin) && options.margin >= 0.0)) {
+    throw ProblemError("zone '" + name + "': margin must be finite and >= 0");
+  }
+  has_multi_agent_constraint_ = true;
+  auto c = std::make_unique<ZoneConstraint>(name, zone, num_agents(),
+                                            horizon_, options);
+  auto& ref = *c;
+  constraints_.push_back(std::move(c));
+  return ref;
+}
+
+WaypointConstraint& Problem::AddWaypoint(const std::string& name,
+                                         const Eigen::VectorXd& point,
+                                         double radius, StepWindow window,
+                                         int agent) {
+  const std::string what = "waypoint '" + name + "'";
+  CheckName(name);
+  CheckPoint(what + " point", point);
+  CheckWindow(what, window);
+  if (!(std::isfinite(radius) && radius >= 0.0)) {
+    throw ProblemError(what + ": radius must be finite and >= 0");
+  }
+  std::vector<int> agents;
+  if (agent < 0) {
+    has_multi_agent_constraint_ = true;
+    for (int a = 0; a < num_agents(); ++a) agents.push_back(a);
+  } else if (agent < num_agents()) {
+    agents.push_back(agent);
+  } else {
+    throw ProblemError(what + ": unknown agent index " +
+                       std::to_string(agent));
+  }
+  auto c = std::make_unique<WaypointConstraint>(name, point, radius, window,
+                                                std::move(agents));
+  auto& ref = *c;
+  constraints_.push_back(std::move(c));
+  return ref;
+}
+
+MeetingConstraint& Problem::AddMeeting(const std::string& name, int agent_a,
+                                       int agent_b, StepWindow window,
+                                       double distance) {
+  const std::string what = "meeting '" + name + "'";
+  CheckName(name);
+  CheckWindow(what, window);
+  if (agent_a < 0 || agent_a >= num_agents() || agent_b < 0 ||
+      agent_b >= num_agents()) {
+    throw ProblemError(what + ": unknown agent");
+  }
+  if (agent_a == agent_b) {
+    throw ProblemError(what + ": an agent cannot meet itself");
+  }
+  if (!(std::isfinite(distance) && distance >= 0.0)) {
+    throw ProblemError(what + ": distance must be finite and >= 0");
+  }
+  auto c = std::make_unique<MeetingConstraint>(name, dimension_, agent_a,
+                                               agent_b, window, distance);
+  auto& ref = *c;
+  constraints_.push_back(std::move(c));
+  return ref;
+}
+
+BoundsConstraint& Problem::AddBounds(const std::string& name,
+                                     const Eigen::VectorXd& min,
+                                     const Eigen::VectorXd& max) {
+  const std::string what = "bounds '" + name + "'";
+  CheckName(name);
+  CheckPoint(what + " min", min);
+  CheckPoint(what + " max", max);
+  if ((min.array() > max.array()).any()) {
+    throw ProblemError(what + ": min " + Describe(min) + " exceeds max " +
+                       Describe(max));
+  }
+  has_multi_agent_constraint_ = true;
+  auto c = std::make_unique<BoundsConstraint>(name, min, max, num_agents(),
+                                              horizon_);
+  auto& ref = *c;
+  constraints_.push_back(std::move(c));
+  return ref;
+}
+
+SeparationConstraint& Problem::AddSeparation(const std::string& name,
+                                             double distance) {
+  CheckName(name);
+  if (!(std::isfinite(distance) && distance > 0.0)) {
+    throw ProblemError("separation '" + name +
+                       "': distance must be finite and > 0");
+  }
+  has_multi_agent_constraint_ = true;
+  std::vector<double> steps;
+  for (int a = 0; a < num_agents(); ++a) steps.push_back(max_step(a));
+  auto c = std::make_unique<SeparationConstraint>(
+      name, dimension_, distance, num_agents(), horizon_, std::move(steps));
+  auto& ref = *c;
+  constraints_.push_back(std::move(c));
+  return ref;
+}
+
+const Constraint* Problem::FindConstraint(const std::string& name) const {
+  for (const auto& c : constraints_) {
+    if (c->name() == name) return c.get();
+  }
+  return nullptr;
+}
+
+ObjectiveTerm& Problem::AddObjectiveTerm(std::unique_ptr<ObjectiveTerm> term) {
+  if (!term) throw ProblemError("AddObjectiveTerm: null term");
+  objective_terms_.push_back(std::move(term));
+  return *objective_terms_.back();
+}
+
+const InformationObjective* Problem::information() const {
+  for (const auto& term : objective_terms_) {
+    if (auto* info = dynamic_cast<const InformationObjective*>(term.get())) {
+      return info;
+    }
+  }
+  return nullptr;
+}
+
+Trajectory Problem::NewTrajectory() const {
+  return Trajectory(num_agents(), horizon_, dimension_);
+}
+
+Trajectory Problem::StraightLine() const {
+  Trajectory q = NewTrajectory();
+  for (int a = 0; a < num_agents(); ++a) {
+    const Eigen::VectorXd& start = agents_[a].start;
+    const Eigen::VectorXd goal = agents_[a].goal.value_or(start);
+    for (int j = 0; j <= horizon_; ++j) {
+      const double s = static_cast<double>(j) / horizon_;
+      q.position(a, j) = (1.0 - s) * start + s * goal;
+    }
+  }
+  return q;
+}
+
+void Problem::ApplyFixedPositions(Trajectory* q) const {
+  if (q->num_agents() != num_agents() || q->horizon() != horizon_ ||
+      q->dimension() != dimension_) {
+    throw ProblemError("trajectory shape does not match the problem");
+  }
+  for (int a = 0; a < num_agents(); ++a) {
+    q->position(a, 0) = agents_[a].start;
+    if (agents_[a].goal) q->position(a, horizon_) = *agents_[a].goal;
+  }
+}
+
+}  // namespace vigil

@@ -1,0 +1,1 @@
+# Sources of the objective part of libvigil.

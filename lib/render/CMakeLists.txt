@@ -1,0 +1,1 @@
+# Sources of the render part of libvigil.

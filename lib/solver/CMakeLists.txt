@@ -1,0 +1,1 @@
+# Sources of the solver part of libvigil.
