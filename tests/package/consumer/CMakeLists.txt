@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.22)
+project(vigil_consumer LANGUAGES CXX)
+find_package(vigil 0.1 REQUIRED)
+add_executable(consumer main.cc)
+target_link_libraries(consumer PRIVATE vigil::vigil)
