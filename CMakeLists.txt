@@ -43,7 +43,7 @@ target_link_libraries(vigil
           Threads::Threads)
 target_compile_definitions(vigil PRIVATE VIGIL_VERSION="${PROJECT_VERSION}")
 
-foreach(part model objective constraints verify solver io render)
+foreach(part model objective constraints verify solver io render generate)
   add_subdirectory(lib/${part})
 endforeach()
 

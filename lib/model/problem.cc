@@ -129,8 +129,7 @@ Constraint& Problem::AddConstraint(std::unique_ptr<Constraint> constraint) {
   if (!constraint) throw ProblemError("AddConstraint: null constraint");
   CheckName(constraint->name());
   if (constraint->dimension() != dimension_) {
-    throw ProblemError("constraint '" + constraint->name() +
-                       "': dimension " +
+    throw ProblemError("constraint '" + constraint->name() + "': dimension " +
                        std::to_string(constraint->dimension()) +
                        " does not match the problem's " +
                        std::to_string(dimension_));
@@ -139,8 +138,8 @@ Constraint& Problem::AddConstraint(std::unique_ptr<Constraint> constraint) {
     for (const PositionRef& p : constraint->term_stencil(t)) {
       if (p.agent < 0 || p.agent >= num_agents() || p.step < 0 ||
           p.step > horizon_) {
-        throw ProblemError("constraint '" + constraint->name() +
-                           "': term " + std::to_string(t) +
+        throw ProblemError("constraint '" + constraint->name() + "': term " +
+                           std::to_string(t) +
                            " reads a position outside the problem");
       }
     }
@@ -159,8 +158,8 @@ ZoneConstraint& Problem::AddZone(const std::string& name,
     throw ProblemError("zone '" + name + "': margin must be finite and >= 0");
   }
   has_multi_agent_constraint_ = true;
-  auto c = std::make_unique<ZoneConstraint>(name, zone, num_agents(),
-                                            horizon_, options);
+  auto c = std::make_unique<ZoneConstraint>(name, zone, num_agents(), horizon_,
+                                            options);
   auto& ref = *c;
   constraints_.push_back(std::move(c));
   return ref;
@@ -184,8 +183,7 @@ WaypointConstraint& Problem::AddWaypoint(const std::string& name,
   } else if (agent < num_agents()) {
     agents.push_back(agent);
   } else {
-    throw ProblemError(what + ": unknown agent index " +
-                       std::to_string(agent));
+    throw ProblemError(what + ": unknown agent index " + std::to_string(agent));
   }
   auto c = std::make_unique<WaypointConstraint>(name, point, radius, window,
                                                 std::move(agents));

@@ -46,7 +46,8 @@ TEST(ProblemTest, EachAgentGetsItsTravelBound) {
   EXPECT_EQ(p.constraint(1).type(), "travel");
   EXPECT_DOUBLE_EQ(p.max_step(0), 0.5);
   EXPECT_DOUBLE_EQ(p.max_step(1), 0.25);
-  const auto& travel = dynamic_cast<const TravelBoundConstraint&>(p.constraint(1));
+  const auto& travel =
+      dynamic_cast<const TravelBoundConstraint&>(p.constraint(1));
   EXPECT_DOUBLE_EQ(travel.max_step(), 0.25);
   EXPECT_EQ(travel.num_terms(), 10);
 }
@@ -82,9 +83,9 @@ TEST(ProblemTest, RejectsBadShapeAndAgents) {
   Problem p = TwoAgents();
   EXPECT_THROW(p.AddAgent({"a", V(1, 1), std::nullopt, std::nullopt}),
                ProblemError);  // duplicate
-  EXPECT_THROW(p.AddAgent({"c", Eigen::Vector3d(1, 1, 1), std::nullopt,
-                           std::nullopt}),
-               ProblemError);  // wrong dimension
+  EXPECT_THROW(
+      p.AddAgent({"c", Eigen::Vector3d(1, 1, 1), std::nullopt, std::nullopt}),
+      ProblemError);  // wrong dimension
   EXPECT_THROW(p.AddAgent({"d", V(NAN, 1), std::nullopt, std::nullopt}),
                ProblemError);
   EXPECT_THROW(p.AddAgent({"e", V(1, 1), std::nullopt, 0.0}), ProblemError);

@@ -1,0 +1,1 @@
+vigil_add_test(generator_test generator_test.cc)
