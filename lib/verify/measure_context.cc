@@ -1,0 +1,52 @@
+#include "verify/measure_context.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace vigil::internal {
+
+MeasureContext::MeasureContext(const Problem& problem, const Trajectory& q)
+    : problem_(problem), q_(q) {
+  if (q.num_agents() != problem.num_agents() ||
+      q.horizon() != problem.horizon() ||
+      q.dimension() != problem.dimension()) {
+    throw ProblemError(
+        "Verify: trajectory shape (" + std::to_string(q.num_agents()) +
+        " agents, horizon " + std::to_string(q.horizon()) + ", dimension " +
+        std::to_string(q.dimension()) + ") does not match the problem");
+  }
+  finite_.resize(static_cast<size_t>(num_agents()) * (horizon() + 1));
+  for (int a = 0; a < num_agents(); ++a) {
+    for (int j = 0; j <= horizon(); ++j) {
+      bool ok = true;
+      for (int i = 0; i < dimension(); ++i)
+        ok = ok && std::isfinite(q.at(a, j)[i]);
+      finite_[static_cast<size_t>(a) * (horizon() + 1) + j] = ok;
+    }
+  }
+}
+
+int MeasureContext::FirstNonFinite(int agent, int first, int last) const {
+  for (int j = first; j <= last; ++j) {
+    if (!finite(agent, j)) return j;
+  }
+  return -1;
+}
+
+void MeasureContext::SetNonFinite(int agent, int step,
+                                  ConstraintViolation* row) const {
+  row->violation = std::numeric_limits<double>::infinity();
+  row->agent = agent;
+  row->step = step;
+  row->detail = "non-finite position of '" + agent_name(agent) + "' at step " +
+                std::to_string(step);
+}
+
+std::string FormatNumber(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.6g", value);
+  return buffer;
+}
+
+}  // namespace vigil::internal
