@@ -24,9 +24,12 @@ class ProblemError : public std::invalid_argument {
 
 struct Agent {
   std::string name;
-  Eigen::VectorXd start;                // fixed position at step 0
-  std::optional<Eigen::VectorXd> goal;  // fixed position at step T; unset = free
-  std::optional<double> max_step;       // travel bound; unset = problem's
+  // Fixed position at step 0.
+  Eigen::VectorXd start;
+  // Fixed position at step T; unset = free end position.
+  std::optional<Eigen::VectorXd> goal;
+  // Travel bound per step; unset = the problem's.
+  std::optional<double> max_step;
 };
 
 // n agents in dimension 2 or 3 at steps 0..T.  Starts (and goals, when
@@ -78,8 +81,7 @@ class Problem {
   BoundsConstraint& AddBounds(const std::string& name,
                               const Eigen::VectorXd& min,
                               const Eigen::VectorXd& max);
-  SeparationConstraint& AddSeparation(const std::string& name,
-                                      double distance);
+  SeparationConstraint& AddSeparation(const std::string& name, double distance);
   int num_constraints() const { return static_cast<int>(constraints_.size()); }
   const Constraint& constraint(int i) const { return *constraints_[i]; }
   Constraint& mutable_constraint(int i) { return *constraints_[i]; }

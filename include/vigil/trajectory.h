@@ -25,7 +25,7 @@ class Trajectory {
               0.0) {}
 
   int num_agents() const { return num_agents_; }
-  int horizon() const { return horizon_; }    // T: last step index.
+  int horizon() const { return horizon_; }  // T: last step index.
   int dimension() const { return dimension_; }
   int num_steps() const { return horizon_ + 1; }
 
