@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "vigil/constraint.h"
@@ -25,8 +27,8 @@ struct StepWindow {
 // steps out of the fixed start and into the fixed goal.
 class TravelBoundConstraint : public SeparableConstraint {
  public:
-  TravelBoundConstraint(std::string name, int dimension, int agent,
-                        int horizon, double max_step);
+  TravelBoundConstraint(std::string name, int dimension, int agent, int horizon,
+                        double max_step);
   std::string type() const override { return "travel"; }
   void EvaluateTerm(int t, const double* x, double* d,
                     double* jacobian) const override;
@@ -50,8 +52,8 @@ struct ZoneOptions {
 // segment of min_k (b_k - n_k . p); Z = {d <= -margin}.
 class ZoneConstraint : public SeparableConstraint {
  public:
-  ZoneConstraint(std::string name, ConvexZone zone, int num_agents,
-                 int horizon, ZoneOptions options = {});
+  ZoneConstraint(std::string name, ConvexZone zone, int num_agents, int horizon,
+                 ZoneOptions options = {});
   std::string type() const override { return "zone"; }
   void EvaluateTerm(int t, const double* x, double* d,
                     double* jacobian) const override;
@@ -62,6 +64,7 @@ class ZoneConstraint : public SeparableConstraint {
  private:
   ConvexZone zone_;
   ZoneOptions options_;
+  std::vector<double> normals_flat_;  // num_faces x dimension, row-major
 };
 
 // Waypoint with a flexible deadline (Eq. 29-31): one of `agents` passes
@@ -143,13 +146,24 @@ class SeparationConstraint : public SeparableConstraint {
   void ProjectTerm(int t, const double* v, double* z) const override;
   bool UpdateTerms(const Trajectory& q) override;
   double distance() const { return distance_; }
+  // Pairs whose positions at a step are within this distance get terms for
+  // both segments ending at that step: distance + 2 max(max_steps).
+  double activation_radius() const { return activation_radius_; }
 
  private:
+  // Key of the term for agents a < b on segment j -> j+1.
+  unsigned long long Key(int a, int b, int segment) const;
+  // Appends to new_keys_ the keys of absent terms near step `step`.
+  void CollectCandidates(const Trajectory& q, int step);
+
   double distance_;
   int num_agents_, horizon_;
   std::vector<double> max_steps_;
-  std::vector<unsigned char> has_term_;  // per (pair, segment) key, lazily
-  std::vector<long long> term_keys_;
+  double activation_radius_ = 0.0;
+  std::unordered_set<unsigned long long> term_keys_;  // terms present
+  // Scratch buffers of UpdateTerms, kept to avoid reallocation.
+  std::vector<std::pair<unsigned long long, int>> cells_;  // (cell hash, agent)
+  std::vector<unsigned long long> new_keys_;
 };
 
 }  // namespace vigil

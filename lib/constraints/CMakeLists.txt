@@ -1,1 +1,11 @@
-# Sources of the constraints part of libvigil.
+# Sources of the constraints part of libvigil: zone geometry and the
+# built-in constraints (paper sections IV-A and VI).
+target_sources(vigil PRIVATE
+  bounds_constraint.cc
+  convex_zone.cc
+  meeting_constraint.cc
+  separation_constraint.cc
+  travel_bound_constraint.cc
+  waypoint_constraint.cc
+  zone_constraint.cc
+  zone_depth.cc)

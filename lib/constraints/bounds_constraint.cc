@@ -1,0 +1,42 @@
+#include <algorithm>
+#include <array>
+
+#include "constraints/dimension_dispatch.h"
+#include "vigil/constraints.h"
+
+namespace vigil {
+
+BoundsConstraint::BoundsConstraint(std::string name, Eigen::VectorXd min,
+                                   Eigen::VectorXd max, int num_agents,
+                                   int horizon)
+    : SeparableConstraint(std::move(name), static_cast<int>(min.size())),
+      min_(std::move(min)),
+      max_(std::move(max)) {
+  for (int a = 0; a < num_agents; ++a) {
+    for (int j = 0; j <= horizon; ++j) {
+      const std::array<PositionRef, 1> stencil = {PositionRef{a, j}};
+      AddTerm(stencil, dimension());
+    }
+  }
+}
+
+void BoundsConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
+                                    double* jacobian) const {
+  internal::EvaluateForDimension<1, 1>(
+      dimension(),
+      [](auto dim) {
+        [[maybe_unused]] constexpr int kDim = decltype(dim)::value;
+        return [](const auto* x, auto* d) {
+          for (int i = 0; i < kDim; ++i) d[i] = x[i];
+        };
+      },
+      x, d, jacobian);
+}
+
+void BoundsConstraint::ProjectTerm(int /*t*/, const double* v,
+                                   double* z) const {
+  for (int i = 0; i < dimension(); ++i)
+    z[i] = std::clamp(v[i], min_[i], max_[i]);
+}
+
+}  // namespace vigil

@@ -1,0 +1,142 @@
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "constraints/dimension_dispatch.h"
+#include "constraints/point_segment_distance.h"
+#include "vigil/constraints.h"
+#include "vigil/trajectory.h"
+
+namespace vigil {
+namespace {
+
+// Integer cell coordinate of x for cells of size `cell`, clamped so that
+// far-away (or non-finite) positions cannot overflow.
+long long CellCoordinate(double x, double cell) {
+  const double c = std::floor(x / cell);
+  if (!(c > -1e15)) return -1000000000000000LL;
+  if (!(c < 1e15)) return 1000000000000000LL;
+  return static_cast<long long>(c);
+}
+
+// Hash of a cell's integer coordinates.  Collisions only add candidates that
+// the exact distance test then rejects.
+unsigned long long HashCell(const long long* cell, int dim) {
+  unsigned long long h = 1469598103934665603ULL;
+  for (int i = 0; i < dim; ++i) {
+    h ^= static_cast<unsigned long long>(cell[i]) + 0x9e3779b97f4a7c15ULL +
+         (h << 6) + (h >> 2);
+  }
+  return h;
+}
+
+}  // namespace
+
+SeparationConstraint::SeparationConstraint(std::string name, int dimension,
+                                           double distance, int num_agents,
+                                           int horizon,
+                                           std::vector<double> max_steps)
+    : SeparableConstraint(std::move(name), dimension),
+      distance_(distance),
+      num_agents_(num_agents),
+      horizon_(horizon),
+      max_steps_(std::move(max_steps)) {
+  double largest = 0.0;
+  for (double step : max_steps_) largest = std::max(largest, step);
+  activation_radius_ = distance_ + 2.0 * largest;
+}
+
+void SeparationConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
+                                        double* jacobian) const {
+  internal::EvaluateForDimension<4, 0>(
+      dimension(),
+      [](auto dim) {
+        [[maybe_unused]] constexpr int kDim = decltype(dim)::value;
+        return [](const auto* x, auto* d) {
+          using T = std::remove_cvref_t<decltype(*x)>;
+          // Relative position u -> w over the step; distance to the origin.
+          T u[kDim], w[kDim], origin[kDim];
+          for (int i = 0; i < kDim; ++i) {
+            u[i] = x[i] - x[2 * kDim + i];
+            w[i] = x[kDim + i] - x[3 * kDim + i];
+            origin[i] = T(0.0);
+          }
+          d[0] = internal::PointSegmentDistance<kDim>(u, w, origin);
+        };
+      },
+      x, d, jacobian);
+}
+
+void SeparationConstraint::ProjectTerm(int /*t*/, const double* v,
+                                       double* z) const {
+  z[0] = std::max(v[0], distance_);
+}
+
+unsigned long long SeparationConstraint::Key(int a, int b, int segment) const {
+  return (static_cast<unsigned long long>(a) * num_agents_ + b) * horizon_ +
+         segment;
+}
+
+void SeparationConstraint::CollectCandidates(const Trajectory& q, int step) {
+  const int dim = dimension();
+  const double cell = activation_radius_;
+  cells_.clear();
+  long long coords[3];
+  for (int a = 0; a < num_agents_; ++a) {
+    for (int i = 0; i < dim; ++i)
+      coords[i] = CellCoordinate(q.at(a, step)[i], cell);
+    cells_.emplace_back(HashCell(coords, dim), a);
+  }
+  std::sort(cells_.begin(), cells_.end());
+  const int num_neighbours = dim == 2 ? 9 : 27;
+  const double r2 = activation_radius_ * activation_radius_;
+  for (int a = 0; a < num_agents_; ++a) {
+    const double* pa = q.at(a, step);
+    for (int i = 0; i < dim; ++i) coords[i] = CellCoordinate(pa[i], cell);
+    for (int n = 0; n < num_neighbours; ++n) {
+      long long neighbour[3];
+      for (int i = 0, code = n; i < dim; ++i, code /= 3) {
+        neighbour[i] = coords[i] + (code % 3) - 1;
+      }
+      const unsigned long long h = HashCell(neighbour, dim);
+      auto it = std::lower_bound(cells_.begin(), cells_.end(),
+                                 std::make_pair(h, a + 1));
+      for (; it != cells_.end() && it->first == h; ++it) {
+        const int b = it->second;
+        const double* pb = q.at(b, step);
+        double dist2 = 0.0;
+        for (int i = 0; i < dim; ++i)
+          dist2 += (pa[i] - pb[i]) * (pa[i] - pb[i]);
+        if (dist2 > r2) continue;
+        // Both segments that end at this step.
+        for (int segment : {step - 1, step}) {
+          if (segment < 0 || segment >= horizon_) continue;
+          const unsigned long long key = Key(a, b, segment);
+          if (!term_keys_.contains(key)) new_keys_.push_back(key);
+        }
+      }
+    }
+  }
+}
+
+bool SeparationConstraint::UpdateTerms(const Trajectory& q) {
+  new_keys_.clear();
+  for (int step = 0; step <= horizon_; ++step) CollectCandidates(q, step);
+  std::sort(new_keys_.begin(), new_keys_.end());
+  new_keys_.erase(std::unique(new_keys_.begin(), new_keys_.end()),
+                  new_keys_.end());
+  for (unsigned long long key : new_keys_) {
+    term_keys_.insert(key);
+    const int segment = static_cast<int>(key % horizon_);
+    const unsigned long long pair = key / horizon_;
+    const int a = static_cast<int>(pair / num_agents_);
+    const int b = static_cast<int>(pair % num_agents_);
+    const std::array<PositionRef, 4> stencil = {
+        PositionRef{a, segment}, PositionRef{a, segment + 1},
+        PositionRef{b, segment}, PositionRef{b, segment + 1}};
+    AddTerm(stencil, 1);
+  }
+  return !new_keys_.empty();
+}
+
+}  // namespace vigil

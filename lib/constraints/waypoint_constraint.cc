@@ -1,0 +1,76 @@
+#include <algorithm>
+#include <array>
+
+#include "constraints/dimension_dispatch.h"
+#include "constraints/point_segment_distance.h"
+#include "vigil/constraints.h"
+
+namespace vigil {
+
+WaypointConstraint::WaypointConstraint(std::string name, Eigen::VectorXd point,
+                                       double radius, StepWindow window,
+                                       std::vector<int> agents)
+    : Constraint(std::move(name), static_cast<int>(point.size())),
+      point_(std::move(point)),
+      radius_(radius),
+      window_(window),
+      agents_(std::move(agents)) {
+  for (int a : agents_) {
+    if (window_.first == window_.last) {
+      const std::array<PositionRef, 1> stencil = {
+          PositionRef{a, window_.first}};
+      AddTerm(stencil, 1);
+      continue;
+    }
+    for (int j = window_.first; j < window_.last; ++j) {
+      const std::array<PositionRef, 2> stencil = {PositionRef{a, j},
+                                                  PositionRef{a, j + 1}};
+      AddTerm(stencil, 1);
+    }
+  }
+}
+
+void WaypointConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
+                                      double* jacobian) const {
+  const double* p = point_.data();
+  if (window_.first == window_.last) {
+    internal::EvaluateForDimension<1, 0>(
+        dimension(),
+        [p](auto dim) {
+          [[maybe_unused]] constexpr int kDim = decltype(dim)::value;
+          return [p](const auto* x, auto* d) {
+            using T = std::remove_cvref_t<decltype(*x)>;
+            T diff[kDim];
+            for (int i = 0; i < kDim; ++i) diff[i] = x[i] - p[i];
+            d[0] = internal::GuardedNorm<kDim>(diff);
+          };
+        },
+        x, d, jacobian);
+    return;
+  }
+  internal::EvaluateForDimension<2, 0>(
+      dimension(),
+      [p](auto dim) {
+        [[maybe_unused]] constexpr int kDim = decltype(dim)::value;
+        return [p](const auto* x, auto* d) {
+          using T = std::remove_cvref_t<decltype(*x)>;
+          T point[kDim];
+          for (int i = 0; i < kDim; ++i) point[i] = T(p[i]);
+          d[0] = internal::PointSegmentDistance<kDim>(x, x + kDim, point);
+        };
+      },
+      x, d, jacobian);
+}
+
+// Z is the union of the half-spaces {d_t <= radius}; the nearest point of a
+// union is the nearest over its members, and only the term with the least
+// d_t - radius needs to move.
+void WaypointConstraint::Project(const double* v, double* z) const {
+  const int rows = num_rows();
+  if (z != v) std::copy(v, v + rows, z);
+  if (rows == 0) return;
+  const int closest = static_cast<int>(std::min_element(z, z + rows) - z);
+  z[closest] = std::min(z[closest], radius_);
+}
+
+}  // namespace vigil
