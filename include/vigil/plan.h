@@ -1,0 +1,117 @@
+// Plan files: a solved trajectory with how it was obtained and how good it
+// is, as JSON ("vigil-plan/1", documented in docs/scenario-format.md), plus
+// CSV export and atomic file output.
+#ifndef VIGIL_PLAN_H_
+#define VIGIL_PLAN_H_
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vigil/information_objective.h"
+#include "vigil/problem.h"
+#include "vigil/solver.h"
+#include "vigil/trajectory.h"
+#include "vigil/verifier.h"
+
+namespace vigil {
+
+inline constexpr const char kPlanFormat[] = "vigil-plan/1";
+
+// Thrown for a plan file that cannot be read or does not fit a problem.
+// what() is one line naming the file and the field.
+class PlanError : public std::runtime_error {
+ public:
+  enum class Kind { kBadData, kMissingFile };
+  PlanError(Kind kind, const std::string& message)
+      : std::runtime_error(message), kind_(kind) {}
+  Kind kind() const { return kind_; }
+
+ private:
+  Kind kind_;
+};
+
+// Thrown when an output file cannot be written; nothing is left behind.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// One constraint's block of the ADMM state: which rows of z and u it owns.
+// A state is reused only when the block layout matches the new problem.
+struct PlanStateBlock {
+  std::string name;
+  int rows = 0;
+  bool operator==(const PlanStateBlock&) const = default;
+};
+
+struct Plan {
+  std::string scenario;  // the scenario's name
+  int horizon = 0;
+  int dimension = 2;
+  double dt = 1.0;
+  std::vector<std::string> agent_names;  // in trajectory order
+  Trajectory trajectory;
+
+  // How it was obtained (empty status for a plan not made by the solver).
+  std::string status;  // ToString(SolverStatus)
+  std::string message;
+  int iterations = 0;
+  double objective = 0.0;
+  std::optional<InformationStatistics> information;  // when there is a map
+  VerificationReport violations;
+  std::vector<std::string> infeasible;   // constraints at fault
+  std::map<std::string, double> timing;  // seconds per phase; "total"
+
+  // Solver state for a full warm start (may be empty).
+  SolverState state;
+  std::vector<PlanStateBlock> state_layout;
+};
+
+// The block layout of `problem`'s constraints (name and rows, in order).
+std::vector<PlanStateBlock> StateLayout(const Problem& problem);
+
+// Assembles a plan from a solve: verifies q, computes information
+// statistics when the problem has a map.  `summary` and `state` may be null.
+Plan MakePlan(const std::string& scenario_name, double dt,
+              const Problem& problem, const Trajectory& q,
+              const SolverSummary* summary, const SolverState* state);
+
+std::string PlanToJson(const Plan& plan);
+// `source` names the text in error messages.  Throws PlanError.
+Plan PlanFromJson(const std::string& text, const std::string& source);
+// Throws PlanError (kMissingFile when absent).
+Plan ReadPlan(const std::filesystem::path& path);
+// Atomic.  Throws OutputError.
+void WritePlan(const Plan& plan, const std::filesystem::path& path);
+
+// The plan's positions as a trajectory of `problem`: agents matched by
+// name, same dimension.  A plan of another horizon is resampled linearly in
+// time when `allow_resample` (warm starts), else rejected.  Throws
+// PlanError naming `source`.
+Trajectory PlanTrajectoryFor(const Plan& plan, const Problem& problem,
+                             bool allow_resample, const std::string& source);
+
+// The plan's solver state when its block layout matches `problem` exactly,
+// else empty (the solve then warm-starts from the positions only).  First
+// lets every constraint add the terms that `initial` makes relevant
+// (Constraint::UpdateTerms), as the solve that wrote the plan did.
+SolverState PlanStateFor(const Plan& plan, Problem* problem,
+                         const Trajectory& initial);
+
+// "agent,step,t,x,y[,z]" rows, t = step * dt.
+std::string PlanToCsv(const Plan& plan);
+
+// Writes `contents` to a temporary file in the same folder, flushes it to
+// disk and renames it over `path`.  On any failure the temporary file is
+// removed and OutputError is thrown: `path` is either untouched or whole.
+void WriteFileAtomically(const std::filesystem::path& path,
+                         std::string_view contents);
+
+}  // namespace vigil
+
+#endif  // VIGIL_PLAN_H_

@@ -1,0 +1,288 @@
+// Plan <-> JSON ("vigil-plan/1").
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "vigil/plan.h"
+
+namespace vigil {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// JSON has no NaN or infinity: they are written as null and read back NaN.
+Json Number(double value) {
+  return std::isfinite(value) ? Json(value) : Json(nullptr);
+}
+
+Json ViolationsJson(const VerificationReport& report) {
+  Json rows = Json::array();
+  for (const ConstraintViolation& c : report.constraints) {
+    Json row = {
+        {"name", c.name}, {"type", c.type}, {"violation", Number(c.violation)}};
+    if (c.agent >= 0) row["agent"] = c.agent;
+    if (c.step >= 0) row["step"] = c.step;
+    if (!c.detail.empty()) row["detail"] = c.detail;
+    rows.push_back(std::move(row));
+  }
+  Json out = {{"worst", Number(report.worst)}};
+  if (!report.worst_name.empty()) out["worst_name"] = report.worst_name;
+  out["constraints"] = std::move(rows);
+  return out;
+}
+
+Json StateJson(const Plan& plan) {
+  Json layout = Json::array();
+  for (const PlanStateBlock& block : plan.state_layout) {
+    layout.push_back({{"name", block.name}, {"rows", block.rows}});
+  }
+  return {{"layout", std::move(layout)},
+          {"z", plan.state.z},
+          {"u", plan.state.u},
+          {"rho", plan.state.rho}};
+}
+
+bool AllFinite(const std::vector<double>& values) {
+  for (double v : values) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+// Checked reading of one JSON value; failures name the file and the path.
+class Field {
+ public:
+  Field(const Json& value, std::string path, const std::string* source)
+      : value_(value), path_(std::move(path)), source_(source) {}
+
+  [[noreturn]] void Fail(const std::string& what) const {
+    throw PlanError(
+        PlanError::Kind::kBadData,
+        *source_ + ": " + (path_.empty() ? "" : path_ + ": ") + what);
+  }
+  bool Has(const char* key) const {
+    return value_.is_object() && value_.contains(key) &&
+           !value_.at(key).is_null();
+  }
+  Field operator[](const char* key) const {
+    const std::string path = path_.empty() ? key : path_ + "." + key;
+    if (!Has(key)) Field(value_, path, source_).Fail("missing (required)");
+    return Field(value_.at(key), path, source_);
+  }
+  Field operator[](size_t i) const {
+    return Field(value_.at(i), path_ + "[" + std::to_string(i) + "]", source_);
+  }
+  size_t size() const {
+    if (!value_.is_array()) Fail("expected a list");
+    return value_.size();
+  }
+  double Number() const {
+    if (value_.is_null()) return std::numeric_limits<double>::quiet_NaN();
+    if (!value_.is_number()) Fail("expected a number");
+    return value_.get<double>();
+  }
+  double FiniteNumber() const {
+    const double v = Number();
+    if (!std::isfinite(v)) Fail("expected a finite number");
+    return v;
+  }
+  int Integer() const {
+    if (!value_.is_number_integer()) Fail("expected an integer");
+    return value_.get<int>();
+  }
+  std::string String() const {
+    if (!value_.is_string()) Fail("expected a string");
+    return value_.get<std::string>();
+  }
+  std::vector<double> Numbers() const {
+    std::vector<double> out(size());
+    for (size_t i = 0; i < out.size(); ++i) out[i] = (*this)[i].FiniteNumber();
+    return out;
+  }
+
+ private:
+  const Json& value_;
+  std::string path_;
+  const std::string* source_;
+};
+
+void ReadAgents(const Field& agents, Plan* plan) {
+  const size_t n = agents.size();
+  if (n == 0) agents.Fail("expected at least one agent");
+  plan->trajectory =
+      Trajectory(static_cast<int>(n), plan->horizon, plan->dimension);
+  for (size_t a = 0; a < n; ++a) {
+    plan->agent_names.push_back(agents[a]["name"].String());
+    const Field positions = agents[a]["positions"];
+    if (positions.size() != static_cast<size_t>(plan->horizon) + 1) {
+      positions.Fail(
+          "expected horizon + 1 = " + std::to_string(plan->horizon + 1) +
+          " positions, got " + std::to_string(positions.size()));
+    }
+    for (int j = 0; j <= plan->horizon; ++j) {
+      const Field p = positions[j];
+      if (p.size() != static_cast<size_t>(plan->dimension)) {
+        p.Fail("expected " + std::to_string(plan->dimension) +
+               " coordinates, got " + std::to_string(p.size()));
+      }
+      for (int k = 0; k < plan->dimension; ++k) {
+        plan->trajectory.at(static_cast<int>(a), j)[k] = p[k].FiniteNumber();
+      }
+    }
+  }
+}
+
+void ReadViolations(const Field& violations, VerificationReport* report) {
+  report->worst = violations["worst"].Number();
+  if (violations.Has("worst_name")) {
+    report->worst_name = violations["worst_name"].String();
+  }
+  if (!violations.Has("constraints")) return;
+  const Field rows = violations["constraints"];
+  for (size_t i = 0; i < rows.size(); ++i) {
+    ConstraintViolation c;
+    c.name = rows[i]["name"].String();
+    c.type = rows[i]["type"].String();
+    c.violation = rows[i]["violation"].Number();
+    if (rows[i].Has("agent")) c.agent = rows[i]["agent"].Integer();
+    if (rows[i].Has("step")) c.step = rows[i]["step"].Integer();
+    if (rows[i].Has("detail")) c.detail = rows[i]["detail"].String();
+    report->constraints.push_back(std::move(c));
+  }
+}
+
+void ReadState(const Field& state, Plan* plan) {
+  const Field layout = state["layout"];
+  for (size_t i = 0; i < layout.size(); ++i) {
+    plan->state_layout.push_back(
+        {layout[i]["name"].String(), layout[i]["rows"].Integer()});
+  }
+  plan->state.z = state["z"].Numbers();
+  plan->state.u = state["u"].Numbers();
+  plan->state.rho = state["rho"].Numbers();
+}
+
+void ReadDetails(const Field& root, Plan* plan) {
+  if (root.Has("status")) plan->status = root["status"].String();
+  if (root.Has("message")) plan->message = root["message"].String();
+  if (root.Has("iterations")) plan->iterations = root["iterations"].Integer();
+  if (root.Has("objective")) plan->objective = root["objective"].Number();
+  if (root.Has("information")) {
+    const Field info = root["information"];
+    plan->information =
+        InformationStatistics{info["min"].Number(), info["max"].Number(),
+                              info["mean"].Number(), info["softmin"].Number()};
+  }
+  if (root.Has("violations")) {
+    ReadViolations(root["violations"], &plan->violations);
+  }
+  if (root.Has("infeasible")) {
+    const Field names = root["infeasible"];
+    for (size_t i = 0; i < names.size(); ++i) {
+      plan->infeasible.push_back(names[i].String());
+    }
+  }
+  if (root.Has("solver_state")) ReadState(root["solver_state"], plan);
+}
+
+}  // namespace
+
+std::string PlanToJson(const Plan& plan) {
+  Json root = {{"format", kPlanFormat},
+               {"scenario", plan.scenario},
+               {"horizon", plan.horizon},
+               {"dimension", plan.dimension},
+               {"dt", plan.dt}};
+  if (!plan.status.empty()) root["status"] = plan.status;
+  if (!plan.message.empty()) root["message"] = plan.message;
+  root["iterations"] = plan.iterations;
+  root["objective"] = Number(plan.objective);
+  if (plan.information) {
+    root["information"] = {{"min", Number(plan.information->min)},
+                           {"max", Number(plan.information->max)},
+                           {"mean", Number(plan.information->mean)},
+                           {"softmin", Number(plan.information->softmin)}};
+  }
+  root["violations"] = ViolationsJson(plan.violations);
+  if (!plan.infeasible.empty()) root["infeasible"] = plan.infeasible;
+  Json timing = Json::object();
+  for (const auto& [phase, seconds] : plan.timing) timing[phase] = seconds;
+  root["timing"] = std::move(timing);
+  Json agents = Json::array();
+  for (int a = 0; a < plan.trajectory.num_agents(); ++a) {
+    Json positions = Json::array();
+    for (int j = 0; j <= plan.trajectory.horizon(); ++j) {
+      const double* p = plan.trajectory.at(a, j);
+      positions.push_back(
+          std::vector<double>(p, p + plan.trajectory.dimension()));
+    }
+    agents.push_back(
+        {{"name", plan.agent_names[a]}, {"positions", std::move(positions)}});
+  }
+  root["agents"] = std::move(agents);
+  // A state with non-finite entries cannot resume a solve: leave it out.
+  if (!plan.state.empty() && AllFinite(plan.state.z) &&
+      AllFinite(plan.state.u) && AllFinite(plan.state.rho)) {
+    root["solver_state"] = StateJson(plan);
+  }
+  return root.dump(1) + "\n";
+}
+
+Plan PlanFromJson(const std::string& text, const std::string& source) {
+  Json json;
+  try {
+    json = Json::parse(text);
+  } catch (const Json::parse_error& error) {
+    throw PlanError(PlanError::Kind::kBadData,
+                    source + ": JSON syntax error: " + error.what());
+  }
+  const Field root(json, "", &source);
+  if (!json.is_object()) root.Fail("expected a JSON object");
+  const std::string format = root["format"].String();
+  if (format != kPlanFormat) {
+    root["format"].Fail("expected '" + std::string(kPlanFormat) + "', got '" +
+                        format + "'");
+  }
+  Plan plan;
+  if (root.Has("scenario")) plan.scenario = root["scenario"].String();
+  plan.horizon = root["horizon"].Integer();
+  if (plan.horizon < 1) root["horizon"].Fail("expected an integer >= 1");
+  if (root.Has("dimension")) plan.dimension = root["dimension"].Integer();
+  if (plan.dimension != 2 && plan.dimension != 3) {
+    root["dimension"].Fail("expected 2 or 3");
+  }
+  if (root.Has("dt")) plan.dt = root["dt"].FiniteNumber();
+  ReadAgents(root["agents"], &plan);
+  ReadDetails(root, &plan);
+  if (json.contains("timing") && json["timing"].is_object()) {
+    for (const auto& [phase, seconds] : json["timing"].items()) {
+      if (!seconds.is_number()) root["timing"].Fail("expected numbers");
+      plan.timing[phase] = seconds.get<double>();
+    }
+  }
+  return plan;
+}
+
+Plan ReadPlan(const std::filesystem::path& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw PlanError(PlanError::Kind::kMissingFile,
+                    path.string() + ": no such plan file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in) {
+    throw PlanError(PlanError::Kind::kMissingFile,
+                    path.string() + ": cannot read the plan file");
+  }
+  return PlanFromJson(text.str(), path.string());
+}
+
+void WritePlan(const Plan& plan, const std::filesystem::path& path) {
+  WriteFileAtomically(path, PlanToJson(plan));
+}
+
+}  // namespace vigil

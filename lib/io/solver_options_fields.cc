@@ -1,0 +1,75 @@
+#include "io/solver_options_fields.h"
+
+#include <string>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+namespace vigil::internal {
+namespace {
+
+using Member = std::variant<double SolverOptions::*, int SolverOptions::*,
+                            bool SolverOptions::*>;
+
+struct Field {
+  const char* name;
+  Member member;
+};
+
+// Every tunable field; log and callbacks are not data.
+const std::vector<Field>& Fields() {
+  static const std::vector<Field> fields = {
+      {"max_iterations", &SolverOptions::max_iterations},
+      {"time_limit_seconds", &SolverOptions::time_limit_seconds},
+      {"max_inner_iterations", &SolverOptions::max_inner_iterations},
+      {"initial_rho", &SolverOptions::initial_rho},
+      {"adaptive_rho", &SolverOptions::adaptive_rho},
+      {"rho_mu", &SolverOptions::rho_mu},
+      {"rho_tau", &SolverOptions::rho_tau},
+      {"min_rho", &SolverOptions::min_rho},
+      {"max_rho", &SolverOptions::max_rho},
+      {"per_constraint_rho", &SolverOptions::per_constraint_rho},
+      {"primal_tolerance_abs", &SolverOptions::primal_tolerance_abs},
+      {"primal_tolerance_rel", &SolverOptions::primal_tolerance_rel},
+      {"dual_tolerance_abs", &SolverOptions::dual_tolerance_abs},
+      {"dual_tolerance_rel", &SolverOptions::dual_tolerance_rel},
+      {"feasibility_tolerance", &SolverOptions::feasibility_tolerance},
+      {"polish", &SolverOptions::polish},
+      {"detect_infeasibility", &SolverOptions::detect_infeasibility},
+      {"infeasibility_window", &SolverOptions::infeasibility_window},
+      {"infeasibility_threshold", &SolverOptions::infeasibility_threshold},
+      {"initial_damping", &SolverOptions::initial_damping},
+      {"max_damping_retries", &SolverOptions::max_damping_retries},
+      {"num_threads", &SolverOptions::num_threads},
+  };
+  return fields;
+}
+
+}  // namespace
+
+void ReadSolverOptions(const YamlField& solver, SolverOptions* options) {
+  solver.ExpectMap();
+  std::vector<std::string> names;
+  for (const Field& f : Fields()) names.push_back(f.name);
+  solver.CheckKeys(names);
+  for (const Field& f : Fields()) {
+    const YamlField value = solver[f.name];
+    if (!value.exists()) continue;
+    std::visit(
+        [&](auto member) {
+          using T = std::remove_reference_t<decltype(options->*member)>;
+          if constexpr (std::is_same_v<T, double>) {
+            options->*member = value.Number();
+          } else if constexpr (std::is_same_v<T, int>) {
+            options->*member = value.Integer();
+          } else {
+            options->*member = value.Boolean();
+          }
+        },
+        f.member);
+  }
+  const std::string invalid = options->Validate();
+  if (!invalid.empty()) solver.Fail(invalid);
+}
+
+}  // namespace vigil::internal

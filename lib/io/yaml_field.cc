@@ -1,0 +1,221 @@
+#include "io/yaml_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <vector>
+
+#include "vigil/scenario.h"
+
+namespace vigil::internal {
+namespace {
+
+// Edit distance, for "did you mean" suggestions on misspelt keys.
+int EditDistance(const std::string& a, const std::string& b) {
+  std::vector<int> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    int diagonal = row[0];
+    row[0] = static_cast<int>(i);
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const int substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
+      diagonal = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitution});
+    }
+  }
+  return row[b.size()];
+}
+
+std::string Joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& name : names) out += (out.empty() ? "" : ", ") + name;
+  return out;
+}
+
+std::string TypeName(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Scalar:
+      return "'" + node.Scalar() + "'";
+    default:
+      return "nothing";
+  }
+}
+
+}  // namespace
+
+std::string Where(const std::string& file, const YAML::Mark& mark) {
+  if (mark.is_null()) return file + ": ";
+  return file + ":" + std::to_string(mark.line + 1) + ":" +
+         std::to_string(mark.column + 1) + ": ";
+}
+
+YamlField::YamlField(YAML::Node node, std::string path, const std::string* file,
+                     YAML::Mark fallback)
+    : node_(std::move(node)),
+      mark_(fallback),
+      path_(std::move(path)),
+      file_(file) {
+  if (node_.IsDefined()) {
+    const YAML::Mark own = node_.Mark();
+    if (!own.is_null()) mark_ = own;
+  }
+}
+
+YamlField YamlField::Child(YAML::Node node, std::string path) const {
+  return YamlField(std::move(node), std::move(path), file_, mark_);
+}
+
+void YamlField::FailAt(const YAML::Mark& mark, const std::string& what) const {
+  const std::string field = path_.empty() ? "" : path_ + ": ";
+  throw ScenarioError(ScenarioError::Kind::kBadData,
+                      Where(*file_, mark) + field + what);
+}
+
+void YamlField::Fail(const std::string& what) const { FailAt(mark_, what); }
+
+void YamlField::ExpectMap() const {
+  if (!exists()) Fail("missing (expected a mapping)");
+  if (!node_.IsMap()) Fail("expected a mapping, got " + TypeName(node_));
+}
+
+void YamlField::CheckKeys(const std::vector<std::string>& allowed) const {
+  ExpectMap();
+  std::set<std::string> seen;
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    const std::string where = path_.empty() ? key : path_ + "." + key;
+    const YamlField key_field(entry.first, where, file_, mark_);
+    if (!seen.insert(key).second) key_field.Fail("key given twice");
+    bool known = false;
+    std::string suggestion;
+    int best = 3;  // suggest only near misses
+    for (const std::string& name : allowed) {
+      if (key == name) known = true;
+      const int distance = EditDistance(key, name);
+      if (distance < best) best = distance, suggestion = name;
+    }
+    if (known) continue;
+    key_field.Fail(
+        "unknown key" +
+        (suggestion.empty() ? "" : " (did you mean '" + suggestion + "'?)") +
+        "; expected one of: " + Joined(allowed));
+  }
+}
+
+bool YamlField::Has(const char* key) const { return (*this)[key].exists(); }
+
+YamlField YamlField::operator[](const char* key) const {
+  const std::string path = path_.empty() ? key : path_ + "." + key;
+  if (!node_.IsDefined() || !node_.IsMap()) return Child(YAML::Node(), path);
+  return Child(node_[key], path);
+}
+
+YamlField YamlField::Required(const char* key) const {
+  YamlField child = (*this)[key];
+  if (!child.exists()) child.Fail("missing (required)");
+  return child;
+}
+
+void YamlField::ExpectSequence() const {
+  if (!exists()) Fail("missing (expected a list)");
+  if (!node_.IsSequence()) Fail("expected a list, got " + TypeName(node_));
+}
+
+int YamlField::size() const {
+  ExpectSequence();
+  return static_cast<int>(node_.size());
+}
+
+YamlField YamlField::operator[](int index) const {
+  ExpectSequence();
+  return Child(node_[static_cast<size_t>(index)],
+               path_ + "[" + std::to_string(index) + "]");
+}
+
+double YamlField::Number() const {
+  if (!exists() || !node_.IsScalar()) {
+    Fail("expected a number, got " + (exists() ? TypeName(node_) : "nothing"));
+  }
+  double value = 0.0;
+  if (!YAML::convert<double>::decode(node_, value)) {
+    Fail("expected a number, got " + TypeName(node_));
+  }
+  if (!std::isfinite(value))
+    Fail("expected a finite number, got " + TypeName(node_));
+  return value;
+}
+
+double YamlField::PositiveNumber() const {
+  const double value = Number();
+  if (!(value > 0.0)) Fail("expected a number > 0, got " + TypeName(node_));
+  return value;
+}
+
+double YamlField::NonNegativeNumber() const {
+  const double value = Number();
+  if (value < 0.0) Fail("expected a number >= 0, got " + TypeName(node_));
+  return value;
+}
+
+int YamlField::Integer() const {
+  if (!exists() || !node_.IsScalar()) {
+    Fail("expected an integer, got " +
+         (exists() ? TypeName(node_) : "nothing"));
+  }
+  int value = 0;
+  if (!YAML::convert<int>::decode(node_, value)) {
+    Fail("expected an integer, got " + TypeName(node_));
+  }
+  return value;
+}
+
+bool YamlField::Boolean() const {
+  bool value = false;
+  if (!exists() || !node_.IsScalar() ||
+      !YAML::convert<bool>::decode(node_, value)) {
+    Fail("expected true or false, got " +
+         (exists() ? TypeName(node_) : "nothing"));
+  }
+  return value;
+}
+
+std::string YamlField::String() const {
+  if (!exists() || !node_.IsScalar() || node_.Scalar().empty()) {
+    Fail("expected a non-empty string, got " +
+         (exists() ? TypeName(node_) : "nothing"));
+  }
+  return node_.Scalar();
+}
+
+Eigen::VectorXd YamlField::Point(int dimension) const {
+  ExpectSequence();
+  if (size() != dimension) {
+    Fail("expected " + std::to_string(dimension) + " numbers, got " +
+         std::to_string(size()));
+  }
+  Eigen::VectorXd p(dimension);
+  for (int i = 0; i < dimension; ++i) p[i] = (*this)[i].Number();
+  return p;
+}
+
+StepWindow YamlField::Window(int horizon) const {
+  ExpectSequence();
+  if (size() != 2) {
+    Fail("expected [first, last] steps, got " + std::to_string(size()) +
+         " values");
+  }
+  const StepWindow window{(*this)[0].Integer(), (*this)[1].Integer()};
+  if (window.first < 0 || window.last > horizon || window.first > window.last) {
+    Fail("window [" + std::to_string(window.first) + ", " +
+         std::to_string(window.last) +
+         "] must satisfy 0 <= first <= last <= horizon (" +
+         std::to_string(horizon) + ")");
+  }
+  return window;
+}
+
+}  // namespace vigil::internal
