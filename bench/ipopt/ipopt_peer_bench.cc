@@ -1,0 +1,204 @@
+// Vigil against IPOPT on the same generated problems (issue "Scale and
+// speed"): Vigil runs first; IPOPT then solves the smooth formulation of
+// trajectory_nlp.h and we record the wall time at which its iterate first
+// reaches Vigil's objective at Vigil's feasibility.  See README.md.
+#include <benchmark/benchmark.h>
+
+#include <IpIpoptApplication.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <exception>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "peer_setup.h"
+#include "trajectory_nlp.h"
+#include "vigil/generator.h"
+#include "vigil/scenario.h"
+#include "vigil/solver.h"
+#include "vigil/verifier.h"
+
+namespace vigil::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+struct Sample {
+  int iteration;
+  double seconds, objective, violation;
+};
+
+struct VigilRun {
+  double seconds = 0.0, objective = 0.0, violation = 0.0;
+  int iterations = 0;
+  SolverStatus status = SolverStatus::kInvalidInput;
+  std::vector<Sample> history;
+};
+
+VigilRun RunVigil(Scenario* scenario) {
+  VigilRun run;
+  SolverOptions options = scenario->solver;
+  options.callbacks.push_back([&run](const IterationSummary& s) {
+    run.history.push_back(
+        {s.iteration, s.seconds, s.objective, s.worst_violation});
+    return CallbackResult::kContinue;
+  });
+  Trajectory q = scenario->problem.StraightLine();
+  SolverSummary summary;
+  const Clock::time_point start = Clock::now();
+  Solve(options, &scenario->problem, &q, &summary);
+  run.seconds = SecondsSince(start);
+  run.objective = summary.final_objective;
+  run.violation = Verify(scenario->problem, q).worst;
+  run.iterations = summary.iterations;
+  run.status = summary.status;
+  return run;
+}
+
+struct IpoptRun {
+  double seconds = 0.0;  // whole OptimizeTNLP call
+  double seconds_to_match = -1.0;
+  double objective = 0.0, violation = 0.0;  // final; verifier's violation
+  double cpu_limit = 0.0;
+  int iterations = 0, variables = 0, rows = 0;
+  Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
+  std::vector<Sample> history;
+};
+
+IpoptRun RunIpopt(const Problem& problem, const Trajectory& start,
+                  double match_objective, double match_violation,
+                  double cpu_limit) {
+  IpoptRun run;
+  run.cpu_limit = cpu_limit;
+  auto* nlp =
+      new TrajectoryNlp(problem, start, match_objective, match_violation);
+  Ipopt::SmartPtr<Ipopt::TNLP> owner = nlp;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  SetPeerIpoptOptions(nlp->smallest_radius(), cpu_limit,
+                      GetRawPtr(app->Options()));
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    throw std::runtime_error("IPOPT failed to initialise");
+  }
+  nlp->StartClock();
+  const Clock::time_point clock = Clock::now();
+  run.status = app->OptimizeTNLP(owner);
+  run.seconds = SecondsSince(clock);
+  if (nlp->seconds_to_match()) run.seconds_to_match = *nlp->seconds_to_match();
+  run.objective = nlp->final_objective();
+  run.violation = Verify(problem, nlp->solution()).worst;
+  run.variables = problem.num_variables();
+  run.rows = nlp->num_rows();
+  for (const IpoptIterate& it : nlp->history()) {
+    run.history.push_back(
+        {it.iteration, it.seconds, it.objective, it.violation});
+  }
+  run.iterations = run.history.empty() ? 0 : run.history.back().iteration;
+  return run;
+}
+
+const char* ToString(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded:
+      return "solved";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "acceptable";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "infeasible";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "small_step";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "max_iter";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "cpu_time_limit";
+    case Ipopt::Restoration_Failed:
+      return "restoration_failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "step_error";
+    default:
+      return "other";
+  }
+}
+
+// Writes "solver,iteration,seconds,objective,violation" rows to
+// $VIGIL_IPOPT_HISTORY_DIR/peer_<agents>x<steps>.csv when that is set.
+void WriteHistory(int agents, int steps, const VigilRun& vigil,
+                  const IpoptRun& ipopt) {
+  const char* dir = std::getenv("VIGIL_IPOPT_HISTORY_DIR");
+  if (dir == nullptr) return;
+  std::ofstream out(std::string(dir) + "/peer_" + std::to_string(agents) + "x" +
+                    std::to_string(steps) + ".csv");
+  out.precision(12);
+  out << "solver,iteration,seconds,objective,violation\n";
+  for (const auto& [name, history] :
+       {std::pair{"vigil", &vigil.history}, {"ipopt", &ipopt.history}}) {
+    for (const Sample& s : *history) {
+      out << name << ',' << s.iteration << ',' << s.seconds << ','
+          << s.objective << ',' << s.violation << '\n';
+    }
+  }
+}
+
+void ReportCounters(const VigilRun& vigil, const IpoptRun& ipopt,
+                    benchmark::State* state) {
+  auto& c = state->counters;
+  c["vigil_seconds"] = vigil.seconds;
+  c["vigil_objective"] = vigil.objective;
+  c["vigil_violation"] = vigil.violation;
+  c["vigil_iterations"] = vigil.iterations;
+  c["ipopt_seconds_to_match"] = ipopt.seconds_to_match;
+  c["ipopt_seconds"] = ipopt.seconds;
+  c["ipopt_final_objective"] = ipopt.objective;
+  c["ipopt_violation"] = ipopt.violation;
+  c["ipopt_iterations"] = ipopt.iterations;
+  c["ipopt_cpu_limit"] = ipopt.cpu_limit;
+  c["ratio"] = ipopt.seconds_to_match >= 0.0
+                   ? ipopt.seconds_to_match / vigil.seconds
+                   : -1.0;
+  c["variables"] = ipopt.variables;
+  c["rows"] = ipopt.rows;
+  state->SetLabel(std::string("vigil=") + vigil::ToString(vigil.status) +
+                  " ipopt=" + ToString(ipopt.status));
+}
+
+void BM_IpoptPeer(benchmark::State& state) {
+  const int agents = static_cast<int>(state.range(0));
+  const int steps = static_cast<int>(state.range(1));
+  for (auto _ : state) {
+    try {
+      Scenario scenario = ParseScenario(
+          GenerateScenario(PeerGeneratorOptions(agents, steps)).yaml,
+          "generated.yaml");
+      const Trajectory start = scenario.problem.StraightLine();
+      const VigilRun vigil = RunVigil(&scenario);
+      const IpoptRun ipopt =
+          RunIpopt(scenario.problem, start, vigil.objective,
+                   std::max(kPeerFeasibility, vigil.violation),
+                   PeerCpuLimit(agents, steps));
+      state.SetIterationTime(vigil.seconds + ipopt.seconds);
+      ReportCounters(vigil, ipopt, &state);
+      WriteHistory(agents, steps, vigil, ipopt);
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
+      break;
+    }
+  }
+}
+BENCHMARK(BM_IpoptPeer)
+    ->ArgNames({"agents", "steps"})
+    ->Args({3, 40})
+    ->Args({10, 100})
+    ->Args({30, 300})
+    ->Args({100, 1000})
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kSecond);
+
+}  // namespace
+}  // namespace vigil::bench

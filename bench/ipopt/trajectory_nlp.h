@@ -1,0 +1,151 @@
+// A vigil::Problem as a smooth nonlinear program for IPOPT (Ipopt::TNLP),
+// for the peer benchmark.  See README.md beside this file.
+//
+//   variables    the free positions, in Problem::VariableIndex order
+//   objective    the sum of the problem's objective terms (value + gradient)
+//   rows         |p - p'|^2 <= r^2 for two positions p, p' (either may be
+//                fixed): travel bounds (consecutive steps of one agent) and
+//                meetings, pinned to the middle step of their window
+//   bounds       keep-in boxes (BoundsConstraint) as variable bounds
+//
+// The Hessian is left to IPOPT's limited-memory quasi-Newton update.  Other
+// constraint types (zones, waypoints, separation) have no smooth form here
+// and are refused.
+#ifndef VIGIL_BENCH_IPOPT_TRAJECTORY_NLP_H_
+#define VIGIL_BENCH_IPOPT_TRAJECTORY_NLP_H_
+
+#include <IpTNLP.hpp>
+#include <optional>
+#include <vector>
+
+#include "stopwatch.h"
+#include "vigil/problem.h"
+#include "vigil/trajectory.h"
+
+namespace vigil::bench {
+
+// One accepted IPOPT iterate (regular mode; restoration steps are skipped).
+struct IpoptIterate {
+  int iteration = 0;
+  Elapsed time;            // since StartClock(), callbacks excluded
+  double objective = 0.0;  // unscaled objective
+  double violation = 0.0;  // worst violation of this formulation, metres
+};
+
+class TrajectoryNlp : public Ipopt::TNLP {
+ public:
+  // `start` gives the initial free positions (its fixed ones are replaced
+  // by the problem's).  An iterate "matches" once its objective is <=
+  // match_objective and its violation <= match_violation (metres).  Throws
+  // std::invalid_argument for a constraint type without a smooth form.
+  TrajectoryNlp(const Problem& problem, const Trajectory& start,
+                double match_objective, double match_violation);
+
+  // Starts the clock of IpoptIterate::time; call right before
+  // IpoptApplication::OptimizeTNLP.
+  void StartClock();
+
+  // Smallest radius r over the rows: a violation delta of |p - p'|^2 <= r^2
+  // is about delta / (2 r) metres, which sets constr_viol_tol.
+  double smallest_radius() const { return smallest_radius_; }
+  int num_rows() const { return static_cast<int>(rows_.size()); }
+
+  const std::vector<IpoptIterate>& history() const { return history_; }
+  // The first matching iterate; unset if none matched.
+  const std::optional<IpoptIterate>& first_match() const {
+    return first_match_;
+  }
+  // Set by finalize_solution.
+  const Trajectory& solution() const { return solution_; }
+  Ipopt::SolverReturn status() const { return status_; }
+  double final_objective() const { return final_objective_; }
+  // Worst violation of this formulation at q, metres (>= the verifier's,
+  // since a meeting pinned to one step implies the window's meeting).
+  double Violation(const Trajectory& q) const;
+
+  // Ipopt::TNLP.
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
+                    Ipopt::Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override;
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u,
+                       Ipopt::Index m, Ipopt::Number* g_l,
+                       Ipopt::Number* g_u) override;
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x,
+                          bool init_z, Ipopt::Number* z_L, Ipopt::Number* z_U,
+                          Ipopt::Index m, bool init_lambda,
+                          Ipopt::Number* lambda) override;
+  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
+              Ipopt::Number& obj_value) override;
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
+                   Ipopt::Number* grad_f) override;
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
+              Ipopt::Index m, Ipopt::Number* g) override;
+  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
+                  Ipopt::Index m, Ipopt::Index nele_jac, Ipopt::Index* iRow,
+                  Ipopt::Index* jCol, Ipopt::Number* values) override;
+  void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n,
+                         const Ipopt::Number* x, const Ipopt::Number* z_L,
+                         const Ipopt::Number* z_U, Ipopt::Index m,
+                         const Ipopt::Number* g, const Ipopt::Number* lambda,
+                         Ipopt::Number obj_value,
+                         const Ipopt::IpoptData* ip_data,
+                         Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter,
+                             Ipopt::Number obj_value, Ipopt::Number inf_pr,
+                             Ipopt::Number inf_du, Ipopt::Number mu,
+                             Ipopt::Number d_norm,
+                             Ipopt::Number regularization_size,
+                             Ipopt::Number alpha_du, Ipopt::Number alpha_pr,
+                             Ipopt::Index ls_trials,
+                             const Ipopt::IpoptData* ip_data,
+                             Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+
+ private:
+  // |q[a] - q[b]|^2 <= radius^2; a, b are offsets into Trajectory::data().
+  struct Row {
+    size_t a, b;
+    int var_a, var_b;  // first variable index, -1 when fixed
+    double radius;
+  };
+
+  void AddRow(int agent_a, int step_a, int agent_b, int step_b, double radius);
+  void BuildRows();
+  void BuildVariableBounds();
+  // Scatters x into q_ and, when x differs from the cached point, evaluates
+  // the objective and its gradient there.
+  void Update(const Ipopt::Number* x, bool new_x);
+  void Scatter(const Ipopt::Number* x, Trajectory* q) const;
+  void RecordIterate(int iteration, Elapsed time,
+                     const Ipopt::IpoptData& ip_data,
+                     Ipopt::IpoptCalculatedQuantities* ip_cq);
+  // Throws std::logic_error unless iterate_ has IPOPT's objective value.
+  void CheckIterate(double objective) const;
+
+  const Problem* problem_;
+  int dimension_;
+  std::vector<size_t> offsets_;  // variable -> index into Trajectory::data()
+  std::vector<double> x_lower_, x_upper_;
+  std::vector<Row> rows_;
+  double smallest_radius_;
+  int num_jacobian_entries_ = 0;
+
+  Trajectory q_;                  // current point, fixed positions set
+  Trajectory iterate_;            // scratch for the callback
+  std::vector<double> gradient_;  // full-trajectory gradient at q_
+  double objective_ = 0.0;
+  bool cached_ = false;
+
+  double match_objective_, match_violation_;
+  Stopwatch clock_;
+  Elapsed callback_time_;  // excluded from the reported times
+  std::vector<IpoptIterate> history_;
+  std::optional<IpoptIterate> first_match_;
+
+  Trajectory solution_;
+  Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
+  double final_objective_ = 0.0;
+};
+
+}  // namespace vigil::bench
+
+#endif  // VIGIL_BENCH_IPOPT_TRAJECTORY_NLP_H_

@@ -1,0 +1,175 @@
+// The smooth formulation handed to IPOPT: derivatives against central
+// differences, bounds, the reference trajectory's feasibility, and a small
+// solve whose result the verifier accepts.
+#include "trajectory_nlp.h"
+
+#include <gtest/gtest.h>
+
+#include <IpIpoptApplication.hpp>
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "peer_setup.h"
+#include "vigil/constraints.h"
+#include "vigil/generator.h"
+#include "vigil/scenario.h"
+#include "vigil/verifier.h"
+
+namespace vigil::bench {
+namespace {
+
+class TrajectoryNlpTest : public ::testing::Test {
+ protected:
+  TrajectoryNlpTest()
+      : generated_(GenerateScenario(PeerGeneratorOptions(3, 40))),
+        scenario_(ParseScenario(generated_.yaml, "generated.yaml")),
+        nlp_(new TrajectoryNlp(scenario_.problem, generated_.reference, 0.0,
+                               kPeerFeasibility)),
+        owner_(nlp_) {
+    Ipopt::TNLP::IndexStyleEnum style;
+    nlp_->get_nlp_info(n_, m_, nnz_, nnz_h_, style);
+    x_.resize(n_);
+    nlp_->get_starting_point(n_, true, x_.data(), false, nullptr, nullptr, m_,
+                             false, nullptr);
+  }
+
+  // The start moved by up to `size` per coordinate (fixed seed).
+  std::vector<double> Perturbed(double size) const {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-size, size);
+    std::vector<double> x = x_;
+    for (double& v : x) v += u(rng);
+    return x;
+  }
+
+  double F(const std::vector<double>& x) {
+    double f = 0.0;
+    nlp_->eval_f(n_, x.data(), true, f);
+    return f;
+  }
+  std::vector<double> G(const std::vector<double>& x) {
+    std::vector<double> g(m_);
+    nlp_->eval_g(n_, x.data(), true, m_, g.data());
+    return g;
+  }
+
+  GeneratedScenario generated_;
+  Scenario scenario_;
+  TrajectoryNlp* nlp_;
+  Ipopt::SmartPtr<Ipopt::TNLP> owner_;
+  Ipopt::Index n_ = 0, m_ = 0, nnz_ = 0, nnz_h_ = 0;
+  std::vector<double> x_;
+};
+
+TEST_F(TrajectoryNlpTest, SizesFollowTheProblem) {
+  const Problem& p = scenario_.problem;
+  EXPECT_EQ(n_, p.num_variables());
+  int meetings = 0;
+  for (int i = 0; i < p.num_constraints(); ++i) {
+    meetings +=
+        dynamic_cast<const MeetingConstraint*>(&p.constraint(i)) != nullptr;
+  }
+  ASSERT_GT(meetings, 0);
+  // Travel rows: T per agent; meeting rows: one each (middle step, free).
+  EXPECT_EQ(m_, p.num_agents() * p.horizon() + meetings);
+  EXPECT_EQ(nnz_h_, 0);
+}
+
+TEST_F(TrajectoryNlpTest, GradientMatchesCentralDifferences) {
+  std::vector<double> x = Perturbed(0.2);
+  std::vector<double> grad(n_);
+  nlp_->eval_grad_f(n_, x.data(), true, grad.data());
+  const double h = 1e-6;
+  for (Ipopt::Index k = 0; k < n_; ++k) {
+    std::vector<double> plus = x, minus = x;
+    plus[k] += h;
+    minus[k] -= h;
+    const double fd = (F(plus) - F(minus)) / (2 * h);
+    EXPECT_NEAR(grad[k], fd, 1e-6 * (1.0 + std::abs(fd))) << "variable " << k;
+  }
+}
+
+TEST_F(TrajectoryNlpTest, JacobianMatchesCentralDifferences) {
+  std::vector<Ipopt::Index> rows(nnz_), cols(nnz_);
+  nlp_->eval_jac_g(n_, nullptr, false, m_, nnz_, rows.data(), cols.data(),
+                   nullptr);
+  const std::vector<double> x = Perturbed(0.2);
+  std::vector<double> values(nnz_);
+  nlp_->eval_jac_g(n_, x.data(), true, m_, nnz_, nullptr, nullptr,
+                   values.data());
+  std::vector<double> dense(static_cast<size_t>(n_) * m_, 0.0);
+  for (Ipopt::Index e = 0; e < nnz_; ++e) {
+    dense[static_cast<size_t>(rows[e]) * n_ + cols[e]] += values[e];
+  }
+  const double h = 1e-6;
+  for (Ipopt::Index k = 0; k < n_; ++k) {
+    std::vector<double> plus = x, minus = x;
+    plus[k] += h;
+    minus[k] -= h;
+    const std::vector<double> gp = G(plus), gm = G(minus);
+    for (Ipopt::Index i = 0; i < m_; ++i) {
+      EXPECT_NEAR(dense[static_cast<size_t>(i) * n_ + k],
+                  (gp[i] - gm[i]) / (2 * h), 1e-6)
+          << "row " << i << " variable " << k;
+    }
+  }
+}
+
+TEST_F(TrajectoryNlpTest, BoundsAreTheKeepInBoxAndSquaredRadii) {
+  std::vector<double> xl(n_), xu(n_), gl(m_), gu(m_);
+  nlp_->get_bounds_info(n_, xl.data(), xu.data(), m_, gl.data(), gu.data());
+  const BoundsConstraint* box = nullptr;
+  for (int i = 0; i < scenario_.problem.num_constraints(); ++i) {
+    box = box ? box
+              : dynamic_cast<const BoundsConstraint*>(
+                    &scenario_.problem.constraint(i));
+  }
+  ASSERT_NE(box, nullptr);
+  for (Ipopt::Index k = 0; k < n_; ++k) {
+    EXPECT_EQ(xl[k], box->min()[k % 2]);
+    EXPECT_EQ(xu[k], box->max()[k % 2]);
+  }
+  const double v = scenario_.problem.default_max_step();
+  for (Ipopt::Index i = 0; i < m_; ++i) {
+    EXPECT_LE(gl[i], -1e19);
+    EXPECT_TRUE(gu[i] == v * v || gu[i] == 0.5 * 0.5) << "row " << i;
+  }
+}
+
+TEST_F(TrajectoryNlpTest, ReferenceSatisfiesThePinnedFormulation) {
+  // The generator's reference meets at each window's middle step.
+  EXPECT_LE(nlp_->Violation(generated_.reference), 1e-9);
+  Trajectory moved = generated_.reference;
+  const int step = scenario_.problem.horizon() / 2;
+  moved.at(0, step)[0] += 10.0;  // breaks both travel rows around it
+  EXPECT_GT(nlp_->Violation(moved), 1.0);
+}
+
+TEST_F(TrajectoryNlpTest, IpoptSolveIsFeasibleForTheVerifier) {
+  const Trajectory start = scenario_.problem.StraightLine();
+  auto* nlp =
+      new TrajectoryNlp(scenario_.problem, start, -1e300, kPeerFeasibility);
+  Ipopt::SmartPtr<Ipopt::TNLP> owner = nlp;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  SetPeerIpoptOptions(nlp->smallest_radius(), 60.0, GetRawPtr(app->Options()));
+  ASSERT_EQ(app->Initialize(), Ipopt::Solve_Succeeded);
+  nlp->StartClock();
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(owner);
+  EXPECT_TRUE(status == Ipopt::Solve_Succeeded ||
+              status == Ipopt::Solved_To_Acceptable_Level)
+      << status;
+  ASSERT_FALSE(nlp->history().empty());
+  EXPECT_FALSE(nlp->seconds_to_match().has_value());  // target unreachable
+  EXPECT_LE(Verify(scenario_.problem, nlp->solution()).worst, kPeerFeasibility);
+  // IPOPT improves on the straight line's cost.
+  double f0 = 0.0;
+  for (int i = 0; i < scenario_.problem.num_objective_terms(); ++i) {
+    f0 += scenario_.problem.objective_term(i).Evaluate(start, nullptr);
+  }
+  EXPECT_LT(nlp->final_objective(), f0);
+}
+
+}  // namespace
+}  // namespace vigil::bench
