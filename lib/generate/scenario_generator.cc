@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "vigil/generator.h"
@@ -214,8 +215,11 @@ class Generator {
       double best = 1e300;
       for (int k = 0; k < o_.agents; ++k) {
         const double d = Distance(pa, paths_[k].At(step));
-        if (k != a && d < best) best = d, b = k;
+        if (k != a && d < best && !paired_.count(PairKey(a, k))) {
+          best = d, b = k;
+        }
       }
+      if (b < 0) continue;
       const Point pb = paths_[b].At(step);
       const Point meet{Round3(0.5 * (pa.x + pb.x)),
                        Round3(0.5 * (pa.y + pb.y))};
@@ -226,6 +230,7 @@ class Generator {
       }
       paths_[a].anchors[step] = meet;
       paths_[b].anchors[step] = meet;
+      paired_.insert(PairKey(a, b));
       meetings_.push_back({std::min(a, b), std::max(a, b),
                            std::max(0, step - window_ / 2),
                            std::min(o_.steps, step + window_ / 2)});
@@ -383,8 +388,14 @@ class Generator {
     }
   }
 
+  // Each pair meets at most once, so meetings spread over the team.
+  static long long PairKey(int a, int b) {
+    return static_cast<long long>(std::min(a, b)) * 1000003LL + std::max(a, b);
+  }
+
   const GeneratorOptions& o_;
   Rng rng_;
+  std::unordered_set<long long> paired_;
   double side_;
   int window_;
   double max_step_ = 0.0;
