@@ -7,7 +7,6 @@
 #include <Eigen/Core>
 #include <string>
 #include <unordered_set>
-#include <utility>
 #include <vector>
 
 #include "vigil/constraint.h"
@@ -161,8 +160,11 @@ class SeparationConstraint : public SeparableConstraint {
   std::vector<double> max_steps_;
   double activation_radius_ = 0.0;
   std::unordered_set<unsigned long long> term_keys_;  // terms present
-  // Scratch buffers of UpdateTerms, kept to avoid reallocation.
-  std::vector<std::pair<unsigned long long, int>> cells_;  // (cell hash, agent)
+  // Scratch buffers of UpdateTerms, kept to avoid reallocation: the spatial
+  // hash of one step (bucket heads, chains, cell coordinates per agent) and
+  // the keys found.
+  std::vector<int> bucket_head_, next_in_bucket_;
+  std::vector<long long> cell_coords_;
   std::vector<unsigned long long> new_keys_;
 };
 

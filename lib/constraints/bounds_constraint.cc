@@ -5,6 +5,18 @@
 #include "vigil/constraints.h"
 
 namespace vigil {
+namespace {
+
+// D = p: the position itself.
+template <int kDim>
+struct Position {
+  template <typename T>
+  void operator()(const T* x, T* d) const {
+    for (int i = 0; i < kDim; ++i) d[i] = x[i];
+  }
+};
+
+}  // namespace
 
 BoundsConstraint::BoundsConstraint(std::string name, Eigen::VectorXd min,
                                    Eigen::VectorXd max, int num_agents,
@@ -22,15 +34,7 @@ BoundsConstraint::BoundsConstraint(std::string name, Eigen::VectorXd min,
 
 void BoundsConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
                                     double* jacobian) const {
-  internal::EvaluateForDimension<1, 1>(
-      dimension(),
-      [](auto dim) {
-        [[maybe_unused]] constexpr int kDim = decltype(dim)::value;
-        return [](const auto* x, auto* d) {
-          for (int i = 0; i < kDim; ++i) d[i] = x[i];
-        };
-      },
-      x, d, jacobian);
+  internal::EvaluateForDimension<Position, 1, 1>(dimension(), x, d, jacobian);
 }
 
 void BoundsConstraint::ProjectTerm(int /*t*/, const double* v,

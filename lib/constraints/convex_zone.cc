@@ -69,6 +69,30 @@ std::vector<Eigen::Vector2d> ClipByHalfplane(
   return out;
 }
 
+// Intersections of pairs of face lines that satisfy every face (up to
+// rounding): the vertices of a bounded 2-D zone.
+std::vector<Eigen::Vector2d> FeasibleCorners(
+    const std::vector<Eigen::VectorXd>& normals,
+    const std::vector<double>& offsets) {
+  std::vector<Eigen::Vector2d> corners;
+  for (size_t i = 0; i < normals.size(); ++i) {
+    for (size_t k = i + 1; k < normals.size(); ++k) {
+      Eigen::Matrix2d a;
+      a << normals[i].transpose(), normals[k].transpose();
+      if (std::abs(a.determinant()) < 1e-12) continue;
+      const Eigen::Vector2d p =
+          a.partialPivLu().solve(Eigen::Vector2d(offsets[i], offsets[k]));
+      bool inside = p.allFinite();
+      for (size_t f = 0; f < normals.size() && inside; ++f) {
+        const double slack = offsets[f] - normals[f].dot(p);
+        inside = slack >= -1e-9 * (1.0 + p.norm());
+      }
+      if (inside) corners.push_back(p);
+    }
+  }
+  return corners;
+}
+
 }  // namespace
 
 ConvexZone ConvexZone::Box(const Eigen::VectorXd& min,
@@ -180,6 +204,11 @@ ConvexZone ConvexZone::Halfspaces(const std::vector<Eigen::VectorXd>& normals,
 }
 
 double ConvexZone::Depth(const Eigen::VectorXd& p) const {
+  if (p.size() != dimension_) {
+    throw std::invalid_argument(
+        "ConvexZone::Depth: point has " + std::to_string(p.size()) +
+        " coordinates, zone has dimension " + std::to_string(dimension_));
+  }
   double depth = std::numeric_limits<double>::infinity();
   for (size_t k = 0; k < offsets_.size(); ++k) {
     depth = std::min(depth, offsets_[k] - normals_[k].dot(p));
@@ -197,9 +226,13 @@ std::vector<Eigen::Vector2d> ConvexZone::PolygonVertices() const {
   if (dimension_ != 2) {
     throw std::invalid_argument("ConvexZone::PolygonVertices: zone is not 2-D");
   }
-  // Clip box: far beyond every face offset, so bounded zones are exact.
+  // Clip box: beyond every face offset and every vertex (pairwise face
+  // intersection inside the zone), so bounded zones come out exact.
   double reach = 1e3;
   for (double b : offsets_) reach = std::max(reach, 10.0 * std::abs(b));
+  for (const Eigen::Vector2d& v : FeasibleCorners(normals_, offsets_)) {
+    reach = std::max(reach, 2.0 * v.cwiseAbs().maxCoeff());
+  }
   std::vector<Eigen::Vector2d> polygon = {
       {-reach, -reach}, {reach, -reach}, {reach, reach}, {-reach, reach}};
   for (size_t k = 0; k < offsets_.size() && !polygon.empty(); ++k) {

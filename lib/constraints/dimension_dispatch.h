@@ -2,26 +2,23 @@
 #ifndef VIGIL_CONSTRAINTS_DIMENSION_DISPATCH_H_
 #define VIGIL_CONSTRAINTS_DIMENSION_DISPATCH_H_
 
-#include <type_traits>
-
 #include "vigil/autodiff_constraint.h"
 
 namespace vigil::internal {
 
-// Calls AutoDiffEvaluate on make_functor(std::integral_constant<int, kDim>)
-// with kStencil positions as inputs and rows(kDim) outputs.  kRowsPerDim
-// rows per coordinate when kRowsPerDim > 0, else exactly one row.
-template <int kStencil, int kRowsPerDim, class MakeFunctor>
-void EvaluateForDimension(int dimension, const MakeFunctor& make_functor,
-                          const double* x, double* d, double* jacobian) {
+// Evaluates Functor<kDim>{args...} (a functor for AutoDiffEvaluate) with
+// kDim = dimension (2 or 3).  A term reads kStencil positions and writes
+// kRowsPerDim * kDim values, or one value when kRowsPerDim is 0.
+template <template <int> class Functor, int kStencil, int kRowsPerDim,
+          class... Args>
+void EvaluateForDimension(int dimension, const double* x, double* d,
+                          double* jacobian, const Args&... args) {
   constexpr int kRows2 = kRowsPerDim > 0 ? 2 * kRowsPerDim : 1;
   constexpr int kRows3 = kRowsPerDim > 0 ? 3 * kRowsPerDim : 1;
   if (dimension == 2) {
-    AutoDiffEvaluate<2 * kStencil, kRows2>(
-        make_functor(std::integral_constant<int, 2>{}), x, d, jacobian);
+    AutoDiffEvaluate<2 * kStencil, kRows2>(Functor<2>{args...}, x, d, jacobian);
   } else {
-    AutoDiffEvaluate<3 * kStencil, kRows3>(
-        make_functor(std::integral_constant<int, 3>{}), x, d, jacobian);
+    AutoDiffEvaluate<3 * kStencil, kRows3>(Functor<3>{args...}, x, d, jacobian);
   }
 }
 

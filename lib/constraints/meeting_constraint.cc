@@ -6,6 +6,18 @@
 #include "vigil/constraints.h"
 
 namespace vigil {
+namespace {
+
+// D = q_a - q_b at one step; x = [q_a, q_b].
+template <int kDim>
+struct PairDifference {
+  template <typename T>
+  void operator()(const T* x, T* d) const {
+    for (int i = 0; i < kDim; ++i) d[i] = x[i] - x[kDim + i];
+  }
+};
+
+}  // namespace
 
 MeetingConstraint::MeetingConstraint(std::string name, int dimension,
                                      int agent_a, int agent_b,
@@ -24,15 +36,8 @@ MeetingConstraint::MeetingConstraint(std::string name, int dimension,
 
 void MeetingConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
                                      double* jacobian) const {
-  internal::EvaluateForDimension<2, 1>(
-      dimension(),
-      [](auto dim) {
-        [[maybe_unused]] constexpr int kDim = decltype(dim)::value;
-        return [](const auto* x, auto* d) {
-          for (int i = 0; i < kDim; ++i) d[i] = x[i] - x[kDim + i];
-        };
-      },
-      x, d, jacobian);
+  internal::EvaluateForDimension<PairDifference, 2, 1>(dimension(), x, d,
+                                                       jacobian);
 }
 
 // Z is the union over steps of the balls {|d_j| <= distance}.  If some d_j

@@ -19,8 +19,8 @@ long long CellCoordinate(double x, double cell) {
   return static_cast<long long>(c);
 }
 
-// Hash of a cell's integer coordinates.  Collisions only add candidates that
-// the exact distance test then rejects.
+// Hash of a cell's integer coordinates (buckets are checked for the exact
+// cell, so collisions cost time only).
 unsigned long long HashCell(const long long* cell, int dim) {
   unsigned long long h = 1469598103934665603ULL;
   for (int i = 0; i < dim; ++i) {
@@ -29,6 +29,23 @@ unsigned long long HashCell(const long long* cell, int dim) {
   }
   return h;
 }
+
+// Least distance between agents a and b over one step, both moving
+// linearly: the distance from the origin to the segment [u, w] of their
+// relative positions.  x = [q_aj, q_a(j+1), q_bj, q_b(j+1)].
+template <int kDim>
+struct PairSegmentDistance {
+  template <typename T>
+  void operator()(const T* x, T* d) const {
+    T u[kDim], w[kDim], origin[kDim];
+    for (int i = 0; i < kDim; ++i) {
+      u[i] = x[i] - x[2 * kDim + i];
+      w[i] = x[kDim + i] - x[3 * kDim + i];
+      origin[i] = T(0.0);
+    }
+    d[0] = internal::PointSegmentDistance<kDim>(u, w, origin);
+  }
+};
 
 }  // namespace
 
@@ -48,23 +65,8 @@ SeparationConstraint::SeparationConstraint(std::string name, int dimension,
 
 void SeparationConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
                                         double* jacobian) const {
-  internal::EvaluateForDimension<4, 0>(
-      dimension(),
-      [](auto dim) {
-        [[maybe_unused]] constexpr int kDim = decltype(dim)::value;
-        return [](const auto* x, auto* d) {
-          using T = std::remove_cvref_t<decltype(*x)>;
-          // Relative position u -> w over the step; distance to the origin.
-          T u[kDim], w[kDim], origin[kDim];
-          for (int i = 0; i < kDim; ++i) {
-            u[i] = x[i] - x[2 * kDim + i];
-            w[i] = x[kDim + i] - x[3 * kDim + i];
-            origin[i] = T(0.0);
-          }
-          d[0] = internal::PointSegmentDistance<kDim>(u, w, origin);
-        };
-      },
-      x, d, jacobian);
+  internal::EvaluateForDimension<PairSegmentDistance, 4, 0>(dimension(), x, d,
+                                                            jacobian);
 }
 
 void SeparationConstraint::ProjectTerm(int /*t*/, const double* v,
@@ -80,33 +82,42 @@ unsigned long long SeparationConstraint::Key(int a, int b, int segment) const {
 void SeparationConstraint::CollectCandidates(const Trajectory& q, int step) {
   const int dim = dimension();
   const double cell = activation_radius_;
-  cells_.clear();
-  long long coords[3];
-  for (int a = 0; a < num_agents_; ++a) {
-    for (int i = 0; i < dim; ++i)
+  // Spatial hash: agents chained per bucket of their cell's hash.
+  size_t buckets = 1;
+  while (buckets < 2 * static_cast<size_t>(num_agents_)) buckets *= 2;
+  const size_t mask = buckets - 1;
+  bucket_head_.assign(buckets, -1);
+  next_in_bucket_.resize(num_agents_);
+  cell_coords_.resize(static_cast<size_t>(num_agents_) * dim);
+  for (int a = num_agents_ - 1; a >= 0; --a) {
+    long long* coords = &cell_coords_[static_cast<size_t>(a) * dim];
+    for (int i = 0; i < dim; ++i) {
       coords[i] = CellCoordinate(q.at(a, step)[i], cell);
-    cells_.emplace_back(HashCell(coords, dim), a);
+    }
+    const size_t bucket = HashCell(coords, dim) & mask;
+    next_in_bucket_[a] = bucket_head_[bucket];
+    bucket_head_[bucket] = a;
   }
-  std::sort(cells_.begin(), cells_.end());
   const int num_neighbours = dim == 2 ? 9 : 27;
   const double r2 = activation_radius_ * activation_radius_;
   for (int a = 0; a < num_agents_; ++a) {
     const double* pa = q.at(a, step);
-    for (int i = 0; i < dim; ++i) coords[i] = CellCoordinate(pa[i], cell);
+    const long long* coords = &cell_coords_[static_cast<size_t>(a) * dim];
     for (int n = 0; n < num_neighbours; ++n) {
       long long neighbour[3];
       for (int i = 0, code = n; i < dim; ++i, code /= 3) {
         neighbour[i] = coords[i] + (code % 3) - 1;
       }
-      const unsigned long long h = HashCell(neighbour, dim);
-      auto it = std::lower_bound(cells_.begin(), cells_.end(),
-                                 std::make_pair(h, a + 1));
-      for (; it != cells_.end() && it->first == h; ++it) {
-        const int b = it->second;
+      const size_t bucket = HashCell(neighbour, dim) & mask;
+      for (int b = bucket_head_[bucket]; b >= 0; b = next_in_bucket_[b]) {
+        if (b <= a) continue;
+        const long long* cb = &cell_coords_[static_cast<size_t>(b) * dim];
+        if (!std::equal(neighbour, neighbour + dim, cb)) continue;
         const double* pb = q.at(b, step);
         double dist2 = 0.0;
-        for (int i = 0; i < dim; ++i)
+        for (int i = 0; i < dim; ++i) {
           dist2 += (pa[i] - pb[i]) * (pa[i] - pb[i]);
+        }
         if (dist2 > r2) continue;
         // Both segments that end at this step.
         for (int segment : {step - 1, step}) {

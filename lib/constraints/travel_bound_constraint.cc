@@ -7,6 +7,15 @@
 namespace vigil {
 namespace {
 
+// D = q_j - q_{j-1} (Eq. 21); x = [q_{j-1}, q_j].
+template <int kDim>
+struct StepDifference {
+  template <typename T>
+  void operator()(const T* x, T* d) const {
+    for (int i = 0; i < kDim; ++i) d[i] = x[kDim + i] - x[i];
+  }
+};
+
 // Radial projection onto the ball |z| <= radius (Eq. 23).
 void ProjectOntoBall(int dim, double radius, const double* v, double* z) {
   double norm2 = 0.0;
@@ -33,15 +42,8 @@ TravelBoundConstraint::TravelBoundConstraint(std::string name, int dimension,
 
 void TravelBoundConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
                                          double* jacobian) const {
-  internal::EvaluateForDimension<2, 1>(
-      dimension(),
-      [](auto dim) {
-        [[maybe_unused]] constexpr int kDim = decltype(dim)::value;
-        return [](const auto* x, auto* d) {
-          for (int i = 0; i < kDim; ++i) d[i] = x[kDim + i] - x[i];
-        };
-      },
-      x, d, jacobian);
+  internal::EvaluateForDimension<StepDifference, 2, 1>(dimension(), x, d,
+                                                       jacobian);
 }
 
 void TravelBoundConstraint::ProjectTerm(int /*t*/, const double* v,

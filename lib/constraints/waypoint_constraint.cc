@@ -6,6 +6,33 @@
 #include "vigil/constraints.h"
 
 namespace vigil {
+namespace {
+
+// |q - point| for the position x.
+template <int kDim>
+struct PointDistance {
+  const double* point;
+  template <typename T>
+  void operator()(const T* x, T* d) const {
+    T diff[kDim];
+    for (int i = 0; i < kDim; ++i) diff[i] = x[i] - point[i];
+    d[0] = internal::GuardedNorm<kDim>(diff);
+  }
+};
+
+// Distance from the point to the segment x = [q_j, q_{j+1}].
+template <int kDim>
+struct SegmentDistance {
+  const double* point;
+  template <typename T>
+  void operator()(const T* x, T* d) const {
+    T p[kDim];
+    for (int i = 0; i < kDim; ++i) p[i] = T(point[i]);
+    d[0] = internal::PointSegmentDistance<kDim>(x, x + kDim, p);
+  }
+};
+
+}  // namespace
 
 WaypointConstraint::WaypointConstraint(std::string name, Eigen::VectorXd point,
                                        double radius, StepWindow window,
@@ -32,34 +59,13 @@ WaypointConstraint::WaypointConstraint(std::string name, Eigen::VectorXd point,
 
 void WaypointConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
                                       double* jacobian) const {
-  const double* p = point_.data();
   if (window_.first == window_.last) {
-    internal::EvaluateForDimension<1, 0>(
-        dimension(),
-        [p](auto dim) {
-          [[maybe_unused]] constexpr int kDim = decltype(dim)::value;
-          return [p](const auto* x, auto* d) {
-            using T = std::remove_cvref_t<decltype(*x)>;
-            T diff[kDim];
-            for (int i = 0; i < kDim; ++i) diff[i] = x[i] - p[i];
-            d[0] = internal::GuardedNorm<kDim>(diff);
-          };
-        },
-        x, d, jacobian);
-    return;
+    internal::EvaluateForDimension<PointDistance, 1, 0>(
+        dimension(), x, d, jacobian, point_.data());
+  } else {
+    internal::EvaluateForDimension<SegmentDistance, 2, 0>(
+        dimension(), x, d, jacobian, point_.data());
   }
-  internal::EvaluateForDimension<2, 0>(
-      dimension(),
-      [p](auto dim) {
-        [[maybe_unused]] constexpr int kDim = decltype(dim)::value;
-        return [p](const auto* x, auto* d) {
-          using T = std::remove_cvref_t<decltype(*x)>;
-          T point[kDim];
-          for (int i = 0; i < kDim; ++i) point[i] = T(p[i]);
-          d[0] = internal::PointSegmentDistance<kDim>(x, x + kDim, point);
-        };
-      },
-      x, d, jacobian);
 }
 
 // Z is the union of the half-spaces {d_t <= radius}; the nearest point of a

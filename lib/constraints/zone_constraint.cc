@@ -6,6 +6,29 @@
 #include "vigil/constraints.h"
 
 namespace vigil {
+namespace {
+
+// Deepest penetration of the segment x = [q_j, q_{j+1}].
+template <int kDim>
+struct SegmentZoneDepth {
+  const internal::FlatZone& zone;
+  template <typename T>
+  void operator()(const T* x, T* d) const {
+    d[0] = internal::SegmentDepth<kDim>(zone, x, x + kDim);
+  }
+};
+
+// Depth of the position x.
+template <int kDim>
+struct PositionZoneDepth {
+  const internal::FlatZone& zone;
+  template <typename T>
+  void operator()(const T* x, T* d) const {
+    d[0] = internal::PointDepth<kDim>(zone, x);
+  }
+};
+
+}  // namespace
 
 ZoneConstraint::ZoneConstraint(std::string name, ConvexZone zone,
                                int num_agents, int horizon, ZoneOptions options)
@@ -36,25 +59,11 @@ void ZoneConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
   const internal::FlatZone zone{normals_flat_.data(), zone_.offsets().data(),
                                 zone_.num_faces()};
   if (options_.segments) {
-    internal::EvaluateForDimension<2, 0>(
-        dimension(),
-        [&zone](auto dim) {
-          [[maybe_unused]] constexpr int kDim = decltype(dim)::value;
-          return [&zone](const auto* x, auto* d) {
-            d[0] = internal::SegmentDepth<kDim>(zone, x, x + kDim);
-          };
-        },
-        x, d, jacobian);
+    internal::EvaluateForDimension<SegmentZoneDepth, 2, 0>(dimension(), x, d,
+                                                           jacobian, zone);
   } else {
-    internal::EvaluateForDimension<1, 0>(
-        dimension(),
-        [&zone](auto dim) {
-          [[maybe_unused]] constexpr int kDim = decltype(dim)::value;
-          return [&zone](const auto* x, auto* d) {
-            d[0] = internal::PointDepth<kDim>(zone, x);
-          };
-        },
-        x, d, jacobian);
+    internal::EvaluateForDimension<PositionZoneDepth, 1, 0>(dimension(), x, d,
+                                                            jacobian, zone);
   }
 }
 

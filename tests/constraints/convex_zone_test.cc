@@ -155,6 +155,19 @@ TEST(ConvexZoneTest, PolygonVerticesAreCounterClockwiseAndOnBoundary) {
   for (const auto& v : vertices) EXPECT_NEAR(zone.Depth(v), 0.0, 1e-9);
 }
 
+// A bounded zone reaching far beyond its face offsets is not clipped.
+TEST(ConvexZoneTest, LongThinZoneKeepsItsVertices) {
+  const ConvexZone zone = ConvexZone::Polygon({{0, -1}, {0, 1}, {2e4, 0}});
+  const std::vector<Eigen::Vector2d> vertices = zone.PolygonVertices();
+  ASSERT_EQ(vertices.size(), 3u);
+  EXPECT_NEAR(Area(vertices), 2e4, 1e-6);
+}
+
+TEST(ConvexZoneTest, DepthRejectsWrongDimension) {
+  const ConvexZone zone = ConvexZone::Polygon({{0, 0}, {1, 0}, {0, 1}});
+  ExpectInvalid([&] { zone.Depth(Eigen::Vector3d(0, 0, 0)); }, "dimension 2");
+}
+
 TEST(ConvexZoneTest, UnboundedZoneIsClippedToALargeBox) {
   // Half-plane x < 1: an unbounded zone.
   const ConvexZone zone =
