@@ -6,7 +6,6 @@
 
 #include <IpIpoptApplication.hpp>
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <exception>
 #include <fstream>
@@ -15,6 +14,7 @@
 #include <vector>
 
 #include "peer_setup.h"
+#include "stopwatch.h"
 #include "trajectory_nlp.h"
 #include "vigil/generator.h"
 #include "vigil/scenario.h"
@@ -24,19 +24,16 @@
 namespace vigil::bench {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
+// One iterate of either solver.
 struct Sample {
-  int iteration;
-  double seconds, objective, violation;
+  int iteration = 0;
+  Elapsed time;
+  double objective = 0.0, violation = 0.0;
 };
 
 struct VigilRun {
-  double seconds = 0.0, objective = 0.0, violation = 0.0;
+  Elapsed time;
+  double objective = 0.0, violation = 0.0;  // final; verifier's violation
   int iterations = 0;
   SolverStatus status = SolverStatus::kInvalidInput;
   std::vector<Sample> history;
@@ -44,17 +41,18 @@ struct VigilRun {
 
 VigilRun RunVigil(Scenario* scenario) {
   VigilRun run;
+  Stopwatch clock;
   SolverOptions options = scenario->solver;
-  options.callbacks.push_back([&run](const IterationSummary& s) {
+  options.callbacks.push_back([&run, &clock](const IterationSummary& s) {
     run.history.push_back(
-        {s.iteration, s.seconds, s.objective, s.worst_violation});
+        {s.iteration, clock.Read(), s.objective, s.worst_violation});
     return CallbackResult::kContinue;
   });
   Trajectory q = scenario->problem.StraightLine();
   SolverSummary summary;
-  const Clock::time_point start = Clock::now();
+  clock.Restart();
   Solve(options, &scenario->problem, &q, &summary);
-  run.seconds = SecondsSince(start);
+  run.time = clock.Read();
   run.objective = summary.final_objective;
   run.violation = Verify(scenario->problem, q).worst;
   run.iterations = summary.iterations;
@@ -63,8 +61,8 @@ VigilRun RunVigil(Scenario* scenario) {
 }
 
 struct IpoptRun {
-  double seconds = 0.0;  // whole OptimizeTNLP call
-  double seconds_to_match = -1.0;
+  Elapsed time;                             // the whole OptimizeTNLP call
+  Elapsed time_to_match{-1, -1};            // -1: never matched
   double objective = 0.0, violation = 0.0;  // final; verifier's violation
   double cpu_limit = 0.0;
   int iterations = 0, variables = 0, rows = 0;
@@ -86,18 +84,17 @@ IpoptRun RunIpopt(const Problem& problem, const Trajectory& start,
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     throw std::runtime_error("IPOPT failed to initialise");
   }
+  Stopwatch clock;
   nlp->StartClock();
-  const Clock::time_point clock = Clock::now();
   run.status = app->OptimizeTNLP(owner);
-  run.seconds = SecondsSince(clock);
-  if (nlp->seconds_to_match()) run.seconds_to_match = *nlp->seconds_to_match();
+  run.time = clock.Read();
+  if (nlp->first_match()) run.time_to_match = nlp->first_match()->time;
   run.objective = nlp->final_objective();
   run.violation = Verify(problem, nlp->solution()).worst;
   run.variables = problem.num_variables();
   run.rows = nlp->num_rows();
   for (const IpoptIterate& it : nlp->history()) {
-    run.history.push_back(
-        {it.iteration, it.seconds, it.objective, it.violation});
+    run.history.push_back({it.iteration, it.time, it.objective, it.violation});
   }
   run.iterations = run.history.empty() ? 0 : run.history.back().iteration;
   return run;
@@ -126,8 +123,8 @@ const char* ToString(Ipopt::ApplicationReturnStatus status) {
   }
 }
 
-// Writes "solver,iteration,seconds,objective,violation" rows to
-// $VIGIL_IPOPT_HISTORY_DIR/peer_<agents>x<steps>.csv when that is set.
+// Writes "solver,iteration,seconds,cpu_seconds,objective,violation" rows
+// to $VIGIL_IPOPT_HISTORY_DIR/peer_<agents>x<steps>.csv when that is set.
 void WriteHistory(int agents, int steps, const VigilRun& vigil,
                   const IpoptRun& ipopt) {
   const char* dir = std::getenv("VIGIL_IPOPT_HISTORY_DIR");
@@ -135,32 +132,38 @@ void WriteHistory(int agents, int steps, const VigilRun& vigil,
   std::ofstream out(std::string(dir) + "/peer_" + std::to_string(agents) + "x" +
                     std::to_string(steps) + ".csv");
   out.precision(12);
-  out << "solver,iteration,seconds,objective,violation\n";
+  out << "solver,iteration,seconds,cpu_seconds,objective,violation\n";
   for (const auto& [name, history] :
        {std::pair{"vigil", &vigil.history}, {"ipopt", &ipopt.history}}) {
     for (const Sample& s : *history) {
-      out << name << ',' << s.iteration << ',' << s.seconds << ','
-          << s.objective << ',' << s.violation << '\n';
+      out << name << ',' << s.iteration << ',' << s.time.wall << ','
+          << s.time.cpu << ',' << s.objective << ',' << s.violation << '\n';
     }
   }
+}
+
+double Ratio(double ipopt, double vigil) {
+  return ipopt >= 0.0 ? ipopt / vigil : -1.0;
 }
 
 void ReportCounters(const VigilRun& vigil, const IpoptRun& ipopt,
                     benchmark::State* state) {
   auto& c = state->counters;
-  c["vigil_seconds"] = vigil.seconds;
+  c["vigil_seconds"] = vigil.time.wall;
+  c["vigil_cpu_seconds"] = vigil.time.cpu;
   c["vigil_objective"] = vigil.objective;
   c["vigil_violation"] = vigil.violation;
   c["vigil_iterations"] = vigil.iterations;
-  c["ipopt_seconds_to_match"] = ipopt.seconds_to_match;
-  c["ipopt_seconds"] = ipopt.seconds;
+  c["ipopt_seconds_to_match"] = ipopt.time_to_match.wall;
+  c["ipopt_cpu_seconds_to_match"] = ipopt.time_to_match.cpu;
+  c["ipopt_seconds"] = ipopt.time.wall;
+  c["ipopt_cpu_seconds"] = ipopt.time.cpu;
   c["ipopt_final_objective"] = ipopt.objective;
   c["ipopt_violation"] = ipopt.violation;
   c["ipopt_iterations"] = ipopt.iterations;
   c["ipopt_cpu_limit"] = ipopt.cpu_limit;
-  c["ratio"] = ipopt.seconds_to_match >= 0.0
-                   ? ipopt.seconds_to_match / vigil.seconds
-                   : -1.0;
+  c["ratio"] = Ratio(ipopt.time_to_match.wall, vigil.time.wall);
+  c["ratio_cpu"] = Ratio(ipopt.time_to_match.cpu, vigil.time.cpu);
   c["variables"] = ipopt.variables;
   c["rows"] = ipopt.rows;
   state->SetLabel(std::string("vigil=") + vigil::ToString(vigil.status) +
@@ -181,7 +184,7 @@ void BM_IpoptPeer(benchmark::State& state) {
           RunIpopt(scenario.problem, start, vigil.objective,
                    std::max(kPeerFeasibility, vigil.violation),
                    PeerCpuLimit(agents, steps));
-      state.SetIterationTime(vigil.seconds + ipopt.seconds);
+      state.SetIterationTime(vigil.time.wall + ipopt.time.wall);
       ReportCounters(vigil, ipopt, &state);
       WriteHistory(agents, steps, vigil, ipopt);
     } catch (const std::exception& e) {

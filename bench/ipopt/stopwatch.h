@@ -30,17 +30,18 @@ class Stopwatch {
     cpu_ = CpuSeconds();
   }
   Elapsed Read() const {
-    return {std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                          wall_)
-                .count(),
-            CpuSeconds() - cpu_};
+    return {
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_)
+            .count(),
+        CpuSeconds() - cpu_};
   }
 
  private:
   static double CpuSeconds() {
     timespec t;
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+    return static_cast<double>(t.tv_sec) +
+           1e-9 * static_cast<double>(t.tv_nsec);
   }
 
   std::chrono::steady_clock::time_point wall_;

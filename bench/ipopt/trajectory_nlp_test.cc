@@ -147,10 +147,20 @@ TEST_F(TrajectoryNlpTest, ReferenceSatisfiesThePinnedFormulation) {
   EXPECT_GT(nlp_->Violation(moved), 1.0);
 }
 
-TEST_F(TrajectoryNlpTest, IpoptSolveIsFeasibleForTheVerifier) {
-  const Trajectory start = scenario_.problem.StraightLine();
-  auto* nlp =
-      new TrajectoryNlp(scenario_.problem, start, -1e300, kPeerFeasibility);
+double Cost(const Problem& problem, const Trajectory& q) {
+  double f = 0.0;
+  for (int i = 0; i < problem.num_objective_terms(); ++i) {
+    f += problem.objective_term(i).Evaluate(q, nullptr);
+  }
+  return f;
+}
+
+TEST_F(TrajectoryNlpTest, IpoptSolveIsFeasibleAndMatchesTheFirstGoodIterate) {
+  const Problem& problem = scenario_.problem;
+  const Trajectory start = problem.StraightLine();
+  // Target: the straight line's cost (feasible, so IPOPT must beat it).
+  const double target = Cost(problem, start);
+  auto* nlp = new TrajectoryNlp(problem, start, target, kPeerFeasibility);
   Ipopt::SmartPtr<Ipopt::TNLP> owner = nlp;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   SetPeerIpoptOptions(nlp->smallest_radius(), 60.0, GetRawPtr(app->Options()));
@@ -160,15 +170,20 @@ TEST_F(TrajectoryNlpTest, IpoptSolveIsFeasibleForTheVerifier) {
   EXPECT_TRUE(status == Ipopt::Solve_Succeeded ||
               status == Ipopt::Solved_To_Acceptable_Level)
       << status;
-  ASSERT_FALSE(nlp->history().empty());
-  EXPECT_FALSE(nlp->seconds_to_match().has_value());  // target unreachable
-  EXPECT_LE(Verify(scenario_.problem, nlp->solution()).worst, kPeerFeasibility);
-  // IPOPT improves on the straight line's cost.
-  double f0 = 0.0;
-  for (int i = 0; i < scenario_.problem.num_objective_terms(); ++i) {
-    f0 += scenario_.problem.objective_term(i).Evaluate(start, nullptr);
+  EXPECT_LE(Verify(problem, nlp->solution()).worst, kPeerFeasibility);
+  EXPECT_LT(nlp->final_objective(), target);
+  EXPECT_NEAR(nlp->final_objective(), Cost(problem, nlp->solution()), 1e-9);
+
+  ASSERT_TRUE(nlp->first_match().has_value());
+  const IpoptIterate& match = *nlp->first_match();
+  EXPECT_LE(match.objective, target);
+  EXPECT_LE(match.violation, kPeerFeasibility);
+  for (const IpoptIterate& it : nlp->history()) {
+    if (it.iteration == match.iteration) break;
+    EXPECT_FALSE(it.objective <= target && it.violation <= kPeerFeasibility)
+        << "iteration " << it.iteration << " matched earlier";
   }
-  EXPECT_LT(nlp->final_objective(), f0);
+  EXPECT_LE(match.time.wall, nlp->history().back().time.wall);
 }
 
 }  // namespace
