@@ -1,1 +1,2 @@
 # The vigil command.
+add_subdirectory(vigil)

@@ -1,0 +1,656 @@
+// RenderSvg: the plan figure (see vigil/render.h for what it shows).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+
+#include "render/axis_ticks.h"
+#include "render/colormap.h"
+#include "render/heat_field.h"
+#include "render/svg_writer.h"
+#include "render/zone_outline.h"
+#include "vigil/constraints.h"
+#include "vigil/information_objective.h"
+#include "vigil/render.h"
+
+namespace vigil {
+namespace {
+
+using internal::Hex;
+using internal::Rgb;
+using internal::SvgAttributes;
+using internal::SvgJoin;
+using internal::SvgNumber;
+using internal::SvgWriter;
+using Vec2 = Eigen::Vector2d;
+
+constexpr double kLeft = 64, kBottom = 52, kRight = 16;
+constexpr double kBarGap = 22, kBarWidth = 16, kBarLabels = 64;
+constexpr double kLegendWidth = 150;
+const char* const kZoneFill = "#9a9a9a";
+const char* const kInk = "#1a1a1a";
+
+Vec2 XY(const double* p) { return {p[0], p[1]}; }
+
+// Outline of a path: dark, except around (near-)black paths.
+const char* Halo(const Rgb& colour) {
+  return internal::Luminance(colour) < 0.05 ? "#ffffff" : kInk;
+}
+
+std::string Format(const char* pattern, double value) {
+  char text[64];
+  std::snprintf(text, sizeof(text), pattern, value);
+  return text;
+}
+
+// World (metres) to pixels, y up, equal scale on both axes.
+struct Frame {
+  Vec2 low, high;  // world extent
+  double scale = 1, left = 0, top = 0;
+  double width() const { return (high.x() - low.x()) * scale; }
+  double height() const { return (high.y() - low.y()) * scale; }
+  double X(double x) const { return left + (x - low.x()) * scale; }
+  double Y(double y) const { return top + (high.y() - y) * scale; }
+  std::string Points(const std::vector<Vec2>& points) const {
+    std::string out;
+    for (const Vec2& p : points) {
+      if (!out.empty()) out += ' ';
+      out.append(SvgNumber(X(p.x()))).append(",").append(SvgNumber(Y(p.y())));
+    }
+    return out;
+  }
+};
+
+// What is drawn, gathered from the problem once.
+struct Scene {
+  const BoundsConstraint* bounds = nullptr;
+  std::vector<const ZoneConstraint*> zones;
+  std::vector<const WaypointConstraint*> waypoints;
+  std::vector<const MeetingConstraint*> meetings;
+  std::optional<internal::HeatField> heat;
+  bool any_free_end = false;
+};
+
+Scene Gather(const Problem& problem, const Trajectory& q) {
+  Scene scene;
+  for (int c = 0; c < problem.num_constraints(); ++c) {
+    const Constraint* constraint = &problem.constraint(c);
+    if (auto* b = dynamic_cast<const BoundsConstraint*>(constraint)) {
+      scene.bounds = b;
+    } else if (auto* z = dynamic_cast<const ZoneConstraint*>(constraint)) {
+      scene.zones.push_back(z);
+    } else if (auto* w = dynamic_cast<const WaypointConstraint*>(constraint)) {
+      scene.waypoints.push_back(w);
+    } else if (auto* m = dynamic_cast<const MeetingConstraint*>(constraint)) {
+      scene.meetings.push_back(m);
+    }
+  }
+  if (const InformationObjective* info = problem.information()) {
+    scene.heat = internal::ComputeHeatField(*info, q);
+  }
+  for (const Agent& a : problem.agents()) scene.any_free_end |= !a.goal;
+  return scene;
+}
+
+// Bounds, map, paths and waypoints, with a small margin.
+std::pair<Vec2, Vec2> Extent(const Scene& scene, const Trajectory& q) {
+  Vec2 low = Vec2::Constant(std::numeric_limits<double>::infinity());
+  Vec2 high = -low;
+  auto add = [&](const Vec2& p, double r = 0.0) {
+    low = low.cwiseMin(p - Vec2::Constant(r));
+    high = high.cwiseMax(p + Vec2::Constant(r));
+  };
+  if (scene.bounds) {
+    add(scene.bounds->min().head<2>());
+    add(scene.bounds->max().head<2>());
+  }
+  for (int a = 0; a < q.num_agents(); ++a) {
+    for (int j = 0; j <= q.horizon(); ++j) add(XY(q.at(a, j)));
+  }
+  for (const auto* w : scene.waypoints) add(w->point().head<2>(), w->radius());
+  if (scene.heat && scene.heat->regular) {
+    const auto& h = *scene.heat;
+    add({h.x0, h.y0});
+    add({h.x0 + (h.nx - 1) * h.spacing, h.y0 + (h.ny - 1) * h.spacing});
+  } else if (scene.heat) {
+    for (const Vec2& p : scene.heat->points) add(p, scene.heat->radius);
+  }
+  const double span = std::max({high.x() - low.x(), high.y() - low.y(), 1.0});
+  const Vec2 pad = Vec2::Constant(0.03 * span);
+  return {low - pad, high + pad};
+}
+
+std::string AgentLabel(const Problem& problem, const std::vector<int>& agents) {
+  if (static_cast<int>(agents.size()) == problem.num_agents()) return "";
+  std::string out;
+  for (int a : agents) out += (out.empty() ? "" : ",") + problem.agent(a).name;
+  return SvgJoin({" (", out, ")"});
+}
+
+void DrawHeatMap(const internal::HeatField& heat, const Frame& frame,
+                 SvgWriter* svg) {
+  const double span = std::max(heat.max - heat.min, 1e-12);
+  // 128 colour levels: invisible banding, long runs to merge.
+  auto colour = [&](double v) {
+    return Hex(
+        internal::Viridis(std::round(127 * (v - heat.min) / span) / 127));
+  };
+  svg->Open("g",
+            {{"shape-rendering", "crispEdges"}, {"clip-path", "url(#plot)"}});
+  if (!heat.regular || heat.nx < 2 || heat.ny < 2) {
+    for (size_t i = 0; i < heat.values.size(); ++i) {
+      const Vec2 p = heat.regular ? Vec2(heat.x0 + (i % heat.nx) * heat.spacing,
+                                         heat.y0 + (i / heat.nx) * heat.spacing)
+                                  : heat.points[i];
+      const double r = heat.regular ? 0.5 * heat.spacing : heat.radius;
+      if (!std::isfinite(heat.values[i])) continue;
+      svg->Element("rect", {{"x", SvgNumber(frame.X(p.x() - r))},
+                            {"y", SvgNumber(frame.Y(p.y() + r))},
+                            {"width", SvgNumber(2 * r * frame.scale + 0.5)},
+                            {"height", SvgNumber(2 * r * frame.scale + 0.5)},
+                            {"fill", colour(heat.values[i])}});
+    }
+    svg->Close();
+    return;
+  }
+  // Bilinear interpolation on sub-cells of about 10 px; equal neighbours in
+  // a row are merged into one rectangle.
+  const int sub = std::clamp(
+      static_cast<int>(std::ceil(heat.spacing * frame.scale / 10.0)), 1, 8);
+  const int cols = (heat.nx - 1) * sub, rows = (heat.ny - 1) * sub;
+  const double cell = heat.spacing / sub;
+  auto value = [&](double u, double v) {  // u, v in grid units
+    const int i = std::min(static_cast<int>(u), heat.nx - 2);
+    const int j = std::min(static_cast<int>(v), heat.ny - 2);
+    const double s = u - i, t = v - j;
+    return (1 - s) * (1 - t) * heat.At(i, j) + s * (1 - t) * heat.At(i + 1, j) +
+           (1 - s) * t * heat.At(i, j + 1) + s * t * heat.At(i + 1, j + 1);
+  };
+  for (int r = 0; r < rows; ++r) {
+    const double v = (r + 0.5) / sub;
+    int start = 0;
+    std::string run = colour(value(0.5 / sub, v));
+    for (int c = 1; c <= cols; ++c) {
+      const std::string next =
+          c < cols ? colour(value((c + 0.5) / sub, v)) : std::string();
+      if (next == run) continue;
+      const double x = heat.x0 + start * cell, y = heat.y0 + (r + 1) * cell;
+      svg->Element(
+          "rect", {{"x", SvgNumber(frame.X(x))},
+                   {"y", SvgNumber(frame.Y(y))},
+                   {"width", SvgNumber((c - start) * cell * frame.scale + 0.5)},
+                   {"height", SvgNumber(cell * frame.scale + 0.5)},
+                   {"fill", run}});
+      start = c;
+      run = next;
+    }
+  }
+  svg->Close();
+}
+
+void DrawColourBar(const internal::HeatField& heat, const Frame& frame,
+                   SvgWriter* svg) {
+  const double x = frame.left + frame.width() + kBarGap;
+  const double top = frame.top, height = frame.height();
+  const int steps = 64;
+  svg->Open("g", {{"shape-rendering", "crispEdges"}});
+  for (int i = 0; i < steps; ++i) {
+    svg->Element("rect",
+                 {{"x", SvgNumber(x)},
+                  {"y", SvgNumber(top + height * (steps - 1 - i) / steps)},
+                  {"width", SvgNumber(kBarWidth)},
+                  {"height", SvgNumber(height / steps + 0.5)},
+                  {"fill", Hex(internal::Viridis((i + 0.5) / steps))}});
+  }
+  svg->Close();
+  svg->Element("rect", {{"x", SvgNumber(x)},
+                        {"y", SvgNumber(top)},
+                        {"width", SvgNumber(kBarWidth)},
+                        {"height", SvgNumber(height)},
+                        {"fill", "none"},
+                        {"stroke", kInk}});
+  const double span = heat.max - heat.min;
+  const internal::Ticks ticks = internal::NiceTicks(heat.min, heat.max, 5);
+  for (double v : ticks.values) {
+    const double y = span > 0 ? top + height * (1 - (v - heat.min) / span)
+                              : top + height / 2;
+    svg->Element("line", {{"x1", SvgNumber(x + kBarWidth)},
+                          {"x2", SvgNumber(x + kBarWidth + 4)},
+                          {"y1", SvgNumber(y)},
+                          {"y2", SvgNumber(y)},
+                          {"stroke", kInk}});
+    svg->Element("text",
+                 {{"x", SvgNumber(x + kBarWidth + 7)},
+                  {"y", SvgNumber(y + 4)},
+                  {"font-size", "11"}},
+                 internal::TickLabel(v, ticks.step));
+  }
+  const double lx = x + kBarWidth + kBarLabels - 14, ly = top + height / 2;
+  svg->Element("text",
+               {{"transform", SvgJoin({"translate(", SvgNumber(lx), ",",
+                                       SvgNumber(ly), ") rotate(-90)"})},
+                {"text-anchor", "middle"},
+                {"font-size", "12"}},
+               heat.averaged_over_z ? "final information Y_T (mean over z)"
+                                    : "final information Y_T");
+}
+
+void DrawAxes(const Frame& frame, SvgWriter* svg) {
+  svg->Element("rect", {{"x", SvgNumber(frame.left)},
+                        {"y", SvgNumber(frame.top)},
+                        {"width", SvgNumber(frame.width())},
+                        {"height", SvgNumber(frame.height())},
+                        {"fill", "none"},
+                        {"stroke", kInk}});
+  const double bottom = frame.top + frame.height();
+  const auto xt = internal::NiceTicks(frame.low.x(), frame.high.x(),
+                                      std::max(2, int(frame.width() / 70)));
+  for (double v : xt.values) {
+    const double x = frame.X(v);
+    svg->Element("line", {{"x1", SvgNumber(x)},
+                          {"x2", SvgNumber(x)},
+                          {"y1", SvgNumber(bottom)},
+                          {"y2", SvgNumber(bottom + 5)},
+                          {"stroke", kInk}});
+    svg->Element("text",
+                 {{"x", SvgNumber(x)},
+                  {"y", SvgNumber(bottom + 18)},
+                  {"text-anchor", "middle"},
+                  {"font-size", "11"}},
+                 internal::TickLabel(v, xt.step));
+  }
+  const auto yt = internal::NiceTicks(frame.low.y(), frame.high.y(),
+                                      std::max(2, int(frame.height() / 70)));
+  for (double v : yt.values) {
+    const double y = frame.Y(v);
+    svg->Element("line", {{"x1", SvgNumber(frame.left - 5)},
+                          {"x2", SvgNumber(frame.left)},
+                          {"y1", SvgNumber(y)},
+                          {"y2", SvgNumber(y)},
+                          {"stroke", kInk}});
+    svg->Element("text",
+                 {{"x", SvgNumber(frame.left - 8)},
+                  {"y", SvgNumber(y + 4)},
+                  {"text-anchor", "end"},
+                  {"font-size", "11"}},
+                 internal::TickLabel(v, yt.step));
+  }
+  svg->Element("text",
+               {{"x", SvgNumber(frame.left + frame.width() / 2)},
+                {"y", SvgNumber(bottom + 38)},
+                {"text-anchor", "middle"},
+                {"font-size", "13"}},
+               "x [m]");
+  svg->Element(
+      "text",
+      {{"transform",
+        SvgJoin({"translate(", SvgNumber(frame.left - 44), ",",
+                 SvgNumber(frame.top + frame.height() / 2), ") rotate(-90)"})},
+       {"text-anchor", "middle"},
+       {"font-size", "13"}},
+      "y [m]");
+}
+
+// Text with a light halo so that it reads over the heat map.
+void Label(SvgWriter* svg, double x, double y, const std::string& text,
+           const char* anchor = "start") {
+  svg->Element("text",
+               {{"x", SvgNumber(x)},
+                {"y", SvgNumber(y)},
+                {"font-size", "11"},
+                {"text-anchor", anchor},
+                {"fill", kInk},
+                {"stroke", "#ffffff"},
+                {"stroke-width", "3"},
+                {"stroke-opacity", "0.85"},
+                {"paint-order", "stroke"}},
+               text);
+}
+
+void DrawZones(const Scene& scene, const Frame& frame, SvgWriter* svg) {
+  for (const ZoneConstraint* zone : scene.zones) {
+    const auto outline =
+        internal::ZoneOutline(zone->zone(), frame.low, frame.high);
+    if (outline.empty()) continue;
+    const std::string points = frame.Points(outline);
+    svg->Element(
+        "polygon",
+        {{"points", points}, {"fill", kZoneFill}, {"fill-opacity", "0.8"}});
+    svg->Element("polygon", {{"points", points},
+                             {"fill", "url(#hatch)"},
+                             {"stroke", kInk},
+                             {"stroke-width", "1.5"}});
+    Vec2 centre = Vec2::Zero();
+    for (const Vec2& p : outline) centre += p;
+    centre /= static_cast<double>(outline.size());
+    Label(svg, frame.X(centre.x()), frame.Y(centre.y()) + 4, zone->name(),
+          "middle");
+  }
+}
+
+void DrawBounds(const Scene& scene, const Frame& frame, SvgWriter* svg) {
+  if (!scene.bounds) return;
+  const Vec2 lo = scene.bounds->min().head<2>(),
+             hi = scene.bounds->max().head<2>();
+  svg->Element("rect", {{"x", SvgNumber(frame.X(lo.x()))},
+                        {"y", SvgNumber(frame.Y(hi.y()))},
+                        {"width", SvgNumber((hi.x() - lo.x()) * frame.scale)},
+                        {"height", SvgNumber((hi.y() - lo.y()) * frame.scale)},
+                        {"fill", "none"},
+                        {"stroke", kInk},
+                        {"stroke-width", "1.2"},
+                        {"stroke-dasharray", "6 4"}});
+}
+
+void DrawWaypoints(const Problem& problem, const Scene& scene,
+                   const Frame& frame, SvgWriter* svg) {
+  for (const WaypointConstraint* w : scene.waypoints) {
+    const double x = frame.X(w->point()[0]), y = frame.Y(w->point()[1]);
+    const double r = std::max(w->radius() * frame.scale, 4.0);
+    svg->Element("circle", {{"cx", SvgNumber(x)},
+                            {"cy", SvgNumber(y)},
+                            {"r", SvgNumber(r)},
+                            {"fill", "#ffffff"},
+                            {"fill-opacity", "0.35"},
+                            {"stroke", kInk},
+                            {"stroke-width", "1.5"},
+                            {"stroke-dasharray", "3 2"}});
+    svg->Element(
+        "path", {{"d", SvgJoin({"M", SvgNumber(x - 3), ",", SvgNumber(y), "h6M",
+                                SvgNumber(x), ",", SvgNumber(y - 3), "v6"})},
+                 {"stroke", kInk},
+                 {"stroke-width", "1.2"}});
+    Label(svg, x + r + 3, y - r - 2,
+          w->name() + AgentLabel(problem, w->agents()));
+  }
+}
+
+// Meetings are marked at the step of closest approach within the window.
+void DrawMeetings(const Scene& scene, const Trajectory& q, const Frame& frame,
+                  double dt, SvgWriter* svg) {
+  for (const MeetingConstraint* m : scene.meetings) {
+    const StepWindow window = m->window();
+    int best = window.first;
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (int j = window.first; j <= window.last; ++j) {
+      const double d =
+          (q.position(m->agent_a(), j) - q.position(m->agent_b(), j)).norm();
+      if (d < best_distance) best_distance = d, best = j;
+    }
+    const Vec2 a = XY(q.at(m->agent_a(), best)),
+               b = XY(q.at(m->agent_b(), best));
+    const Vec2 mid = 0.5 * (a + b);
+    const double x = frame.X(mid.x()), y = frame.Y(mid.y());
+    svg->Element("line", {{"x1", SvgNumber(frame.X(a.x()))},
+                          {"y1", SvgNumber(frame.Y(a.y()))},
+                          {"x2", SvgNumber(frame.X(b.x()))},
+                          {"y2", SvgNumber(frame.Y(b.y()))},
+                          {"stroke", kInk},
+                          {"stroke-width", "1.5"}});
+    svg->Element("path",
+                 {{"d", SvgJoin({"M", SvgNumber(x), ",", SvgNumber(y - 7),
+                                 "l7,7l-7,7l-7,-7z"})},
+                  {"fill", "#ffffff"},
+                  {"stroke", kInk},
+                  {"stroke-width", "1.5"}});
+    Label(svg, x + 10, y - 8,
+          SvgJoin({m->name(), " @ t=", Format("%g", best * dt), " s (",
+                   Format("%.2g", best_distance), " m)"}));
+  }
+}
+
+void DrawAgents(const Problem& problem, const Trajectory& q, const Frame& frame,
+                SvgWriter* svg) {
+  for (int a = 0; a < q.num_agents(); ++a) {
+    const Rgb colour = internal::AgentColor(a);
+    const std::string fill = Hex(colour);
+    const char* halo = Halo(colour);
+    std::vector<Vec2> path;
+    for (int j = 0; j <= q.horizon(); ++j) path.push_back(XY(q.at(a, j)));
+    const std::string points = frame.Points(path);
+    svg->Open("g", {{"id", "agent-" + std::to_string(a)}});
+    svg->Element("polyline", {{"points", points},
+                              {"fill", "none"},
+                              {"stroke", halo},
+                              {"stroke-width", "4"},
+                              {"stroke-opacity", "0.7"},
+                              {"stroke-linejoin", "round"}});
+    svg->Element("polyline", {{"points", points},
+                              {"fill", "none"},
+                              {"stroke", fill},
+                              {"stroke-width", "2"},
+                              {"stroke-linejoin", "round"}});
+    for (int j = 1; j < q.horizon(); ++j) {
+      svg->Element("circle", {{"cx", SvgNumber(frame.X(path[j].x()))},
+                              {"cy", SvgNumber(frame.Y(path[j].y()))},
+                              {"r", "1.8"},
+                              {"fill", fill},
+                              {"stroke", halo},
+                              {"stroke-width", "0.6"}});
+    }
+    const Vec2& s = path.front();
+    svg->Element("circle", {{"cx", SvgNumber(frame.X(s.x()))},
+                            {"cy", SvgNumber(frame.Y(s.y()))},
+                            {"r", "6"},
+                            {"fill", fill},
+                            {"stroke", kInk},
+                            {"stroke-width", "1.5"}});
+    const Vec2& g = path.back();
+    const bool fixed = problem.agent(a).goal.has_value();
+    svg->Element("rect", {{"x", SvgNumber(frame.X(g.x()) - 5.5)},
+                          {"y", SvgNumber(frame.Y(g.y()) - 5.5)},
+                          {"width", "11"},
+                          {"height", "11"},
+                          {"fill", fixed ? fill : "none"},
+                          {"stroke", kInk},
+                          {"stroke-width", fixed ? "1.5" : "2.5"}});
+    // Name by the start, on the side that stays inside the plot.
+    const bool right_half = frame.X(s.x()) > frame.left + 0.8 * frame.width();
+    Label(svg, frame.X(s.x()) + (right_half ? -9 : 9), frame.Y(s.y()) - 8,
+          problem.agent(a).name, right_half ? "end" : "start");
+    svg->Close();
+  }
+}
+
+void DrawAnimation(const Trajectory& q, const Frame& frame,
+                   const RenderOptions& options, SvgWriter* svg) {
+  const std::string duration = SvgJoin(
+      {SvgNumber(std::max(options.seconds_per_step, 0.01) * q.horizon()), "s"});
+  for (int a = 0; a < q.num_agents(); ++a) {
+    std::string xs, ys;
+    for (int j = 0; j <= q.horizon(); ++j) {
+      if (j > 0) xs += ';', ys += ';';
+      xs += SvgNumber(frame.X(q.at(a, j)[0]));
+      ys += SvgNumber(frame.Y(q.at(a, j)[1]));
+    }
+    svg->Open("circle", {{"r", "7"},
+                         {"fill", Hex(internal::AgentColor(a))},
+                         {"stroke", kInk},
+                         {"stroke-width", "2"},
+                         {"cx", SvgNumber(frame.X(q.at(a, 0)[0]))},
+                         {"cy", SvgNumber(frame.Y(q.at(a, 0)[1]))}});
+    // Equal time per step: values are spaced uniformly over the duration.
+    for (const auto& [attribute, values] :
+         {std::pair{"cx", xs}, std::pair{"cy", ys}}) {
+      svg->Element("animate", {{"attributeName", attribute},
+                               {"values", values},
+                               {"dur", duration},
+                               {"repeatCount", "indefinite"}});
+    }
+    svg->Close();
+  }
+}
+
+double DrawLegendRow(SvgWriter* svg, double x, double y,
+                     const std::string& text) {
+  svg->Element(
+      "text",
+      {{"x", SvgNumber(x + 30)}, {"y", SvgNumber(y + 4)}, {"font-size", "12"}},
+      text);
+  return y + 20;
+}
+
+void DrawLegend(const Problem& problem, const Scene& scene, double x, double y,
+                SvgWriter* svg) {
+  svg->Element("text",
+               {{"x", SvgNumber(x)},
+                {"y", SvgNumber(y)},
+                {"font-size", "12"},
+                {"font-weight", "bold"}},
+               "Legend");
+  y += 20;
+  for (int a = 0; a < problem.num_agents(); ++a) {
+    const Rgb colour = internal::AgentColor(a);
+    const char* halo = Halo(colour);
+    const std::string d =
+        SvgJoin({"M", SvgNumber(x), ",", SvgNumber(y), "h24"});
+    svg->Element("path", {{"d", d}, {"stroke", halo}, {"stroke-width", "4"}});
+    svg->Element("path",
+                 {{"d", d}, {"stroke", Hex(colour)}, {"stroke-width", "2"}});
+    y = DrawLegendRow(svg, x, y, problem.agent(a).name);
+  }
+  const char* grey = "#d0d0d0";
+  svg->Element("circle", {{"cx", SvgNumber(x + 12)},
+                          {"cy", SvgNumber(y)},
+                          {"r", "6"},
+                          {"fill", grey},
+                          {"stroke", kInk},
+                          {"stroke-width", "1.5"}});
+  y = DrawLegendRow(svg, x, y, "start");
+  svg->Element("rect", {{"x", SvgNumber(x + 6.5)},
+                        {"y", SvgNumber(y - 5.5)},
+                        {"width", "11"},
+                        {"height", "11"},
+                        {"fill", grey},
+                        {"stroke", kInk},
+                        {"stroke-width", "1.5"}});
+  y = DrawLegendRow(svg, x, y, "goal");
+  if (scene.any_free_end) {
+    svg->Element("rect", {{"x", SvgNumber(x + 6.5)},
+                          {"y", SvgNumber(y - 5.5)},
+                          {"width", "11"},
+                          {"height", "11"},
+                          {"fill", "none"},
+                          {"stroke", kInk},
+                          {"stroke-width", "2.5"}});
+    y = DrawLegendRow(svg, x, y, "free end");
+  }
+  if (!scene.zones.empty()) {
+    for (const char* fill : {kZoneFill, "url(#hatch)"}) {
+      svg->Element("rect", {{"x", SvgNumber(x)},
+                            {"y", SvgNumber(y - 7)},
+                            {"width", "24"},
+                            {"height", "14"},
+                            {"fill", fill},
+                            {"stroke", kInk}});
+    }
+    y = DrawLegendRow(svg, x, y, "forbidden zone");
+  }
+  if (!scene.waypoints.empty()) {
+    svg->Element("circle", {{"cx", SvgNumber(x + 12)},
+                            {"cy", SvgNumber(y)},
+                            {"r", "7"},
+                            {"fill", "none"},
+                            {"stroke", kInk},
+                            {"stroke-width", "1.5"},
+                            {"stroke-dasharray", "3 2"}});
+    y = DrawLegendRow(svg, x, y, "waypoint (radius)");
+  }
+  if (!scene.meetings.empty()) {
+    svg->Element("path",
+                 {{"d", SvgJoin({"M", SvgNumber(x + 12), ",", SvgNumber(y - 7),
+                                 "l7,7l-7,7l-7,-7z"})},
+                  {"fill", "#ffffff"},
+                  {"stroke", kInk},
+                  {"stroke-width", "1.5"}});
+    y = DrawLegendRow(svg, x, y, "meeting (closest)");
+  }
+  if (scene.bounds) {
+    svg->Element("rect", {{"x", SvgNumber(x)},
+                          {"y", SvgNumber(y - 7)},
+                          {"width", "24"},
+                          {"height", "14"},
+                          {"fill", "none"},
+                          {"stroke", kInk},
+                          {"stroke-dasharray", "6 4"}});
+    DrawLegendRow(svg, x, y, "keep-in bounds");
+  }
+}
+
+void Definitions(const Frame& frame, SvgWriter* svg) {
+  svg->Open("defs");
+  svg->Open("clipPath", {{"id", "plot"}});
+  svg->Element("rect", {{"x", SvgNumber(frame.left)},
+                        {"y", SvgNumber(frame.top)},
+                        {"width", SvgNumber(frame.width())},
+                        {"height", SvgNumber(frame.height())}});
+  svg->Close();
+  svg->Open("pattern", {{"id", "hatch"},
+                        {"width", "8"},
+                        {"height", "8"},
+                        {"patternUnits", "userSpaceOnUse"},
+                        {"patternTransform", "rotate(45)"}});
+  svg->Element("line", {{"x1", "0"},
+                        {"y1", "0"},
+                        {"x2", "0"},
+                        {"y2", "8"},
+                        {"stroke", "#404040"},
+                        {"stroke-width", "2"}});
+  svg->Close();
+  svg->Close();
+}
+
+}  // namespace
+
+std::string RenderSvg(const Problem& problem, const Trajectory& q,
+                      const RenderOptions& options) {
+  const Scene scene = Gather(problem, q);
+  Frame frame;
+  std::tie(frame.low, frame.high) = Extent(scene, q);
+  const Vec2 span = frame.high - frame.low;
+  frame.scale = std::max(options.plot_size, 100) / std::max(span.x(), span.y());
+  frame.left = kLeft;
+  std::string title = options.title;
+  if (problem.dimension() == 3) {
+    title +=
+        std::string(title.empty() ? "" : " ") + "(3-D, projected onto x-y)";
+  }
+  frame.top = title.empty() ? 20 : 48;
+  const double legend_rows = problem.num_agents() + 7;
+  const double bar = scene.heat ? kBarGap + kBarWidth + kBarLabels : 0;
+  const double legend_x = frame.left + frame.width() + bar + 24;
+  const double width = legend_x + kLegendWidth + kRight;
+  const double height =
+      frame.top + std::max(frame.height(), 20 * legend_rows + 10) + kBottom;
+
+  SvgWriter svg(width, height);
+  svg.Comment(SvgJoin({"vigil plan figure: x right, y up, 1 m = ",
+                       SvgNumber(frame.scale), " px"}));
+  Definitions(frame, &svg);
+  svg.Element("rect",
+              {{"width", "100%"}, {"height", "100%"}, {"fill", "#ffffff"}});
+  if (!title.empty()) {
+    svg.Element("text",
+                {{"x", SvgNumber(frame.left)},
+                 {"y", "30"},
+                 {"font-size", "16"},
+                 {"font-weight", "bold"}},
+                title);
+  }
+  if (scene.heat) {
+    DrawHeatMap(*scene.heat, frame, &svg);
+    DrawColourBar(*scene.heat, frame, &svg);
+  }
+  DrawBounds(scene, frame, &svg);
+  DrawZones(scene, frame, &svg);
+  DrawWaypoints(problem, scene, frame, &svg);
+  DrawAgents(problem, q, frame, &svg);  // inside the extent: no clipping
+  DrawMeetings(scene, q, frame, options.dt, &svg);
+  if (options.animate) DrawAnimation(q, frame, options, &svg);
+  DrawAxes(frame, &svg);
+  DrawLegend(problem, scene, legend_x, frame.top + 12, &svg);
+  return svg.Finish();
+}
+
+}  // namespace vigil

@@ -1,0 +1,12 @@
+# `vigil`: solve, verify and render scenarios from the command line.
+add_executable(vigil_cli
+  command_guard.cc
+  main.cc
+  plan_figure.cc
+  render_command.cc
+  solve_command.cc
+  stop_signal.cc
+  verify_command.cc)
+set_target_properties(vigil_cli PROPERTIES OUTPUT_NAME vigil)
+target_link_libraries(vigil_cli PRIVATE vigil::vigil vigil_warnings)
+install(TARGETS vigil_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,29 @@
+#include "plan_figure.h"
+
+#include <cstdio>
+
+#include "vigil/render.h"
+
+namespace vigil::cli {
+
+void WritePlanFigure(const Scenario& scenario, const Plan& plan,
+                     const Trajectory& q, bool animate,
+                     const std::string& path) {
+  RenderOptions options;
+  options.title = scenario.name;
+  if (!plan.status.empty()) {
+    options.title += ": " + plan.status + ", " +
+                     std::to_string(plan.iterations) + " iterations";
+  }
+  if (plan.information) {
+    char range[96];
+    std::snprintf(range, sizeof(range), ", information %.2f..%.2f",
+                  plan.information->min, plan.information->max);
+    options.title += range;
+  }
+  options.dt = scenario.dt;
+  options.animate = animate;
+  WriteFileAtomically(path, RenderSvg(scenario.problem, q, options));
+}
+
+}  // namespace vigil::cli

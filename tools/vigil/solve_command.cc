@@ -1,0 +1,132 @@
+// `vigil solve SCENARIO -o PLAN`: plan trajectories and write the results.
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "commands.h"
+#include "exit_codes.h"
+#include "plan_figure.h"
+#include "stop_signal.h"
+#include "vigil/plan.h"
+#include "vigil/scenario.h"
+#include "vigil/solver.h"
+
+namespace vigil::cli {
+namespace {
+
+struct SolveArgs {
+  std::string scenario, output, svg, csv, initial;
+  bool verbose = false, straight_line = false, animate = false;
+  std::optional<int> threads, max_iterations;
+  std::optional<double> time_limit;
+};
+
+// The start: --initial, else the scenario's initial.plan, else straight
+// lines.  A plan of another horizon is resampled; its solver state is used
+// only when the constraint layout is the same.
+Trajectory InitialTrajectory(const SolveArgs& args, Scenario* scenario,
+                             SolverState* state) {
+  std::optional<std::filesystem::path> path;
+  if (!args.initial.empty()) {
+    path = args.initial;
+  } else if (!args.straight_line) {
+    path = scenario->initial_plan;
+  }
+  if (!path) return scenario->problem.StraightLine();
+  const Plan plan = ReadPlan(*path);
+  Trajectory q =
+      PlanTrajectoryFor(plan, scenario->problem, true, path->string());
+  *state = PlanStateFor(plan, &scenario->problem, q);
+  if (args.verbose) {
+    std::cerr << "warm start from " << path->string() << " ("
+              << (state->empty() ? "positions only"
+                                 : "positions and solver state")
+              << ")\n";
+  }
+  return q;
+}
+
+int RunSolve(const SolveArgs& args) {
+  for (const std::string& out : {args.output, args.svg, args.csv}) {
+    if (!out.empty()) CheckWritable(out);
+  }
+  Scenario scenario = LoadScenario(args.scenario);
+  SolverOptions options = scenario.solver;
+  if (args.max_iterations) options.max_iterations = *args.max_iterations;
+  if (args.threads) options.num_threads = *args.threads;
+  if (args.time_limit) options.time_limit_seconds = *args.time_limit;
+  if (args.verbose) options.log = &std::cerr;
+
+  SolverState state;
+  Trajectory q = InitialTrajectory(args, &scenario, &state);
+  const StopOnSignal stop;
+  options.callbacks.push_back([&stop](const IterationSummary&) {
+    return stop.requested() ? CallbackResult::kStop : CallbackResult::kContinue;
+  });
+  SolverSummary summary;
+  Solve(options, &scenario.problem, &q, &summary, &state);
+  if (summary.status == SolverStatus::kInvalidInput) {
+    std::cerr << "vigil solve: " << args.scenario << ": " << summary.message
+              << "\n";
+    return kExitDataError;
+  }
+  const Plan plan = MakePlan(scenario.name, scenario.dt, scenario.problem, q,
+                             &summary, &state);
+  WritePlan(plan, args.output);
+  if (!args.csv.empty()) WriteFileAtomically(args.csv, PlanToCsv(plan));
+  if (!args.svg.empty()) {
+    WritePlanFigure(scenario, plan, q, args.animate, args.svg);
+  }
+  if (args.verbose) std::cerr << summary.FullReport() << "\n";
+  std::cout << summary.BriefReport() << "\n";
+  if (stop.requested()) {
+    std::cerr << "vigil solve: stopped by signal " << stop.signal()
+              << "; plan written to " << args.output << "\n";
+  }
+  return summary.status == SolverStatus::kConverged ? kExitOk
+                                                    : kExitNotConverged;
+}
+
+}  // namespace
+
+Runner AddSolveCommand(CLI::App* app) {
+  auto args = std::make_shared<SolveArgs>();
+  CLI::App* solve = app->add_subcommand(
+      "solve",
+      "Plan the scenario's trajectories and write the plan (exit 0 when "
+      "converged, 1 when not: the plan is still written and its status "
+      "says why)");
+  solve->add_option("SCENARIO", args->scenario, "Scenario file (YAML or JSON)")
+      ->required();
+  solve->add_option("-o,--output", args->output, "Plan file to write (JSON)")
+      ->required();
+  solve->add_option("--svg", args->svg, "Also write the figure (SVG)");
+  solve->add_option("--csv", args->csv,
+                    "Also write positions as CSV (agent,step,t,x,y[,z])");
+  solve->add_flag("--animate", args->animate,
+                  "Animate the agents in the --svg figure");
+  solve->add_flag("-v,--verbose", args->verbose,
+                  "Print the per-iteration table and the full report to "
+                  "stderr");
+  solve->add_option("--threads", args->threads, "Threads for the solver")
+      ->check(CLI::PositiveNumber);
+  solve
+      ->add_option("--max-iterations", args->max_iterations,
+                   "Override solver.max_iterations")
+      ->check(CLI::PositiveNumber);
+  solve
+      ->add_option("--time-limit", args->time_limit,
+                   "Stop after this many seconds (status time_limit)")
+      ->check(CLI::PositiveNumber);
+  auto* initial = solve->add_option(
+      "--initial", args->initial,
+      "Start from this plan instead of the scenario's initial.plan");
+  solve
+      ->add_flag("--straight-line", args->straight_line,
+                 "Ignore the scenario's initial.plan; start from straight "
+                 "lines")
+      ->excludes(initial);
+  return [args] { return Guarded("solve", [&] { return RunSolve(*args); }); };
+}
+
+}  // namespace vigil::cli
