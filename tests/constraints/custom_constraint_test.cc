@@ -2,8 +2,11 @@
 // finite differences, projection, and use through Problem.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <random>
+#include <string>
 
 #include "constraint_test_util.h"
 #include "speed_limit.h"
@@ -59,6 +62,23 @@ TEST(CustomConstraintTest, AddsToAProblem) {
   EXPECT_EQ(added.type(), "speed");
   EXPECT_EQ(added.num_terms(), 4);
   EXPECT_EQ(problem.FindConstraint("slow"), &added);
+}
+
+// docs/custom-constraints.md shows speed_limit.h's code: keep them in step.
+TEST(CustomConstraintTest, DocumentationShowsTheTestedCode) {
+  auto read = [](const std::string& path) {
+    std::ifstream in(std::string(VIGIL_SOURCE_DIR) + "/" + path);
+    EXPECT_TRUE(in.good()) << path;
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string header = read("tests/constraints/speed_limit.h");
+  const std::string doc = read("docs/custom-constraints.md");
+  const size_t begin = header.find("// One term reads");
+  const size_t end = header.find("#endif");
+  ASSERT_NE(begin, std::string::npos);
+  ASSERT_NE(end, std::string::npos);
+  const std::string code = header.substr(begin, end - begin - 1);
+  EXPECT_NE(doc.find(code), std::string::npos);
 }
 
 }  // namespace
