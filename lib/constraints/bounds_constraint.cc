@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <array>
+#include <stdexcept>
 
 #include "constraints/dimension_dispatch.h"
 #include "vigil/constraints.h"
@@ -21,9 +22,14 @@ struct Position {
 BoundsConstraint::BoundsConstraint(std::string name, Eigen::VectorXd min,
                                    Eigen::VectorXd max, int num_agents,
                                    int horizon)
-    : SeparableConstraint(std::move(name), static_cast<int>(min.size())),
+    : SeparableConstraint(
+          std::move(name),
+          internal::CheckedDimension(static_cast<int>(min.size()), "bounds")),
       min_(std::move(min)),
       max_(std::move(max)) {
+  if (max_.size() != min_.size()) {
+    throw std::invalid_argument("bounds: min and max differ in size");
+  }
   for (int a = 0; a < num_agents; ++a) {
     for (int j = 0; j <= horizon; ++j) {
       const std::array<PositionRef, 1> stencil = {PositionRef{a, j}};

@@ -22,7 +22,8 @@ struct PairDifference {
 MeetingConstraint::MeetingConstraint(std::string name, int dimension,
                                      int agent_a, int agent_b,
                                      StepWindow window, double distance)
-    : Constraint(std::move(name), dimension),
+    : Constraint(std::move(name),
+                 internal::CheckedDimension(dimension, "meeting")),
       agent_a_(agent_a),
       agent_b_(agent_b),
       window_(window),

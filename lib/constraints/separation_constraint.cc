@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "constraints/dimension_dispatch.h"
 #include "constraints/point_segment_distance.h"
@@ -53,11 +54,15 @@ SeparationConstraint::SeparationConstraint(std::string name, int dimension,
                                            double distance, int num_agents,
                                            int horizon,
                                            std::vector<double> max_steps)
-    : SeparableConstraint(std::move(name), dimension),
+    : SeparableConstraint(std::move(name),
+                          internal::CheckedDimension(dimension, "separation")),
       distance_(distance),
       num_agents_(num_agents),
       horizon_(horizon),
       max_steps_(std::move(max_steps)) {
+  if (static_cast<int>(max_steps_.size()) != num_agents) {
+    throw std::invalid_argument("separation: need one max_step per agent");
+  }
   double largest = 0.0;
   for (double step : max_steps_) largest = std::max(largest, step);
   activation_radius_ = distance_ + 2.0 * largest;
@@ -131,6 +136,11 @@ void SeparationConstraint::CollectCandidates(const Trajectory& q, int step) {
 }
 
 bool SeparationConstraint::UpdateTerms(const Trajectory& q) {
+  if (q.num_agents() != num_agents_ || q.horizon() != horizon_ ||
+      q.dimension() != dimension()) {
+    throw std::invalid_argument("separation '" + name() +
+                                "': trajectory shape does not match");
+  }
   new_keys_.clear();
   for (int step = 0; step <= horizon_; ++step) CollectCandidates(q, step);
   std::sort(new_keys_.begin(), new_keys_.end());

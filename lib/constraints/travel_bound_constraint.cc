@@ -30,7 +30,8 @@ void ProjectOntoBall(int dim, double radius, const double* v, double* z) {
 TravelBoundConstraint::TravelBoundConstraint(std::string name, int dimension,
                                              int agent, int horizon,
                                              double max_step)
-    : SeparableConstraint(std::move(name), dimension),
+    : SeparableConstraint(std::move(name),
+                          internal::CheckedDimension(dimension, "travel")),
       agent_(agent),
       max_step_(max_step) {
   for (int j = 1; j <= horizon; ++j) {

@@ -37,7 +37,9 @@ struct SegmentDistance {
 WaypointConstraint::WaypointConstraint(std::string name, Eigen::VectorXd point,
                                        double radius, StepWindow window,
                                        std::vector<int> agents)
-    : Constraint(std::move(name), static_cast<int>(point.size())),
+    : Constraint(std::move(name),
+                 internal::CheckedDimension(static_cast<int>(point.size()),
+                                            "waypoint point")),
       point_(std::move(point)),
       radius_(radius),
       window_(window),

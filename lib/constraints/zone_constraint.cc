@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <array>
+#include <stdexcept>
 
 #include "constraints/dimension_dispatch.h"
 #include "constraints/zone_depth.h"
@@ -35,6 +36,9 @@ ZoneConstraint::ZoneConstraint(std::string name, ConvexZone zone,
     : SeparableConstraint(std::move(name), zone.dimension()),
       zone_(std::move(zone)),
       options_(options) {
+  if (zone_.num_faces() == 0) {
+    throw std::invalid_argument("zone '" + this->name() + "': no faces");
+  }
   for (const Eigen::VectorXd& n : zone_.normals()) {
     normals_flat_.insert(normals_flat_.end(), n.data(), n.data() + n.size());
   }

@@ -1,4 +1,5 @@
 vigil_add_test(constraints_test
+  constructor_test.cc
   convex_zone_test.cc
   custom_constraint_test.cc
   jacobian_test.cc

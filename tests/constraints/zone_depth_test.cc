@@ -2,6 +2,7 @@
 // the segment) and the direction it pushes a segment that crosses a zone.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "constraint_test_util.h"
@@ -33,16 +34,25 @@ double SampledMaxDepth(const ConvexZone& zone, const Eigen::VectorXd& a,
   return best;
 }
 
-void ExpectDepthMatchesSampling(const ConvexZone& zone, double spread) {
+// quantum > 0 rounds the endpoints to multiples of it, so that segments
+// parallel to faces, plateaus and ties are common.
+void ExpectDepthMatchesSampling(const ConvexZone& zone, double spread,
+                                double quantum = 0.0) {
   const int dim = zone.dimension();
   ZoneConstraint c("zone", zone, 1, 1);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-spread, spread);
+  auto coordinate = [&] {
+    const double x = u(rng);
+    return quantum > 0.0 ? quantum * std::round(x / quantum) : x;
+  };
   constexpr int kSamples = 20000;
   for (int trial = 0; trial < 300; ++trial) {
     Eigen::VectorXd a(dim), b(dim);
-    for (int i = 0; i < dim; ++i) a[i] = u(rng), b[i] = u(rng);
-    const double value = SegmentValue(c, a, b, nullptr);
+    for (int i = 0; i < dim; ++i) a[i] = coordinate(), b[i] = coordinate();
+    Eigen::VectorXd gradient;
+    const double value = SegmentValue(c, a, b, &gradient);
+    EXPECT_TRUE(gradient.allFinite());
     const double sampled = SampledMaxDepth(zone, a, b, kSamples);
     // Depth is 1-Lipschitz in p, so the sampled maximum is within
     // |b - a| / (2 kSamples) of the true one, and never above it.
@@ -63,6 +73,24 @@ TEST(ZoneDepthTest, MatchesDenseSamplingForBox3d) {
   ExpectDepthMatchesSampling(ConvexZone::Box(Eigen::Vector3d(-1, -0.5, -0.3),
                                              Eigen::Vector3d(1, 0.5, 0.8)),
                              2.0);
+}
+
+TEST(ZoneDepthTest, MatchesDenseSamplingWithTiesAndPlateaus) {
+  ExpectDepthMatchesSampling(
+      ConvexZone::Box(Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1)), 2.0,
+      0.5);
+  ExpectDepthMatchesSampling(
+      ConvexZone::Box(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 1)),
+      2.0, 0.5);
+}
+
+TEST(ZoneDepthTest, DegenerateSegmentIsPointDepth) {
+  const ConvexZone zone = ConvexZone::Polygon({{1, 0}, {0, 1}, {-1, -1}});
+  ZoneConstraint c("zone", zone, 1, 1);
+  const Eigen::Vector2d p(0.1, -0.2);
+  Eigen::VectorXd g;
+  EXPECT_NEAR(SegmentValue(c, p, p, &g), zone.Depth(p), 1e-15);
+  EXPECT_TRUE(g.allFinite());
 }
 
 TEST(ZoneDepthTest, MatchesDenseSamplingForUnboundedHalfspaces) {
@@ -102,6 +130,15 @@ TEST(ZoneDepthTest, CrossingSegmentIsPushedSideways) {
   EXPECT_LT(g[1], 0.0);           // moving up reduces the depth
   EXPECT_LT(g[3], 0.0);
   EXPECT_NEAR(g[1] + g[3], -1.0, 1e-12);  // translation: unit rate
+  // Central differences of a sideways translation agree.
+  const double h = 1e-6;
+  const Eigen::Vector2d up(0, h);
+  const double fd = (SegmentValue(c, Eigen::Vector2d(-3, 0.1) + up,
+                                  Eigen::Vector2d(3, 0.1) + up, nullptr) -
+                     SegmentValue(c, Eigen::Vector2d(-3, 0.1) - up,
+                                  Eigen::Vector2d(3, 0.1) - up, nullptr)) /
+                    (2 * h);
+  EXPECT_NEAR(fd, g[1] + g[3], 1e-8);
 }
 
 // A square centred on the segment: all four faces tie at the centre.  The
