@@ -26,4 +26,3 @@ meetings:
   - {name: handshake, agents: [d1, d2], window: [12, 18], distance: 0.6}
 bounds: {min: [0, 0, 0], max: [8, 8, 3]}
 separation: 0.5
-solver: {max_iterations: 300}

@@ -33,7 +33,19 @@ Trajectory InitialTrajectory(const SolveArgs& args, Scenario* scenario,
     path = scenario->initial_plan;
   }
   if (!path) return scenario->problem.StraightLine();
-  const Plan plan = ReadPlan(*path);
+  Plan plan;
+  try {
+    plan = ReadPlan(*path);
+  } catch (const PlanError& error) {
+    if (!args.initial.empty() ||
+        error.kind() != PlanError::Kind::kMissingFile) {
+      throw;
+    }
+    throw PlanError(error.kind(),
+                    args.scenario + ": initial.plan: " + error.what() +
+                        " (solve the scenario that writes it first, or pass "
+                        "--initial PLAN or --straight-line)");
+  }
   Trajectory q =
       PlanTrajectoryFor(plan, scenario->problem, true, path->string());
   *state = PlanStateFor(plan, &scenario->problem, q);

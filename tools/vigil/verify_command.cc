@@ -26,13 +26,8 @@ int RunVerify(const VerifyArgs& args) {
       args.tolerance.value_or(scenario.solver.feasibility_tolerance);
   const VerificationReport report = Verify(scenario.problem, q);
   std::cout << report.Table(tolerance);
-  const bool feasible = report.Feasible(tolerance);
-  std::cout << (feasible ? "feasible" : "infeasible") << ": worst violation "
-            << report.worst << " m"
-            << (report.worst_name.empty() ? "" : " (" + report.worst_name + ")")
-            << (feasible ? " <= " : " > ") << "tolerance " << tolerance
-            << " m\n";
-  return feasible ? kExitOk : kExitViolated;
+  // The table ends with the verdict line ("worst: ... FEASIBLE").
+  return report.Feasible(tolerance) ? kExitOk : kExitViolated;
 }
 
 }  // namespace

@@ -1,0 +1,7 @@
+# Tests that run the built `vigil` command.
+if(NOT TARGET vigil_cli)
+  return()
+endif()
+vigil_add_test(cli_test cli_test.cc)
+target_compile_definitions(cli_test PRIVATE VIGIL_CLI="$<TARGET_FILE:vigil_cli>")
+add_dependencies(cli_test vigil_cli)

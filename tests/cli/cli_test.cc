@@ -1,0 +1,300 @@
+// Runs the built `vigil` binary on small scenarios: exit codes, files
+// written (or not), and a SIGINT during a solve.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "vigil/solver.h"
+#include "vigil/version.h"
+
+namespace vigil {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Two agents, nothing in the way: converges quickly.
+constexpr char kEasy[] = R"(format: vigil-scenario/1
+name: easy
+dimension: 2
+horizon: 8
+max_step: 1.0
+agents:
+  - {name: a, start: [0, 0], goal: [4, 0]}
+  - {name: b, start: [0, 2], goal: [4, 2]}
+bounds: {min: [-1, -1], max: [5, 3]}
+)";
+
+// The agents cannot meet: 10 m apart at the meeting step with 0.5 m steps.
+constexpr char kInfeasible[] = R"(format: vigil-scenario/1
+name: apart
+dimension: 2
+horizon: 4
+max_step: 0.5
+agents:
+  - {name: a, start: [0, 0], goal: [0, 1]}
+  - {name: b, start: [10, 0], goal: [10, 1]}
+meetings:
+  - {name: m, agents: [a, b], window: [2, 2], distance: 0.1}
+solver: {max_iterations: 300}
+)";
+
+// A map over a larger team so that a solve lasts: the SIGINT test.
+constexpr char kLong[] = R"(format: vigil-scenario/1
+name: long
+dimension: 2
+horizon: 60
+max_step: 0.5
+agents:
+  - {name: a, start: [0, 0], goal: [10, 10]}
+  - {name: b, start: [10, 0], goal: [0, 10]}
+  - {name: c, start: [5, 0], goal: [5, 10]}
+map: {grid: {min: [0, 0], max: [10, 10], spacing: 0.5}, fusion: joint}
+bounds: {min: [0, 0], max: [10, 10]}
+solver: {max_iterations: 1000000, primal_tolerance_abs: 1.0e-300,
+         primal_tolerance_rel: 1.0e-300, dual_tolerance_abs: 1.0e-300,
+         dual_tolerance_rel: 1.0e-300, detect_infeasibility: false}
+)";
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (fs::temp_directory_path() / "vigil-cli-XXXXXX");
+    dir_ = ::mkdtemp(pattern.data());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path Path(const std::string& name) const { return dir_ / name; }
+  fs::path Write(const std::string& name, const std::string& text) const {
+    std::ofstream(Path(name)) << text;
+    return Path(name);
+  }
+  static std::string Read(const fs::path& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+
+  // Runs vigil with `args`; stdout and stderr go to out_ and err_.
+  int Run(const std::vector<std::string>& args) {
+    std::string command = "'" VIGIL_CLI "'";
+    for (const std::string& arg : args) command += " '" + arg + "'";
+    command += " >'" + Path("stdout").string() + "' 2>'" +
+               Path("stderr").string() + "'";
+    const int status = std::system(command.c_str());
+    out_ = Read(Path("stdout"));
+    err_ = Read(Path("stderr"));
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+  nlohmann::json ReadJson(const fs::path& path) const {
+    return nlohmann::json::parse(Read(path));
+  }
+
+  fs::path dir_;
+  std::string out_, err_;
+};
+
+TEST_F(Cli, VersionAndHelp) {
+  EXPECT_EQ(Run({"--version"}), 0);
+  EXPECT_NE(out_.find(std::string("vigil ") + Version()), std::string::npos);
+  EXPECT_EQ(Run({"--help"}), 0);
+  const std::string help = out_;
+  for (const char* command : {"solve", "verify", "render"}) {
+    EXPECT_NE(help.find(command), std::string::npos) << command;
+    EXPECT_EQ(Run({command, "--help"}), 0) << command;
+    EXPECT_NE(out_.find("Usage"), std::string::npos) << out_;
+  }
+}
+
+TEST_F(Cli, UsageErrorsExit64) {
+  EXPECT_EQ(Run({}), 64);
+  EXPECT_EQ(Run({"fly"}), 64);
+  EXPECT_EQ(Run({"solve", Write("s.yaml", kEasy).string()}), 64);  // no -o
+  EXPECT_EQ(Run({"solve", "s.yaml", "-o", "p.json", "--threads", "0"}), 64);
+  EXPECT_EQ(Run({"solve", "s.yaml", "-o", "p.json", "--bogus"}), 64);
+  EXPECT_EQ(Run({"verify", "s.yaml"}), 64);
+  EXPECT_FALSE(fs::exists(Path("p.json")));
+}
+
+TEST_F(Cli, SolveVerifyRender) {
+  const auto scenario = Write("easy.yaml", kEasy);
+  ASSERT_EQ(
+      Run({"solve", scenario.string(), "-o", Path("p.json").string(), "--svg",
+           Path("p.svg").string(), "--csv", Path("p.csv").string()}),
+      0)
+      << err_;
+  EXPECT_FALSE(out_.empty());  // the one-line summary
+  const auto plan = ReadJson(Path("p.json"));
+  EXPECT_EQ(plan["format"], "vigil-plan/1");
+  EXPECT_EQ(plan["scenario"], "easy");
+  EXPECT_EQ(plan["status"], ToString(SolverStatus::kConverged));
+  EXPECT_EQ(plan["agents"].size(), 2u);
+  EXPECT_EQ(plan["agents"][0]["positions"].size(), 9u);
+  EXPECT_EQ(plan["agents"][0]["positions"][8],
+            nlohmann::json::array({4.0, 0.0}));
+  EXPECT_LE(plan["violations"]["worst"].get<double>(), 1e-6);
+  EXPECT_TRUE(plan.contains("timing"));
+  const std::string csv = Read(Path("p.csv"));
+  EXPECT_EQ(csv.rfind("agent,step,t,x,y\n", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 9);
+  const std::string svg = Read(Path("p.svg"));
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+
+  EXPECT_EQ(Run({"verify", scenario.string(), Path("p.json").string()}), 0)
+      << out_ << err_;
+  EXPECT_NE(out_.find("travel/a"), std::string::npos) << out_;
+
+  EXPECT_EQ(Run({"render", scenario.string(), Path("p.json").string(), "-o",
+                 Path("r.svg").string(), "--animate"}),
+            0)
+      << err_;
+  EXPECT_NE(Read(Path("r.svg")).find("<animate"), std::string::npos);
+}
+
+TEST_F(Cli, VerifyFailsOnViolatedPlan) {
+  const auto scenario = Write("easy.yaml", kEasy);
+  ASSERT_EQ(Run({"solve", scenario.string(), "-o", Path("p.json").string()}), 0)
+      << err_;
+  // Move one free position out of the keep-in box and 3 m from its path.
+  auto plan = ReadJson(Path("p.json"));
+  plan["agents"][0]["positions"][4] = {2.0, -3.0};
+  Write("bad.json", plan.dump());
+  EXPECT_EQ(Run({"verify", scenario.string(), Path("bad.json").string()}), 2);
+  EXPECT_NE(out_.find("bounds"), std::string::npos) << out_;
+  // A generous tolerance accepts it.
+  EXPECT_EQ(Run({"verify", scenario.string(), Path("bad.json").string(),
+                 "--tolerance", "100"}),
+            0);
+}
+
+TEST_F(Cli, NotConvergedStillWritesThePlan) {
+  const auto scenario = Write("long.yaml", kLong);
+  EXPECT_EQ(Run({"solve", scenario.string(), "-o", Path("p.json").string(),
+                 "--max-iterations", "2"}),
+            1)
+      << err_;
+  const auto plan = ReadJson(Path("p.json"));
+  EXPECT_EQ(plan["status"], ToString(SolverStatus::kMaxIterations));
+  EXPECT_EQ(plan["iterations"], 2);
+  EXPECT_TRUE(plan.contains("information"));
+}
+
+TEST_F(Cli, InfeasibleExitsOneAndVerifyFails) {
+  const auto scenario = Write("apart.yaml", kInfeasible);
+  EXPECT_EQ(Run({"solve", scenario.string(), "-o", Path("p.json").string()}), 1)
+      << err_;
+  const auto plan = ReadJson(Path("p.json"));
+  EXPECT_NE(plan["status"], ToString(SolverStatus::kConverged));
+  if (plan["status"] == ToString(SolverStatus::kInfeasible)) {
+    EXPECT_FALSE(plan["infeasible"].empty());
+  }
+  EXPECT_EQ(Run({"verify", scenario.string(), Path("p.json").string()}), 2);
+}
+
+TEST_F(Cli, BadInputsAndOutputs) {
+  const auto bad = Write("bad.yaml", std::string(kEasy) + "horizn: 3\n");
+  EXPECT_EQ(Run({"solve", bad.string(), "-o", Path("p.json").string()}), 65);
+  EXPECT_NE(err_.find("bad.yaml:"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("horizn"), std::string::npos) << err_;
+  EXPECT_EQ(
+      Run({"solve", Path("none.yaml").string(), "-o", Path("p.json").string()}),
+      66);
+  const auto easy = Write("easy.yaml", kEasy);
+  EXPECT_EQ(Run({"solve", easy.string(), "-o",
+                 Path("no/such/folder/p.json").string()}),
+            73);
+  EXPECT_EQ(Run({"solve", easy.string(), "-o", Path("p.json").string(), "--svg",
+                 Path("no/such/f.svg").string()}),
+            73);
+  EXPECT_FALSE(fs::exists(Path("p.json")));  // checked before solving
+  EXPECT_EQ(Run({"verify", easy.string(), Path("none.json").string()}), 66);
+  Write("broken.json", "{\"format\": \"vigil-plan/1\", ");
+  EXPECT_EQ(Run({"verify", easy.string(), Path("broken.json").string()}), 65);
+  EXPECT_EQ(Run({"render", easy.string(), Path("broken.json").string(), "-o",
+                 Path("f.svg").string()}),
+            65);
+  EXPECT_FALSE(fs::exists(Path("f.svg")));
+  // Only the files this test wrote are there: no temporaries left.
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos)
+        << entry.path();
+  }
+}
+
+TEST_F(Cli, WarmStartsFromScenarioOrCommandLine) {
+  const auto first = Write("easy.yaml", kEasy);
+  ASSERT_EQ(Run({"solve", first.string(), "-o", Path("first.json").string()}),
+            0);
+  // initial.plan is relative to the scenario file.
+  const auto second = Write(
+      "second.yaml", std::string(kEasy) + "initial: {plan: first.json}\n");
+  EXPECT_EQ(
+      Run({"solve", second.string(), "-o", Path("second.json").string(), "-v"}),
+      0)
+      << err_;
+  EXPECT_NE(err_.find("warm start from"), std::string::npos) << err_;
+  // A missing initial plan says how to proceed; --straight-line ignores it.
+  fs::remove(Path("first.json"));
+  EXPECT_EQ(Run({"solve", second.string(), "-o", Path("x.json").string()}), 66);
+  EXPECT_NE(err_.find("--initial"), std::string::npos) << err_;
+  EXPECT_EQ(Run({"solve", second.string(), "-o", Path("x.json").string(),
+                 "--straight-line"}),
+            0);
+  EXPECT_EQ(Run({"solve", second.string(), "-o", Path("y.json").string(),
+                 "--initial", Path("second.json").string()}),
+            0);
+  EXPECT_EQ(Run({"solve", second.string(), "-o", Path("y.json").string(),
+                 "--initial", Path("x.json").string(), "--straight-line"}),
+            64);
+}
+
+TEST_F(Cli, SigintStopsAtAnIterationAndWritesThePlan) {
+  const auto scenario = Write("long.yaml", kLong);
+  const std::string plan = Path("p.json").string();
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const std::string err = Path("stderr").string();
+    std::freopen(err.c_str(), "w", stderr);
+    std::freopen("/dev/null", "w", stdout);
+    ::execl(VIGIL_CLI, VIGIL_CLI, "solve", scenario.c_str(), "-o", plan.c_str(),
+            "-v", "--time-limit", "120", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait until the solver has printed iterations, then interrupt.
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  int status = 0;
+  for (;;) {
+    ASSERT_EQ(::waitpid(child, &status, WNOHANG), 0)
+        << "vigil ended early: " << Read(Path("stderr"));
+    const std::string log = Read(Path("stderr"));
+    if (std::count(log.begin(), log.end(), '\n') >= 4 ||
+        std::chrono::steady_clock::now() > deadline) {
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_EQ(::kill(child, SIGINT), 0);
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  const auto json = ReadJson(plan);
+  EXPECT_EQ(json["status"], ToString(SolverStatus::kUserStop));
+  EXPECT_GE(json["iterations"].get<int>(), 1);
+}
+
+}  // namespace
+}  // namespace vigil
