@@ -82,9 +82,10 @@ class InformationObjective : public ObjectiveTerm {
   std::string name() const override { return "information"; }
   double Evaluate(const Trajectory& q, double* gradient,
                   const EvaluateOptions& options = {}) const override;
-  // Adds, per free or fixed measured position, the exact Hessian block of
-  // the cost with respect to that position alone, projected onto the PSD
-  // cone (negative eigenvalues set to zero).
+  // Adds, for every measured position, the exact Hessian block of the cost
+  // with respect to that position alone (all others held), projected onto
+  // the PSD cone (negative eigenvalues set to zero).  Unmeasured positions
+  // get nothing.
   void AddCurvature(const Trajectory& q, double* blocks,
                     const EvaluateOptions& options = {}) const override;
 

@@ -1,11 +1,11 @@
 // The event-based information filter behind InformationObjective.
 //
 // An event is one (position, location) pair with the location inside the
-// sensor range: it carries the information K G(u) that the position adds to
-// the location.  Each location's filter only changes at its events; between
-// them the prediction steps are applied in closed form (m steps without a
-// measurement map Y to Y / (1 + m q Y), exact because 1/Y grows by q per
-// step).  One evaluation therefore costs O(events) = O(n T k) with a range.
+// sensor range (every pair without a range): the position adds K G(u) to
+// the location's information.  Each location's filter only changes at its
+// events; between them the prediction steps are applied in closed form (m steps
+// without a measurement map Y to Y / (1 + m q Y), exact because 1/Y grows by q
+// per step).  One evaluation therefore costs O(events) = O(n T k) with a range.
 #ifndef VIGIL_OBJECTIVE_INFORMATION_FILTER_H_
 #define VIGIL_OBJECTIVE_INFORMATION_FILTER_H_
 
@@ -39,8 +39,30 @@ struct InformationModel {
   bool measure_goal;
 };
 
+// Sums one position's gradient and PSD-projected Hessian block over its
+// events.  The block is the exact Hessian of the cost with respect to that
+// position alone, projected onto the PSD cone (docs/objective.md).
+class PositionTerms {
+ public:
+  PositionTerms(const InformationModel& model, const double* x, bool curvature);
+  // One event at location c: softmax weight p of c, A = dY_T/dY_j and
+  // B = d2Y_T/dY_j^2 of its update, dinfo = 2 d(K G)/du.
+  void Add(const double* c, double p, double a, double b, double dinfo);
+  // Adds -weight * gradient to g (dimension entries) and, when curvature
+  // was requested, the projected block to block (row-major).
+  void Finish(double* g, double* block);
+
+ private:
+  const InformationModel& model_;
+  const double* x_;
+  bool curvature_;
+  double grad_[3] = {0, 0, 0};
+  double mean_[3] = {0, 0, 0};  // sum p A grad g
+  double hess_[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+};
+
 // One evaluation at trajectory q.  The constructor collects the events and
-// runs the forward filter; the gradient and curvature run the adjoint pass.
+// runs the forward filter; AddGradient / AddCurvature run the reverse pass.
 // All buffers belong to this object, so concurrent evaluations are safe.
 class InformationFilter {
  public:
@@ -50,31 +72,37 @@ class InformationFilter {
   const std::vector<double>& final_map() const { return final_map_; }
   InformationStatistics Statistics() const;
   // -weight * softmin(Y_T).
-  double Cost() const;
+  double Cost() const { return -model_.weight * softmin_; }
   // Adds dCost/dq to gradient (layout of q.data()).
-  void AddGradient(double* gradient);
+  void AddGradient(double* gradient) { Reverse(gradient, nullptr); }
   // Adds the PSD-projected exact per-position Hessian blocks.
-  void AddCurvature(double* blocks);
+  void AddCurvature(double* blocks) { Reverse(nullptr, blocks); }
 
  private:
   struct FilterState;  // per-location scratch of one chunk of work
 
   const double* Position(int64_t p) const;
   int64_t PositionOffset(int64_t p) const;
-  void CollectEvents();
-  void Forward();
-  void ForwardAgent(int agent, FilterState* state);
-  void ForwardJoint(int lo, int hi, std::vector<double>* y,
-                    std::vector<int>* last);
-  void ComputeWeights();
-  void Backward(bool second_order);
-  void BackwardAgent(int agent, bool second_order, FilterState* state);
-  void BackwardJoint(int lo, int hi, bool second_order, std::vector<double>* a,
-                     std::vector<double>* b, std::vector<int>* last);
-  // Decay of information y over m prediction steps, and its derivatives.
+  const double* Location(int l) const {
+    return model_.coords.data() + static_cast<size_t>(l) * model_.dimension;
+  }
   double Decay(double y, int m) const {
     return y / (1.0 + m * model_.process_noise * y);
   }
+  // K G at event ev of position x; sets dinfo_[ev].
+  double EventInfo(int64_t ev, const double* x);
+  void CollectEvents();
+  void Forward();
+  void ForwardAgent(int agent, FilterState* state);
+  void SumAgentMaps();
+  void ForwardJoint(int lo, int hi, FilterState* state);
+  void ComputeStatistics();
+  void ComputeWeights();
+  void Reverse(double* gradient, double* blocks);
+  void ReverseAgent(int agent, FilterState* state, double* gradient,
+                    double* blocks);
+  void ReverseJoint(int lo, int hi, bool second_order, FilterState* state);
+  void GatherJoint(double* gradient, double* blocks);
 
   const InformationModel& model_;
   const Trajectory& q_;
@@ -82,20 +110,20 @@ class InformationFilter {
   int first_step_, last_step_, num_steps_;  // measured steps j0..j1
   int64_t num_positions_;                   // agents x measured steps
 
-  // Events, position-major: position p = agent * num_steps_ + (j - j0).
+  // Events, position-major: position p = agent * num_steps_ + (j - j0);
+  // within a position, in LocationIndex order (location order without a
+  // range).  About 20 bytes per event.
   std::vector<int64_t> begin_;  // num_positions_ + 1
   std::vector<int> loc_;        // location of each event
-  std::vector<double> info_;    // K G(u)
-  std::vector<double> dinfo_;   // 2 d(K G)/du: gradient = dinfo * (q - c)
-  // Forward: Y just after the event's update.  Backward: A = dY_T/dY_j.
+  std::vector<double> dinfo_;   // 2 d(K G)/du: grad (K G) = dinfo (x - c)
+  // Forward: Y just after the event's update.  Joint reverse: A.
   std::vector<double> aux_;
-  std::vector<double> second_;   // B = d2Y_T/dY_j^2 (curvature only)
-  std::vector<double> contrib_;  // per-agent fusion: agent's final Y or 0
+  std::vector<double> second_;  // joint reverse with curvature: B
 
   std::vector<double> final_map_;  // Y_T
   std::vector<double> weights_;    // softmax weights p_l of -beta Y_T
   double min_ = 0, max_ = 0, mean_ = 0, softmin_ = 0;
-  bool backward_done_ = false, second_done_ = false;
+  bool reversed_ = false;
 };
 
 }  // namespace vigil::internal
