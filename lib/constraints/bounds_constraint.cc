@@ -2,6 +2,7 @@
 #include <array>
 #include <stdexcept>
 
+#include "constraints/argument_checks.h"
 #include "constraints/dimension_dispatch.h"
 #include "vigil/constraints.h"
 
@@ -29,6 +30,10 @@ BoundsConstraint::BoundsConstraint(std::string name, Eigen::VectorXd min,
       max_(std::move(max)) {
   if (max_.size() != min_.size()) {
     throw std::invalid_argument("bounds: min and max differ in size");
+  }
+  if (!min_.allFinite() || !max_.allFinite() ||
+      (min_.array() > max_.array()).any()) {
+    throw std::invalid_argument("bounds: need finite min <= max");
   }
   for (int a = 0; a < num_agents; ++a) {
     for (int j = 0; j <= horizon; ++j) {

@@ -2,23 +2,9 @@
 #ifndef VIGIL_CONSTRAINTS_DIMENSION_DISPATCH_H_
 #define VIGIL_CONSTRAINTS_DIMENSION_DISPATCH_H_
 
-#include <stdexcept>
-#include <string>
-
 #include "vigil/autodiff_constraint.h"
 
 namespace vigil::internal {
-
-// Throws std::invalid_argument unless dimension is 2 or 3: the functors are
-// instantiated for those two only.
-inline int CheckedDimension(int dimension, const std::string& what) {
-  if (dimension != 2 && dimension != 3) {
-    throw std::invalid_argument(what + ": dimension " +
-                                std::to_string(dimension) +
-                                " (must be 2 or 3)");
-  }
-  return dimension;
-}
 
 // Evaluates Functor<kDim>{args...} (a functor for AutoDiffEvaluate) with
 // kDim = dimension (2 or 3).  A term reads kStencil positions and writes

@@ -2,6 +2,7 @@
 #include <array>
 #include <cmath>
 
+#include "constraints/argument_checks.h"
 #include "constraints/dimension_dispatch.h"
 #include "vigil/constraints.h"
 
@@ -26,8 +27,9 @@ MeetingConstraint::MeetingConstraint(std::string name, int dimension,
                  internal::CheckedDimension(dimension, "meeting")),
       agent_a_(agent_a),
       agent_b_(agent_b),
-      window_(window),
-      distance_(distance) {
+      window_(internal::CheckedWindow(window, "meeting")),
+      distance_(
+          internal::CheckedValue(distance, 0.0, false, "meeting distance")) {
   for (int j = window_.first; j <= window_.last; ++j) {
     const std::array<PositionRef, 2> stencil = {PositionRef{agent_a, j},
                                                 PositionRef{agent_b, j}};

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "constraints/argument_checks.h"
 #include "constraints/dimension_dispatch.h"
 #include "constraints/point_segment_distance.h"
 #include "vigil/constraints.h"
@@ -60,6 +61,7 @@ SeparationConstraint::SeparationConstraint(std::string name, int dimension,
       num_agents_(num_agents),
       horizon_(horizon),
       max_steps_(std::move(max_steps)) {
+  internal::CheckedValue(distance, 0.0, true, "separation distance");
   if (static_cast<int>(max_steps_.size()) != num_agents) {
     throw std::invalid_argument("separation: need one max_step per agent");
   }

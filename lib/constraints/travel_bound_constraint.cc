@@ -1,6 +1,7 @@
 #include <array>
 #include <cmath>
 
+#include "constraints/argument_checks.h"
 #include "constraints/dimension_dispatch.h"
 #include "vigil/constraints.h"
 
@@ -33,7 +34,8 @@ TravelBoundConstraint::TravelBoundConstraint(std::string name, int dimension,
     : SeparableConstraint(std::move(name),
                           internal::CheckedDimension(dimension, "travel")),
       agent_(agent),
-      max_step_(max_step) {
+      max_step_(
+          internal::CheckedValue(max_step, 0.0, true, "travel max_step")) {
   for (int j = 1; j <= horizon; ++j) {
     const std::array<PositionRef, 2> stencil = {PositionRef{agent, j - 1},
                                                 PositionRef{agent, j}};

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <array>
 
+#include "constraints/argument_checks.h"
 #include "constraints/dimension_dispatch.h"
 #include "constraints/point_segment_distance.h"
 #include "vigil/constraints.h"
@@ -41,8 +42,8 @@ WaypointConstraint::WaypointConstraint(std::string name, Eigen::VectorXd point,
                  internal::CheckedDimension(static_cast<int>(point.size()),
                                             "waypoint point")),
       point_(std::move(point)),
-      radius_(radius),
-      window_(window),
+      radius_(internal::CheckedValue(radius, 0.0, false, "waypoint radius")),
+      window_(internal::CheckedWindow(window, "waypoint")),
       agents_(std::move(agents)) {
   for (int a : agents_) {
     if (window_.first == window_.last) {

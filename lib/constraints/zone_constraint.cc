@@ -2,6 +2,7 @@
 #include <array>
 #include <stdexcept>
 
+#include "constraints/argument_checks.h"
 #include "constraints/dimension_dispatch.h"
 #include "constraints/zone_depth.h"
 #include "vigil/constraints.h"
@@ -36,6 +37,7 @@ ZoneConstraint::ZoneConstraint(std::string name, ConvexZone zone,
     : SeparableConstraint(std::move(name), zone.dimension()),
       zone_(std::move(zone)),
       options_(options) {
+  internal::CheckedValue(options_.margin, 0.0, false, "zone margin");
   if (zone_.num_faces() == 0) {
     throw std::invalid_argument("zone '" + this->name() + "': no faces");
   }

@@ -2,6 +2,7 @@
 // constructors' checks.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "vigil/constraints.h"
@@ -74,8 +75,30 @@ TEST(ConstructorTest, RejectsUnsupportedDimensions) {
   EXPECT_THROW(BoundsConstraint("b", Eigen::Vector2d(0, 0),
                                 Eigen::Vector3d(1, 1, 1), 1, 1),
                std::invalid_argument);
+  EXPECT_THROW(SeparationConstraint("s", 2, 0.0, 2, 3, {1.0, 1.0}),
+               std::invalid_argument);
   EXPECT_THROW(SeparationConstraint("s", 2, 1.0, 2, 3, {1.0}),
                std::invalid_argument);
+}
+
+TEST(ConstructorTest, RejectsBadParameters) {
+  const Eigen::Vector2d zero(0, 0);
+  EXPECT_THROW(TravelBoundConstraint("t", 2, 0, 2, 0.0), std::invalid_argument);
+  EXPECT_THROW(TravelBoundConstraint("t", 2, 0, 2, NAN), std::invalid_argument);
+  EXPECT_THROW(WaypointConstraint("w", zero, -1.0, {0, 1}, {0}),
+               std::invalid_argument);
+  EXPECT_THROW(WaypointConstraint("w", zero, 1.0, {2, 1}, {0}),
+               std::invalid_argument);
+  EXPECT_THROW(MeetingConstraint("m", 2, 0, 1, {-1, 1}, 1.0),
+               std::invalid_argument);
+  EXPECT_THROW(MeetingConstraint("m", 2, 0, 1, {0, 1}, -0.5),
+               std::invalid_argument);
+  EXPECT_THROW(ZoneConstraint("z", ConvexZone::Box(zero, Eigen::Vector2d(1, 1)),
+                              1, 1, {-0.1, true}),
+               std::invalid_argument);
+  EXPECT_THROW(
+      BoundsConstraint("b", Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), 1, 1),
+      std::invalid_argument);
 }
 
 TEST(ConstructorTest, SeparationRejectsMismatchedTrajectory) {
