@@ -15,7 +15,7 @@ struct Outputs {
 };
 
 Outputs RunAll(const InformationObjective& objective, const Trajectory& q,
-            int threads) {
+               int threads) {
   EvaluateOptions eo;
   eo.num_threads = threads;
   Outputs out;
