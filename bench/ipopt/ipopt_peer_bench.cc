@@ -39,7 +39,7 @@ struct VigilRun {
   std::vector<Sample> history;
 };
 
-VigilRun RunVigil(Scenario* scenario) {
+VigilRun RunVigil(Scenario* scenario, Trajectory* q) {
   VigilRun run;
   Stopwatch clock;
   SolverOptions options = scenario->solver;
@@ -48,13 +48,13 @@ VigilRun RunVigil(Scenario* scenario) {
         {s.iteration, clock.Read(), s.objective, s.worst_violation});
     return CallbackResult::kContinue;
   });
-  Trajectory q = scenario->problem.StraightLine();
+  *q = scenario->problem.StraightLine();
   SolverSummary summary;
   clock.Restart();
-  Solve(options, &scenario->problem, &q, &summary);
+  Solve(options, &scenario->problem, q, &summary);
   run.time = clock.Read();
   run.objective = summary.final_objective;
-  run.violation = Verify(scenario->problem, q).worst;
+  run.violation = Verify(scenario->problem, *q).worst;
   run.iterations = summary.iterations;
   run.status = summary.status;
   return run;
@@ -72,11 +72,11 @@ struct IpoptRun {
 
 IpoptRun RunIpopt(const Problem& problem, const Trajectory& start,
                   double match_objective, double match_violation,
-                  double cpu_limit) {
+                  double cpu_limit, const Trajectory* meeting_guide) {
   IpoptRun run;
   run.cpu_limit = cpu_limit;
-  auto* nlp =
-      new TrajectoryNlp(problem, start, match_objective, match_violation);
+  auto* nlp = new TrajectoryNlp(problem, start, match_objective,
+                                match_violation, meeting_guide);
   Ipopt::SmartPtr<Ipopt::TNLP> owner = nlp;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   SetPeerIpoptOptions(nlp->smallest_radius(), cpu_limit,
@@ -124,13 +124,15 @@ const char* ToString(Ipopt::ApplicationReturnStatus status) {
 }
 
 // Writes "solver,iteration,seconds,cpu_seconds,objective,violation" rows
-// to $VIGIL_IPOPT_HISTORY_DIR/peer_<agents>x<steps>.csv when that is set.
-void WriteHistory(int agents, int steps, const VigilRun& vigil,
-                  const IpoptRun& ipopt) {
+// to $VIGIL_IPOPT_HISTORY_DIR/peer_<agents>x<steps>_pin<0|1>.csv when that
+// is set.
+void WriteHistory(int agents, int steps, bool pin_to_vigil,
+                  const VigilRun& vigil, const IpoptRun& ipopt) {
   const char* dir = std::getenv("VIGIL_IPOPT_HISTORY_DIR");
   if (dir == nullptr) return;
   std::ofstream out(std::string(dir) + "/peer_" + std::to_string(agents) + "x" +
-                    std::to_string(steps) + ".csv");
+                    std::to_string(steps) + "_pin" +
+                    (pin_to_vigil ? "1" : "0") + ".csv");
   out.precision(12);
   out << "solver,iteration,seconds,cpu_seconds,objective,violation\n";
   for (const auto& [name, history] :
@@ -170,23 +172,29 @@ void ReportCounters(const VigilRun& vigil, const IpoptRun& ipopt,
                   " ipopt=" + ToString(ipopt.status));
 }
 
+// Arguments: agents, steps, pin (0: each meeting at its window's middle
+// step; 1: at the step where Vigil's solution meets, so that Vigil's
+// solution is feasible for IPOPT's formulation too).
 void BM_IpoptPeer(benchmark::State& state) {
   const int agents = static_cast<int>(state.range(0));
   const int steps = static_cast<int>(state.range(1));
+  const bool pin_to_vigil = state.range(2) != 0;
   for (auto _ : state) {
     try {
       Scenario scenario = ParseScenario(
           GenerateScenario(PeerGeneratorOptions(agents, steps)).yaml,
           "generated.yaml");
       const Trajectory start = scenario.problem.StraightLine();
-      const VigilRun vigil = RunVigil(&scenario);
+      Trajectory vigil_solution;
+      const VigilRun vigil = RunVigil(&scenario, &vigil_solution);
       const IpoptRun ipopt =
           RunIpopt(scenario.problem, start, vigil.objective,
                    std::max(kPeerFeasibility, vigil.violation),
-                   PeerCpuLimit(agents, steps));
+                   PeerCpuLimit(agents, steps),
+                   pin_to_vigil ? &vigil_solution : nullptr);
       state.SetIterationTime(vigil.time.wall + ipopt.time.wall);
       ReportCounters(vigil, ipopt, &state);
-      WriteHistory(agents, steps, vigil, ipopt);
+      WriteHistory(agents, steps, pin_to_vigil, vigil, ipopt);
     } catch (const std::exception& e) {
       state.SkipWithError(e.what());
       break;
@@ -194,11 +202,11 @@ void BM_IpoptPeer(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_IpoptPeer)
-    ->ArgNames({"agents", "steps"})
-    ->Args({3, 40})
-    ->Args({10, 100})
-    ->Args({30, 300})
-    ->Args({100, 1000})
+    ->ArgNames({"agents", "steps", "pin"})
+    ->ArgsProduct({{3}, {40}, {0, 1}})
+    ->ArgsProduct({{10}, {100}, {0, 1}})
+    ->ArgsProduct({{30}, {300}, {0, 1}})
+    ->ArgsProduct({{100}, {1000}, {0, 1}})
     ->Iterations(1)
     ->UseManualTime()
     ->Unit(benchmark::kSecond);

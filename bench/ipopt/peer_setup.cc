@@ -42,7 +42,7 @@ void SetPeerIpoptOptions(double smallest_radius, double cpu_limit,
                          Ipopt::OptionsList* options) {
   options->SetStringValue("hessian_approximation", "limited-memory");
   options->SetStringValue("mu_strategy",
-                          EnvString("VIGIL_IPOPT_MU_STRATEGY", "adaptive"));
+                          EnvString("VIGIL_IPOPT_MU_STRATEGY", "monotone"));
   // |p - p'|^2 - r^2 <= delta means |p - p'| - r <= delta / (2 r) metres.
   const double constr_viol_tol = smallest_radius * kPeerFeasibility;
   options->SetNumericValue("constr_viol_tol", constr_viol_tol);

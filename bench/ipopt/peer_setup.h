@@ -23,7 +23,8 @@ double PeerCpuLimit(int agents, int steps);
 // Limited-memory Hessian; constr_viol_tol from the smallest row radius so
 // that every |p - p'|^2 <= r^2 row holds to kPeerFeasibility / 2 metres;
 // tol 1e-6; the CPU-time cap.  $VIGIL_IPOPT_PRINT_LEVEL (default 0),
-// $VIGIL_IPOPT_MU_STRATEGY (default adaptive) and $VIGIL_IPOPT_TOL override.
+// $VIGIL_IPOPT_MU_STRATEGY (default monotone:
+// half the iterations of adaptive at 3x40) and $VIGIL_IPOPT_TOL override.
 void SetPeerIpoptOptions(double smallest_radius, double cpu_limit,
                          Ipopt::OptionsList* options);
 

@@ -24,10 +24,35 @@ double SquaredDistance(const double* p, const double* q, int dimension) {
   return sum;
 }
 
+// A meeting is smooth only at a fixed step: the window's middle, or where
+// the guide's agents are closest.
+int MeetingStep(const MeetingConstraint& meeting, const Trajectory* guide) {
+  const StepWindow w = meeting.window();
+  if (guide == nullptr) return (w.first + w.last) / 2;
+  int best = w.first;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (int j = w.first; j <= w.last; ++j) {
+    const double d =
+        SquaredDistance(guide->at(meeting.agent_a(), j),
+                        guide->at(meeting.agent_b(), j), guide->dimension());
+    if (d < best_distance) best = j, best_distance = d;
+  }
+  return best;
+}
+
 }  // namespace
 
+double Cost(const Problem& problem, const Trajectory& q) {
+  double f = 0.0;
+  for (int i = 0; i < problem.num_objective_terms(); ++i) {
+    f += problem.objective_term(i).Evaluate(q, nullptr);
+  }
+  return f;
+}
+
 TrajectoryNlp::TrajectoryNlp(const Problem& problem, const Trajectory& start,
-                             double match_objective, double match_violation)
+                             double match_objective, double match_violation,
+                             const Trajectory* meeting_guide)
     : problem_(&problem),
       dimension_(problem.dimension()),
       offsets_(problem.num_variables()),
@@ -49,7 +74,10 @@ TrajectoryNlp::TrajectoryNlp(const Problem& problem, const Trajectory& start,
       }
     }
   }
-  BuildRows();
+  if (meeting_guide != nullptr && !meeting_guide->SameShape(q_)) {
+    throw std::invalid_argument("TrajectoryNlp: guide has the wrong shape");
+  }
+  BuildRows(meeting_guide);
   BuildVariableBounds();
 }
 
@@ -64,7 +92,7 @@ void TrajectoryNlp::AddRow(int agent_a, int step_a, int agent_b, int step_b,
   num_jacobian_entries_ += dimension_ * ((var_a >= 0) + (var_b >= 0));
 }
 
-void TrajectoryNlp::BuildRows() {
+void TrajectoryNlp::BuildRows(const Trajectory* meeting_guide) {
   for (int i = 0; i < problem_->num_constraints(); ++i) {
     const Constraint& constraint = problem_->constraint(i);
     if (const auto* travel =
@@ -75,9 +103,7 @@ void TrajectoryNlp::BuildRows() {
       }
     } else if (const auto* meeting =
                    dynamic_cast<const MeetingConstraint*>(&constraint)) {
-      // Smooth only at a fixed step: the window's middle.
-      const StepWindow w = meeting->window();
-      const int step = (w.first + w.last) / 2;
+      const int step = MeetingStep(*meeting, meeting_guide);
       AddRow(meeting->agent_a(), step, meeting->agent_b(), step,
              meeting->distance());
     } else if (dynamic_cast<const BoundsConstraint*>(&constraint) == nullptr) {
@@ -252,12 +278,14 @@ bool TrajectoryNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x,
 void TrajectoryNlp::finalize_solution(
     Ipopt::SolverReturn status, Ipopt::Index, const Ipopt::Number* x,
     const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index,
-    const Ipopt::Number*, const Ipopt::Number*, Ipopt::Number obj_value,
+    const Ipopt::Number*, const Ipopt::Number*, Ipopt::Number,
     const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
   status_ = status;
-  final_objective_ = obj_value;
   solution_ = q_;
   Scatter(x, &solution_);
+  // Recomputed: IPOPT 3.11 gave obj_value = 0 after stopping on its time
+  // limit.
+  final_objective_ = Cost(*problem_, solution_);
 }
 
 // Reads the current iterate from IPOPT's internal vector.  With no fixed
@@ -305,10 +333,7 @@ void TrajectoryNlp::RecordIterate(int iteration, Elapsed time,
 }
 
 void TrajectoryNlp::CheckIterate(double objective) const {
-  double f = 0.0;
-  for (int i = 0; i < problem_->num_objective_terms(); ++i) {
-    f += problem_->objective_term(i).Evaluate(iterate_, nullptr);
-  }
+  const double f = Cost(*problem_, iterate_);
   if (!(std::abs(f - objective) <= 1e-9 * (1.0 + std::abs(objective)))) {
     throw std::logic_error(
         "TrajectoryNlp: the iterate read from IPOPT is not x (f = " +

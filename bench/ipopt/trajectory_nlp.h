@@ -32,14 +32,21 @@ struct IpoptIterate {
   double violation = 0.0;  // worst violation of this formulation, metres
 };
 
+// The sum of the problem's objective terms at q (Vigil's objective).
+double Cost(const Problem& problem, const Trajectory& q);
+
 class TrajectoryNlp : public Ipopt::TNLP {
  public:
   // `start` gives the initial free positions (its fixed ones are replaced
   // by the problem's).  An iterate "matches" once its objective is <=
-  // match_objective and its violation <= match_violation (metres).  Throws
+  // match_objective and its violation <= match_violation (metres).  Each
+  // meeting is pinned to the middle step of its window or, when
+  // `meeting_guide` is given, to the step of the window where the guide's
+  // two agents are closest (earliest on ties).  Throws
   // std::invalid_argument for a constraint type without a smooth form.
   TrajectoryNlp(const Problem& problem, const Trajectory& start,
-                double match_objective, double match_violation);
+                double match_objective, double match_violation,
+                const Trajectory* meeting_guide = nullptr);
 
   // Starts the clock of IpoptIterate::time; call right before
   // IpoptApplication::OptimizeTNLP.
@@ -109,7 +116,7 @@ class TrajectoryNlp : public Ipopt::TNLP {
   };
 
   void AddRow(int agent_a, int step_a, int agent_b, int step_b, double radius);
-  void BuildRows();
+  void BuildRows(const Trajectory* meeting_guide);
   void BuildVariableBounds();
   // Scatters x into q_ and, when x differs from the cached point, evaluates
   // the objective and its gradient there.

@@ -147,12 +147,37 @@ TEST_F(TrajectoryNlpTest, ReferenceSatisfiesThePinnedFormulation) {
   EXPECT_GT(nlp_->Violation(moved), 1.0);
 }
 
-double Cost(const Problem& problem, const Trajectory& q) {
-  double f = 0.0;
-  for (int i = 0; i < problem.num_objective_terms(); ++i) {
-    f += problem.objective_term(i).Evaluate(q, nullptr);
+TEST_F(TrajectoryNlpTest, GuidePinsEachMeetingWhereItsAgentsAreClosest) {
+  const Problem& problem = scenario_.problem;
+  const MeetingConstraint* meeting = nullptr;
+  int row = problem.num_agents() * problem.horizon();  // travel rows first
+  for (int i = 0; i < problem.num_constraints() && meeting == nullptr; ++i) {
+    meeting = dynamic_cast<const MeetingConstraint*>(&problem.constraint(i));
   }
-  return f;
+  ASSERT_NE(meeting, nullptr);
+  const int a = meeting->agent_a(), b = meeting->agent_b();
+  const StepWindow w = meeting->window();
+  const int target = w.first;  // not the middle
+  ASSERT_NE(target, (w.first + w.last) / 2);
+  // Guide: b is |j - target| + 1 from a at step j; probe: b is j from a.
+  Trajectory guide = generated_.reference, probe = generated_.reference;
+  for (int j = w.first; j <= w.last; ++j) {
+    guide.at(b, j)[0] = guide.at(a, j)[0] + std::abs(j - target) + 1.0;
+    guide.at(b, j)[1] = guide.at(a, j)[1];
+    probe.at(b, j)[0] = probe.at(a, j)[0] + j;
+    probe.at(b, j)[1] = probe.at(a, j)[1];
+  }
+  for (const Trajectory* g : {static_cast<const Trajectory*>(nullptr),
+                              static_cast<const Trajectory*>(&guide)}) {
+    auto* nlp = new TrajectoryNlp(problem, probe, 0.0, kPeerFeasibility, g);
+    Ipopt::SmartPtr<Ipopt::TNLP> owner = nlp;
+    std::vector<double> x(n_), values(m_);
+    nlp->get_starting_point(n_, true, x.data(), false, nullptr, nullptr, m_,
+                            false, nullptr);
+    nlp->eval_g(n_, x.data(), true, m_, values.data());
+    const int step = g == nullptr ? (w.first + w.last) / 2 : target;
+    EXPECT_NEAR(values[row], step * step, 1e-9) << (g ? "guided" : "middle");
+  }
 }
 
 TEST_F(TrajectoryNlpTest, IpoptSolveIsFeasibleAndMatchesTheFirstGoodIterate) {
