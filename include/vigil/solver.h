@@ -1,4 +1,14 @@
 // The ADMM planner (paper section IV): options, summary and Solve().
+//
+//   vigil::SolverOptions options;
+//   options.log = &std::cout;
+//   vigil::Trajectory q = problem.StraightLine();
+//   vigil::SolverSummary summary;
+//   vigil::Solve(options, &problem, &q, &summary);
+//   std::cout << summary.FullReport();
+//
+// The exact formulas (q-step, z/u updates, residuals, penalty rule,
+// stopping, polishing, infeasibility rule) are in docs/algorithm.md.
 #ifndef VIGIL_SOLVER_H_
 #define VIGIL_SOLVER_H_
 
@@ -14,8 +24,8 @@
 namespace vigil {
 
 enum class SolverStatus {
-  kConverged,         // residuals small AND the trajectory itself feasible
-  kInfeasible,        // duals grow linearly: constraints at fault listed
+  kConverged,   // residuals small AND the trajectory itself feasible
+  kInfeasible,  // duals grow linearly: constraints at fault listed
   kMaxIterations,
   kTimeLimit,
   kUserStop,          // a callback (or a signal handler) asked to stop
@@ -27,12 +37,12 @@ const char* ToString(SolverStatus status);
 // What an iteration callback sees.
 struct IterationSummary {
   int iteration = 0;
-  double objective = 0.0;        // sum of objective-term costs
-  double primal_residual = 0.0;  // |D(q) - z|
-  double dual_residual = 0.0;    // |rho J^T (z - z_prev)|
-  double rho = 0.0;              // geometric mean of block penalties
-  double worst_violation = 0.0;  // verifier, metres
-  double seconds = 0.0;          // since the solve started
+  double objective = 0.0;                  // sum of objective-term costs
+  double primal_residual = 0.0;            // |D(q) - z|
+  double dual_residual = 0.0;              // |rho J^T (z - z_prev)|
+  double rho = 0.0;                        // geometric mean of block penalties
+  double worst_violation = 0.0;            // verifier, metres
+  double seconds = 0.0;                    // since the solve started
   const Trajectory* trajectory = nullptr;  // the current iterate
 };
 
@@ -55,26 +65,47 @@ struct SolverOptions {
   double min_rho = 1e-6;
   double max_rho = 1e8;
   bool per_constraint_rho = true;  // adapt each constraint's rho on its own
+  int rho_update_interval = 1;     // adapt every this many iterations
 
-  // Stopping.
-  double primal_tolerance_abs = 1e-6;
+  // Stopping (see docs/algorithm.md).  Per constraint c with m_c rows:
+  //   |r_c| <= primal_tolerance_abs sqrt(m_c) + primal_tolerance_rel
+  //            max(|D_c|, |z_c|)
+  // and in total |s| <= dual_tolerance_abs sqrt(n) + dual_tolerance_rel
+  // |sum_c rho_c J_c^T u_c|; plus a stationary q-step and the verifier's
+  // worst violation <= feasibility_tolerance (after polishing if needed).
+  // The ADMM tolerances can stay loose (as OSQP's): polishing makes the
+  // trajectory feasible exactly.
+  double primal_tolerance_abs = 1e-5;
   double primal_tolerance_rel = 1e-4;
-  double dual_tolerance_abs = 1e-6;
-  double dual_tolerance_rel = 1e-4;
+  double dual_tolerance_abs = 1e-5;
+  double dual_tolerance_rel = 1e-3;
   double feasibility_tolerance = 1e-6;  // metres, on the trajectory itself
 
-  // Polishing: project onto violated and active constraints at the end.
+  // Polishing: once the residuals meet their tolerances but the verifier
+  // still sees a violation, move the trajectory the least amount onto the
+  // violated and active constraints, ending polish_margin inside them.
   bool polish = true;
+  double polish_margin = 1e-5;  // metres (units of D)
+  int max_polish_iterations = 30;
 
-  // Infeasibility detection on u^k / k over a window of iterations.
+  // Infeasibility detection: over each window of iterations, the
+  // rho-weighted mean primal residual of each constraint (the growth of its
+  // unscaled dual rho u per unit of rho, metres for the built-ins).  When
+  // the total primal residual did not halve over the window and some
+  // constraint's figure exceeds the threshold, the solve stops with
+  // kInfeasible naming those constraints.  The first window is not judged.
   bool detect_infeasibility = true;
   int infeasibility_window = 50;
   double infeasibility_threshold = 1e-3;
 
-  // Levenberg-Marquardt.
+  // Levenberg-Marquardt (q-step): damping lambda * max(diag(H), 1e-12),
+  // raised after a rejected step or a non-positive-definite matrix, at
+  // most max_damping_retries times per step.
   double initial_damping = 1e-4;
   int max_damping_retries = 10;
 
+  // Threads for objective evaluation and Jacobian assembly.  Results are
+  // bit-identical for any value.
   int num_threads = 1;
 
   // Per-iteration progress table; null = silent.
@@ -85,11 +116,13 @@ struct SolverOptions {
   std::string Validate() const;
 };
 
+// One constraint at the end of a solve.
 struct ConstraintReport {
   std::string name, type;
-  double violation = 0.0;  // verifier, metres
-  double dual_growth = 0.0;  // |u^k / k| over the detection window
-  double rho = 0.0;
+  double violation = 0.0;        // verifier, metres
+  double dual_growth = 0.0;      // detector's figure over its last window
+  double rho = 0.0;              // final penalty
+  double primal_residual = 0.0;  // |D_c(q) - z_c|
 };
 
 struct SolverSummary {
@@ -105,24 +138,42 @@ struct SolverSummary {
   std::vector<double> objective_history, primal_residual_history,
       dual_residual_history, rho_history, violation_history;
 
-  // Polishing.
-  bool polish_ran = false;
-  double polish_objective_change = 0.0;
-  double polish_max_displacement = 0.0;
+  // Polishing (the last successful run, or the last attempt).
+  bool polish_ran = false;        // attempted at least once
+  bool polish_succeeded = false;  // the returned trajectory is polished
+  int polish_iterations = 0;
+  double polish_objective_change = 0.0;  // objective after - before
+  double polish_max_displacement = 0.0;  // metres, largest position move
+
+  int inner_iterations = 0;  // accepted Levenberg-Marquardt steps in total
+  std::string warm_start;    // "used", "ignored: ..." or "" (cold start)
 
   // Time per phase, seconds.
-  double total_seconds = 0.0, objective_seconds = 0.0,
-         jacobian_seconds = 0.0, factorization_seconds = 0.0,
-         projection_seconds = 0.0, analysis_seconds = 0.0;
+  double total_seconds = 0.0, objective_seconds = 0.0, jacobian_seconds = 0.0,
+         factorization_seconds = 0.0, projection_seconds = 0.0,
+         analysis_seconds = 0.0;
   int num_factorizations = 0, num_analyses = 0;
 
+  // True when the returned trajectory is a finite iterate of the solver
+  // (every status but kInvalidInput; feasible only for kConverged).
   bool IsSolutionUsable() const;
+  // One line: status, iterations, objective, worst violation, time.
   std::string BriefReport() const;
+  // A table: options in effect are not repeated; problem size, per-phase
+  // times, residuals, polishing and per-constraint figures.
   std::string FullReport() const;
+
+  // Sizes, filled by Solve().
+  int num_variables = 0, num_constraint_rows = 0, num_constraints = 0;
+  int num_terms = 0, jacobian_nonzeros = 0, normal_nonzeros = 0;
+  double final_primal_residual = 0.0, final_dual_residual = 0.0;
 };
 
-// The ADMM state, for warm starts: z, u and rho per constraint row/block.
-// Filled by Solve(); passed back in, it resumes from where it stopped.
+// The ADMM state, for warm starts: z and u per constraint row (constraints
+// in problem order, rows in term order), rho per constraint.  Filled by
+// Solve(); passed back in with the same problem (or one with the same
+// constraint rows), it resumes from where it stopped.  A state whose sizes
+// do not match is ignored (summary.warm_start says so).
 struct SolverState {
   std::vector<double> z, u, rho;
   bool empty() const { return z.empty(); }
@@ -131,7 +182,11 @@ struct SolverState {
 // Solves `problem` from the initial guess in *trajectory (its fixed
 // positions are overwritten with the problem's) and writes the result
 // there.  When `state` is not null and not empty, ADMM resumes from it; on
-// return it holds the final state.
+// return it holds the final state.  The problem is non-const because
+// constraints may append terms (Constraint::UpdateTerms).  kConverged
+// means the ADMM residuals met their tolerances, the q-step was stationary
+// and vigil::Verify measured the returned trajectory within
+// feasibility_tolerance.
 void Solve(const SolverOptions& options, Problem* problem,
            Trajectory* trajectory, SolverSummary* summary,
            SolverState* state = nullptr);

@@ -1,1 +1,16 @@
-# Sources of the solver part of libvigil.
+# Sources of the solver part of libvigil (ADMM planner, paper section IV).
+# CHOLMOD is linked PRIVATE to vigil by the top-level CMakeLists.txt.
+target_sources(vigil PRIVATE
+  admm.cc
+  admm_constraints.cc
+  infeasibility_detector.cc
+  normal_matrix.cc
+  penalty.cc
+  polish.cc
+  q_step.cc
+  residuals.cc
+  solver_options.cc
+  solver_summary.cc
+  sparse_cholesky.cc
+  stacked_jacobian.cc
+  variable_layout.cc)

@@ -1,0 +1,427 @@
+#include "solver/admm.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <ostream>
+
+#include "solver/penalty.h"
+#include "solver/polish.h"
+
+namespace vigil::internal {
+namespace {
+
+constexpr int kPolishRetryInterval = 5;
+
+double ObjectiveAt(const Problem& problem, const Trajectory& q,
+                   const SolverOptions& options) {
+  EvaluateOptions evaluate;
+  evaluate.num_threads = options.num_threads;
+  double sum = 0.0;
+  for (int i = 0; i < problem.num_objective_terms(); ++i) {
+    sum += problem.objective_term(i).Evaluate(q, nullptr, evaluate);
+  }
+  return sum;
+}
+
+}  // namespace
+
+Admm::Admm(const SolverOptions& options, Problem* problem,
+           Trajectory* trajectory, SolverSummary* summary, SolverState* state)
+    : options_(options),
+      problem_(*problem),
+      q_(*trajectory),
+      summary_(*summary),
+      state_(state),
+      start_(std::chrono::steady_clock::now()),
+      num_constraints_(problem->num_constraints()),
+      layout_(*problem),
+      q_step_(*problem, layout_, options, &times_),
+      detector_(options.infeasibility_window, options.infeasibility_threshold) {
+}
+
+double Admm::Seconds() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                       start_)
+      .count();
+}
+
+int Admm::constraint_rows() const { return rows_->num_rows(); }
+
+std::vector<double> Admm::AdmmValuesAt(const Trajectory& q) {
+  StackedValues values;
+  jacobian_->Evaluate(q, false, &values);
+  std::vector<double> w;
+  rows_->Transform(&values, false, &w);
+  return w;
+}
+
+// z and u on the stacked rows of separable constraints (zero elsewhere),
+// for polishing, which works on D itself.
+void Admm::ExpandToStackedRows(std::vector<double>* z,
+                               std::vector<double>* u) const {
+  const int rows = num_constraints_ > 0
+                       ? jacobian_->function_row_end(num_constraints_ - 1)
+                       : 0;
+  z->assign(rows, 0.0);
+  u->assign(rows, 0.0);
+  for (int c = 0; c < num_constraints_; ++c) {
+    if (rows_->scalar(c)) continue;
+    const int from = rows_->row_begin(c);
+    const int count = rows_->row_end(c) - from;
+    const int to = jacobian_->function_row_begin(c);
+    std::copy_n(z_.begin() + from, count, z->begin() + to);
+    std::copy_n(u_.begin() + from, count, u->begin() + to);
+  }
+}
+
+double Admm::RhoMean() const {
+  if (rho_.empty()) return 0.0;
+  double log_sum = 0.0;
+  for (const double r : rho_) log_sum += std::log(r);
+  return std::exp(log_sum / static_cast<double>(rho_.size()));
+}
+
+void Admm::BuildStructure() {
+  ScopedTimer timer(&times_.analysis);
+  std::vector<const StencilFunction*> functions;
+  for (int c = 0; c < num_constraints_; ++c) {
+    functions.push_back(&problem_.constraint(c));
+  }
+  for (int i = 0; i < problem_.num_objective_terms(); ++i) {
+    if (const StencilFunction* r = problem_.objective_term(i).residuals()) {
+      functions.push_back(r);
+    }
+  }
+  jacobian_ = std::make_unique<StackedJacobian>(std::move(functions), layout_,
+                                                options_.num_threads);
+  rows_ = std::make_unique<AdmmConstraints>(problem_, *jacobian_);
+  normal_ = std::make_unique<NormalMatrix>(*jacobian_, layout_);
+  if (normal_->size() > 0) {
+    cholesky_.Analyze(normal_->size(), normal_->col_ptr().data(),
+                      normal_->row_index().data());
+  }
+  ++times_.num_analyses;
+  q_step_.Bind(jacobian_.get(), rows_.get(), normal_.get(), &cholesky_);
+}
+
+// Appends the terms that constraints add for the current trajectory; rows of
+// existing terms keep their z and u, new rows start at z = P(D), u = 0.
+void Admm::RefreshTerms() {
+  bool added = false;
+  for (int c = 0; c < num_constraints_; ++c) {
+    added |= problem_.mutable_constraint(c).UpdateTerms(q_);
+  }
+  if (!added && jacobian_) return;
+  std::vector<int> old_begin, old_end;
+  for (int c = 0; rows_ && c < num_constraints_; ++c) {
+    old_begin.push_back(rows_->row_begin(c));
+    old_end.push_back(rows_->row_end(c));
+  }
+  const bool had_structure = static_cast<bool>(jacobian_);
+  BuildStructure();
+  if (!had_structure) return;
+  const std::vector<double> w = AdmmValuesAt(q_);
+  std::vector<double> z(constraint_rows()), u(constraint_rows(), 0.0);
+  for (int c = 0; c < num_constraints_; ++c) {
+    std::copy(u_.begin() + old_begin[c], u_.begin() + old_end[c],
+              u.begin() + rows_->row_begin(c));
+  }
+  std::vector<double> v(constraint_rows());
+  for (size_t r = 0; r < v.size(); ++r) v[r] = w[r] + u[r];
+  rows_->Project(v.data(), z.data());
+  for (int c = 0; c < num_constraints_; ++c) {
+    std::copy(z_.begin() + old_begin[c], z_.begin() + old_end[c],
+              z.begin() + rows_->row_begin(c));
+  }
+  z_ = std::move(z);
+  u_ = std::move(u);
+  z_prev_ = z_;
+  target_.resize(z_.size());
+  detector_.Reset(*rows_, u_, rho_, residuals_.primal());
+}
+
+void Admm::InitializeDuals() {
+  const int m = constraint_rows();
+  if (state_ != nullptr && !state_->empty()) {
+    const bool sizes_match =
+        static_cast<int>(state_->z.size()) == m &&
+        static_cast<int>(state_->u.size()) == m &&
+        static_cast<int>(state_->rho.size()) == num_constraints_;
+    if (sizes_match && AllFinite(state_->z) && AllFinite(state_->u) &&
+        AllFinite(state_->rho)) {
+      z_ = state_->z;
+      u_ = state_->u;
+      rho_ = state_->rho;
+      for (double& r : rho_)
+        r = std::clamp(r, options_.min_rho, options_.max_rho);
+      summary_.warm_start = "used";
+    } else {
+      summary_.warm_start = "ignored: the state has " +
+                            std::to_string(state_->z.size()) + " rows and " +
+                            std::to_string(state_->rho.size()) +
+                            " penalties, the problem " + std::to_string(m) +
+                            " and " + std::to_string(num_constraints_) +
+                            (sizes_match ? " (non-finite values)" : "");
+    }
+  }
+  if (z_.empty() && m > 0) {
+    const std::vector<double> w = AdmmValuesAt(q_);
+    z_.resize(m);
+    rows_->Project(w.data(), z_.data());
+    u_.assign(m, 0.0);
+    rho_.assign(num_constraints_, options_.initial_rho);
+  }
+  z_prev_ = z_;
+  target_.resize(m);
+  detector_.Reset(*rows_, u_, rho_, std::numeric_limits<double>::infinity());
+}
+
+void Admm::UpdateDuals() {
+  ScopedTimer timer(&times_.projection);
+  const std::vector<double>& w = q_step_.current().admm_values;
+  z_prev_ = z_;
+  for (size_t r = 0; r < u_.size(); ++r) u_[r] += w[r];  // u holds v = w + u
+  rows_->Project(u_.data(), z_.data());
+  for (size_t r = 0; r < u_.size(); ++r) u_[r] -= z_[r];
+}
+
+void Admm::Run() {
+  summary_ = SolverSummary();
+  if (std::string error = options_.Validate(); !error.empty()) {
+    summary_.status = SolverStatus::kInvalidInput;
+    summary_.message = "invalid options: " + error;
+    return;
+  }
+  if (!q_.SameShape(problem_.NewTrajectory())) {
+    summary_.status = SolverStatus::kInvalidInput;
+    summary_.message = "the trajectory's shape does not match the problem";
+    return;
+  }
+  problem_.ApplyFixedPositions(&q_);
+  if (!AllFinite(q_.data())) {
+    summary_.status = SolverStatus::kInvalidInput;
+    summary_.message = "the initial trajectory has non-finite values";
+    return;
+  }
+  RefreshTerms();
+  InitializeDuals();
+  last_finite_ = q_;
+  summary_.initial_objective = ObjectiveAt(problem_, q_, options_);
+  if (layout_.num_variables() == 0) {
+    report_ = Verify(problem_, q_);
+    Finish(report_.worst <= options_.feasibility_tolerance
+               ? SolverStatus::kConverged
+               : SolverStatus::kInfeasible,
+           "no free positions: the fixed trajectory was only verified");
+    return;
+  }
+  if (options_.log) {
+    *options_.log << "iter   objective     primal       dual         rho"
+                     "          violation    inner  time(s)\n";
+  }
+  for (int k = 1; k <= options_.max_iterations; ++k) {
+    if (Iterate(k) == Next::kStop) return;
+  }
+  Finish(SolverStatus::kMaxIterations,
+         "reached max_iterations = " + std::to_string(options_.max_iterations));
+}
+
+Admm::Next Admm::Iterate(int k) {
+  for (int r = 0; r < constraint_rows(); ++r) target_[r] = z_[r] - u_[r];
+  const QStepResult step = q_step_.Run(rho_, target_, &q_);
+  summary_.inner_iterations += step.iterations;
+  summary_.iterations = k;
+  if (step.numerical_failure || !AllFinite(q_.data())) {
+    q_ = last_finite_;
+    Finish(SolverStatus::kNumericalFailure,
+           step.message.empty() ? "non-finite iterate" : step.message);
+    return Next::kStop;
+  }
+  last_finite_ = q_;
+  UpdateDuals();
+  residuals_.Compute(*rows_, q_step_.current().stacked,
+                     q_step_.current().admm_values, layout_.num_variables(), z_,
+                     z_prev_, u_, rho_, options_);
+  report_ = Verify(problem_, q_);
+  RecordIteration(k);
+  if (CheckConvergence(step.stationary) == Next::kStop) return Next::kStop;
+  if (options_.detect_infeasibility && num_constraints_ > 0 &&
+      detector_.Record(*rows_, u_, rho_, residuals_.primal(),
+                       residuals_.primal_tolerance()) &&
+      report_.worst > options_.feasibility_tolerance) {
+    Finish(SolverStatus::kInfeasible,
+           "the duals of the constraints listed grow linearly while the "
+           "primal residual stalls");
+    return Next::kStop;
+  }
+  if (CallbacksAskToStop(k)) {
+    Finish(SolverStatus::kUserStop, "a callback asked to stop");
+    return Next::kStop;
+  }
+  if (Seconds() >= options_.time_limit_seconds) {
+    Finish(SolverStatus::kTimeLimit, "reached time_limit_seconds");
+    return Next::kStop;
+  }
+  if (k % options_.rho_update_interval == 0) {
+    AdaptPenalty(options_, residuals_, *rows_, &rho_, &u_);
+  }
+  if (std::getenv("X_DEBUG")) {
+    std::printf(
+        "   dbg k=%d lambda=%.3e grad=%.3e stat=%d inner=%d conv=%d ptol=%.3e "
+        "dtol=%.3e |",
+        k, q_step_.damping(), step.gradient_norm, step.stationary,
+        step.iterations, residuals_.Converged(), residuals_.primal_tolerance(),
+        residuals_.dual_tolerance());
+    for (int c = 0; c < num_constraints_; ++c) {
+      std::printf(" %s r=%.2e/%.2e s=%.2e/%.2e rho=%.2e;",
+                  problem_.constraint(c).name().c_str(),
+                  residuals_.constraints()[c].primal,
+                  residuals_.constraints()[c].primal_tolerance,
+                  residuals_.constraints()[c].dual,
+                  residuals_.constraints()[c].dual_tolerance, rho_[c]);
+    }
+    std::printf("\n");
+  }
+  RefreshTerms();
+  return Next::kContinue;
+}
+
+Admm::Next Admm::CheckConvergence(bool stationary) {
+  if (!residuals_.Converged() || !stationary) return Next::kContinue;
+  if (report_.worst <= options_.feasibility_tolerance) {
+    Finish(SolverStatus::kConverged,
+           "residuals, stationarity and verifier "
+           "within tolerance");
+    return Next::kStop;
+  }
+  if (!options_.polish ||
+      summary_.iterations - last_polish_iteration_ < kPolishRetryInterval) {
+    return Next::kContinue;
+  }
+  last_polish_iteration_ = summary_.iterations;
+  PolishSettings settings;
+  settings.tolerance = options_.feasibility_tolerance;
+  settings.margin = options_.polish_margin;
+  settings.max_iterations = options_.max_polish_iterations;
+  const double before = ObjectiveAt(problem_, q_, options_);
+  std::vector<double> z, u;
+  ExpandToStackedRows(&z, &u);
+  const PolishResult polish =
+      Polish(problem_, layout_, *jacobian_, normal_.get(), &cholesky_,
+             num_constraints_, z, u, settings, &times_, &q_);
+  summary_.polish_ran = true;
+  summary_.polish_succeeded = polish.success;
+  summary_.polish_iterations = polish.iterations;
+  summary_.polish_max_displacement = polish.max_displacement;
+  summary_.polish_objective_change =
+      polish.success ? ObjectiveAt(problem_, q_, options_) - before : 0.0;
+  if (!polish.success) return Next::kContinue;
+  Finish(SolverStatus::kConverged,
+         "residuals and stationarity within tolerance; polished to "
+         "feasibility");
+  return Next::kStop;
+}
+
+void Admm::RecordIteration(int k) {
+  const PointEvaluation& current = q_step_.current();
+  summary_.objective_history.push_back(current.objective);
+  summary_.primal_residual_history.push_back(residuals_.primal());
+  summary_.dual_residual_history.push_back(residuals_.dual());
+  summary_.rho_history.push_back(RhoMean());
+  summary_.violation_history.push_back(report_.worst);
+  if (!options_.log) return;
+  char line[160];
+  std::snprintf(line, sizeof(line),
+                "%4d  %12.6e  %11.4e  %11.4e  %11.4e  %11.4e  %5d  %7.3f\n", k,
+                current.objective, residuals_.primal(), residuals_.dual(),
+                RhoMean(), report_.worst, summary_.inner_iterations, Seconds());
+  *options_.log << line;
+}
+
+bool Admm::CallbacksAskToStop(int k) {
+  if (options_.callbacks.empty()) return false;
+  IterationSummary it;
+  it.iteration = k;
+  it.objective = q_step_.current().objective;
+  it.primal_residual = residuals_.primal();
+  it.dual_residual = residuals_.dual();
+  it.rho = RhoMean();
+  it.worst_violation = report_.worst;
+  it.seconds = Seconds();
+  it.trajectory = &q_;
+  bool stop = false;
+  for (const IterationCallback& callback : options_.callbacks) {
+    stop |= callback(it) == CallbackResult::kStop;
+  }
+  return stop;
+}
+
+void Admm::Finish(SolverStatus status, const std::string& message) {
+  summary_.status = status;
+  summary_.message = message;
+  if (!summary_.warm_start.empty() && summary_.warm_start != "used") {
+    summary_.message += "; warm start " + summary_.warm_start;
+  }
+  summary_.final_objective = ObjectiveAt(problem_, q_, options_);
+  const VerificationReport report = Verify(problem_, q_);
+  summary_.worst_violation = report.worst;
+  summary_.final_primal_residual = residuals_.primal();
+  summary_.final_dual_residual = residuals_.dual();
+  summary_.num_variables = layout_.num_variables();
+  summary_.num_constraints = num_constraints_;
+  summary_.num_constraint_rows = constraint_rows();
+  summary_.num_terms = jacobian_->num_terms();
+  summary_.jacobian_nonzeros = jacobian_->num_nonzeros();
+  summary_.normal_nonzeros = normal_->num_nonzeros();
+  summary_.constraints.clear();
+  for (int c = 0; c < num_constraints_; ++c) {
+    const Constraint& constraint = problem_.constraint(c);
+    ConstraintReport row;
+    row.name = constraint.name();
+    row.type = constraint.type();
+    for (const ConstraintViolation& v : report.constraints) {
+      if (v.name == row.name) row.violation = v.violation;
+    }
+    if (c < static_cast<int>(detector_.growth().size())) {
+      row.dual_growth = detector_.growth()[c];
+    }
+    row.rho = rho_[c];
+    if (c < static_cast<int>(residuals_.constraints().size())) {
+      row.primal_residual = residuals_.constraints()[c].primal;
+    }
+    summary_.constraints.push_back(row);
+  }
+  if (status == SolverStatus::kInfeasible) {
+    for (const int c : detector_.at_fault()) {
+      summary_.infeasible_constraints.push_back(problem_.constraint(c).name());
+    }
+  }
+  summary_.objective_seconds = times_.objective;
+  summary_.jacobian_seconds = times_.jacobian;
+  summary_.factorization_seconds = times_.factorization;
+  summary_.projection_seconds = times_.projection;
+  summary_.analysis_seconds = times_.analysis;
+  summary_.num_factorizations = times_.num_factorizations;
+  summary_.num_analyses = times_.num_analyses;
+  if (state_ != nullptr) {
+    state_->z = z_;
+    state_->u = u_;
+    state_->rho = rho_;
+  }
+  summary_.total_seconds = Seconds();
+}
+
+}  // namespace vigil::internal
+
+namespace vigil {
+
+void Solve(const SolverOptions& options, Problem* problem,
+           Trajectory* trajectory, SolverSummary* summary, SolverState* state) {
+  internal::Admm admm(options, problem, trajectory, summary, state);
+  admm.Run();
+}
+
+}  // namespace vigil

@@ -1,0 +1,74 @@
+// The ADMM outer loop (Algorithm 1 with the generalisation of Eq. 7a-7c).
+#ifndef VIGIL_SOLVER_ADMM_H_
+#define VIGIL_SOLVER_ADMM_H_
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "solver/admm_constraints.h"
+#include "solver/infeasibility_detector.h"
+#include "solver/normal_matrix.h"
+#include "solver/phase_timer.h"
+#include "solver/q_step.h"
+#include "solver/residuals.h"
+#include "solver/sparse_cholesky.h"
+#include "solver/stacked_jacobian.h"
+#include "solver/variable_layout.h"
+#include "vigil/solver.h"
+#include "vigil/verifier.h"
+
+namespace vigil::internal {
+
+class Admm {
+ public:
+  Admm(const SolverOptions& options, Problem* problem, Trajectory* trajectory,
+       SolverSummary* summary, SolverState* state);
+  void Run();
+
+ private:
+  enum class Next { kContinue, kStop };
+
+  void BuildStructure();
+  void InitializeDuals();
+  void RefreshTerms();
+  void UpdateDuals();
+  std::vector<double> AdmmValuesAt(const Trajectory& q);
+  void ExpandToStackedRows(std::vector<double>* z,
+                           std::vector<double>* u) const;
+  Next Iterate(int k);
+  Next CheckConvergence(bool stationary);
+  void RecordIteration(int k);
+  bool CallbacksAskToStop(int k);
+  void Finish(SolverStatus status, const std::string& message);
+  double Seconds() const;
+  double RhoMean() const;
+  int constraint_rows() const;
+
+  const SolverOptions& options_;
+  Problem& problem_;
+  Trajectory& q_;
+  SolverSummary& summary_;
+  SolverState* state_;
+  std::chrono::steady_clock::time_point start_;
+  int num_constraints_;
+  VariableLayout layout_;
+  PhaseTimes times_;
+  std::unique_ptr<StackedJacobian> jacobian_;
+  std::unique_ptr<AdmmConstraints> rows_;
+  std::unique_ptr<NormalMatrix> normal_;
+  SparseCholesky cholesky_;
+  QStepSolver q_step_;
+  ResidualMeter residuals_;
+  InfeasibilityDetector detector_;
+  std::vector<double> z_, z_prev_, u_, rho_, target_;
+  Trajectory last_finite_;
+  VerificationReport report_;
+  int last_polish_iteration_ = -1000000;
+  bool finished_ = false;
+};
+
+}  // namespace vigil::internal
+
+#endif  // VIGIL_SOLVER_ADMM_H_

@@ -1,0 +1,91 @@
+// SolverSummary's reports.
+#include <cstdio>
+#include <string>
+
+#include "vigil/solver.h"
+
+namespace vigil {
+namespace {
+
+std::string Format(const char* format, auto... args) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof(buffer), format, args...);
+  return buffer;
+}
+
+}  // namespace
+
+bool SolverSummary::IsSolutionUsable() const {
+  return status != SolverStatus::kInvalidInput;
+}
+
+std::string SolverSummary::BriefReport() const {
+  return Format(
+      "Vigil ADMM: %s, %d iterations, objective %.6g -> %.6g, worst "
+      "violation %.3g m, %.3f s",
+      ToString(status), iterations, initial_objective, final_objective,
+      worst_violation, total_seconds);
+}
+
+std::string SolverSummary::FullReport() const {
+  std::string out = "\nSolver Summary (Vigil ADMM)\n\n";
+  out += Format("%-28s%16s\n", "", "value");
+  out += Format("%-28s%16d\n", "Free variables", num_variables);
+  out += Format("%-28s%16d\n", "Constraints", num_constraints);
+  out += Format("%-28s%16d\n", "Constraint rows", num_constraint_rows);
+  out += Format("%-28s%16d\n", "Terms", num_terms);
+  out += Format("%-28s%16d\n", "Jacobian non-zeros", jacobian_nonzeros);
+  out += Format("%-28s%16d\n", "Normal matrix non-zeros", normal_nonzeros);
+  out += "\n";
+  out += Format("%-28s%16d\n", "ADMM iterations", iterations);
+  out += Format("%-28s%16d\n", "Inner (LM) steps", inner_iterations);
+  out += Format("%-28s%16d\n", "Factorizations", num_factorizations);
+  out += Format("%-28s%16d\n", "Symbolic analyses", num_analyses);
+  out += Format("%-28s%16s\n", "Warm start",
+                warm_start.empty() ? "no" : warm_start.substr(0, 16).c_str());
+  out += "\n";
+  out += Format("%-28s%16.6e\n", "Initial objective", initial_objective);
+  out += Format("%-28s%16.6e\n", "Final objective", final_objective);
+  out += Format("%-28s%16.6e\n", "Primal residual", final_primal_residual);
+  out += Format("%-28s%16.6e\n", "Dual residual", final_dual_residual);
+  out += Format("%-28s%16.6e\n", "Worst violation (m)", worst_violation);
+  out += "\n";
+  out += Format("%-28s%16s\n", "Polish",
+                !polish_ran        ? "not run"
+                : polish_succeeded ? "succeeded"
+                                   : "failed");
+  if (polish_ran) {
+    out += Format("%-28s%16d\n", "  iterations", polish_iterations);
+    out +=
+        Format("%-28s%16.6e\n", "  objective change", polish_objective_change);
+    out += Format("%-28s%16.6e\n", "  max displacement (m)",
+                  polish_max_displacement);
+  }
+  out += "\nTime (in seconds):\n";
+  out += Format("%-28s%16.6f\n", "  Objective", objective_seconds);
+  out += Format("%-28s%16.6f\n", "  Jacobian", jacobian_seconds);
+  out += Format("%-28s%16.6f\n", "  Factorization", factorization_seconds);
+  out += Format("%-28s%16.6f\n", "  Projection", projection_seconds);
+  out += Format("%-28s%16.6f\n", "  Analysis", analysis_seconds);
+  out += Format("%-28s%16.6f\n", "Total", total_seconds);
+  if (!constraints.empty()) {
+    out += "\n";
+    out += Format("%-24s %-11s %12s %12s %12s %12s\n", "constraint", "type",
+                  "violation", "primal", "dual growth", "rho");
+    for (const ConstraintReport& c : constraints) {
+      out += Format("%-24s %-11s %12.4e %12.4e %12.4e %12.4e\n",
+                    c.name.substr(0, 24).c_str(), c.type.substr(0, 11).c_str(),
+                    c.violation, c.primal_residual, c.dual_growth, c.rho);
+    }
+  }
+  if (!infeasible_constraints.empty()) {
+    out += "\nConstraints at fault:";
+    for (const std::string& name : infeasible_constraints) out += " " + name;
+    out += "\n";
+  }
+  out += Format("\nTermination: %s", ToString(status));
+  out += " (" + message + ")\n";
+  return out;
+}
+
+}  // namespace vigil

@@ -1,0 +1,251 @@
+// Solve()'s contract: validation, callbacks, limits, determinism, warm
+// starts, numerical failure and the reports.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "paper_scenarios.h"
+#include "solver_test_problems.h"
+
+namespace vigil {
+namespace {
+
+using testing::AddPathEnergy;
+using testing::MakeAgent;
+
+// Two agents around a box, meeting on the way; path-energy objective.
+Problem DetourProblem() {
+  Problem problem(2, 30, 0.5);
+  problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(8, 0)));
+  problem.AddAgent(MakeAgent("b", {0, 2}, Eigen::Vector2d(8, 3)));
+  problem.AddZone(
+      "box", ConvexZone::Box(Eigen::Vector2d(3, -1), Eigen::Vector2d(5, 1)));
+  problem.AddMeeting("meet", 0, 1, StepWindow{12, 18}, 0.2);
+  AddPathEnergy(&problem);
+  return problem;
+}
+
+TEST(SolverOptions, DefaultsAreValid) {
+  EXPECT_EQ(SolverOptions().Validate(), "");
+}
+
+TEST(SolverOptions, MessagesNameFieldValueAndRule) {
+  SolverOptions options;
+  options.max_iterations = 0;
+  EXPECT_EQ(options.Validate(), "max_iterations = 0: must be >= 1");
+  options = SolverOptions();
+  options.rho_tau = 1.0;
+  EXPECT_EQ(options.Validate(), "rho_tau = 1: must be finite and > 1");
+  options = SolverOptions();
+  options.max_rho = 1e-9;
+  EXPECT_EQ(options.Validate().rfind("max_rho = ", 0), 0u);
+  options = SolverOptions();
+  options.feasibility_tolerance = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(options.Validate().rfind("feasibility_tolerance = nan", 0), 0u);
+  options = SolverOptions();
+  options.num_threads = 0;
+  EXPECT_EQ(options.Validate(), "num_threads = 0: must be >= 1");
+  options = SolverOptions();
+  options.callbacks.push_back(nullptr);
+  EXPECT_NE(options.Validate(), "");
+}
+
+TEST(Solve, InvalidOptionsLeaveTheTrajectoryAlone) {
+  Problem problem = DetourProblem();
+  SolverOptions options;
+  options.initial_damping = -1.0;
+  Trajectory q = problem.StraightLine();
+  const Trajectory before = q;
+  SolverSummary summary;
+  Solve(options, &problem, &q, &summary);
+  EXPECT_EQ(summary.status, SolverStatus::kInvalidInput);
+  EXPECT_FALSE(summary.IsSolutionUsable());
+  EXPECT_NE(summary.message.find("initial_damping = -1"), std::string::npos);
+  EXPECT_EQ(q.data(), before.data());
+}
+
+TEST(Solve, WrongTrajectoryShapeIsInvalidInput) {
+  Problem problem = DetourProblem();
+  Trajectory q(2, 10, 2);
+  SolverSummary summary;
+  Solve(SolverOptions(), &problem, &q, &summary);
+  EXPECT_EQ(summary.status, SolverStatus::kInvalidInput);
+}
+
+TEST(Solve, ConvergesFeasiblyAndReports) {
+  Problem problem = DetourProblem();
+  Trajectory q = problem.StraightLine();
+  SolverSummary summary;
+  std::ostringstream log;
+  SolverOptions options;
+  options.log = &log;
+  Solve(options, &problem, &q, &summary);
+  ASSERT_EQ(summary.status, SolverStatus::kConverged) << summary.FullReport();
+  EXPECT_LE(Verify(problem, q).worst, 1e-6);
+  EXPECT_TRUE(summary.IsSolutionUsable());
+  // One log line per iteration after the header.
+  int lines = 0;
+  for (const char c : log.str()) lines += c == '\n';
+  EXPECT_EQ(lines, summary.iterations + 1);
+  EXPECT_EQ(static_cast<int>(summary.objective_history.size()),
+            summary.iterations);
+  EXPECT_EQ(summary.violation_history.size(), summary.rho_history.size());
+  EXPECT_EQ(summary.BriefReport().find('\n'), std::string::npos);
+  EXPECT_NE(summary.BriefReport().find("CONVERGED"), std::string::npos);
+  const std::string full = summary.FullReport();
+  EXPECT_NE(full.find("Termination: CONVERGED"), std::string::npos);
+  EXPECT_NE(full.find("meet"), std::string::npos);
+  EXPECT_GT(summary.num_factorizations, 0);
+  EXPECT_EQ(summary.num_analyses, 1);
+  EXPECT_EQ(summary.constraints.size(),
+            static_cast<size_t>(problem.num_constraints()));
+}
+
+TEST(Solve, CallbackCanStop) {
+  Problem problem = DetourProblem();
+  Trajectory q = problem.StraightLine();
+  SolverOptions options;
+  int calls = 0;
+  options.callbacks.push_back([&](const IterationSummary& it) {
+    ++calls;
+    EXPECT_EQ(it.iteration, calls);
+    EXPECT_NE(it.trajectory, nullptr);
+    return it.iteration == 3 ? CallbackResult::kStop
+                             : CallbackResult::kContinue;
+  });
+  SolverSummary summary;
+  Solve(options, &problem, &q, &summary);
+  EXPECT_EQ(summary.status, SolverStatus::kUserStop);
+  EXPECT_EQ(summary.iterations, 3);
+  EXPECT_EQ(calls, 3);
+  EXPECT_TRUE(summary.IsSolutionUsable());
+}
+
+TEST(Solve, TimeLimitStops) {
+  Problem problem = DetourProblem();
+  Trajectory q = problem.StraightLine();
+  SolverOptions options;
+  options.time_limit_seconds = 1e-9;
+  SolverSummary summary;
+  Solve(options, &problem, &q, &summary);
+  EXPECT_EQ(summary.status, SolverStatus::kTimeLimit);
+  EXPECT_EQ(summary.iterations, 1);
+}
+
+TEST(Solve, MaxIterationsStops) {
+  Problem problem = DetourProblem();
+  Trajectory q = problem.StraightLine();
+  SolverOptions options;
+  options.max_iterations = 4;
+  SolverSummary summary;
+  Solve(options, &problem, &q, &summary);
+  EXPECT_EQ(summary.status, SolverStatus::kMaxIterations);
+  EXPECT_EQ(summary.iterations, 4);
+}
+
+Trajectory SolveWithThreads(int threads, int iterations) {
+  Problem problem = testing::PaperBaseline();
+  testing::AddPaperTest2(&problem);
+  Trajectory q = problem.StraightLine();
+  SolverOptions options;
+  options.num_threads = threads;
+  options.max_iterations = iterations;
+  SolverSummary summary;
+  Solve(options, &problem, &q, &summary);
+  return q;
+}
+
+TEST(Solve, BitIdenticalForOneAndTwoThreadsAndAcrossRuns) {
+  const Trajectory one = SolveWithThreads(1, 30);
+  const Trajectory again = SolveWithThreads(1, 30);
+  const Trajectory two = SolveWithThreads(2, 30);
+  EXPECT_EQ(one.data(), again.data());
+  EXPECT_EQ(one.data(), two.data());
+}
+
+TEST(Solve, WarmStartResumesWithFewerIterations) {
+  Problem problem = DetourProblem();
+  Trajectory q = problem.StraightLine();
+  SolverState state;
+  SolverSummary cold;
+  Solve(SolverOptions(), &problem, &q, &cold, &state);
+  ASSERT_EQ(cold.status, SolverStatus::kConverged) << cold.FullReport();
+  EXPECT_FALSE(state.empty());
+  SolverSummary warm;
+  Solve(SolverOptions(), &problem, &q, &warm, &state);
+  EXPECT_EQ(warm.status, SolverStatus::kConverged) << warm.FullReport();
+  EXPECT_EQ(warm.warm_start, "used");
+  EXPECT_LT(warm.iterations, cold.iterations);
+  EXPECT_LE(Verify(problem, q).worst, 1e-6);
+}
+
+TEST(Solve, MismatchedWarmStartIsIgnoredAndSaid) {
+  Problem problem = DetourProblem();
+  Trajectory q = problem.StraightLine();
+  SolverState state;
+  state.z = {1.0, 2.0};
+  state.u = {0.0, 0.0};
+  state.rho = {1.0};
+  SolverOptions options;
+  options.max_iterations = 3;
+  SolverSummary summary;
+  Solve(options, &problem, &q, &summary, &state);
+  EXPECT_EQ(summary.warm_start.rfind("ignored", 0), 0u);
+  EXPECT_NE(summary.message.find("ignored"), std::string::npos);
+}
+
+// Finite for its first `finite_calls` evaluations, then NaN.
+class FailingObjective : public ObjectiveTerm {
+ public:
+  explicit FailingObjective(int finite_calls) : finite_calls_(finite_calls) {}
+  std::string name() const override { return "failing"; }
+  double Evaluate(const Trajectory& q, double* gradient,
+                  const EvaluateOptions& = {}) const override {
+    const bool fail = ++calls_ > finite_calls_;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    if (gradient) {
+      for (size_t i = 0; i < q.data().size(); ++i) {
+        gradient[i] += fail ? nan : 0.01 * q.data()[i];
+      }
+    }
+    double cost = 0.0;
+    for (const double x : q.data()) cost += 0.005 * x * x;
+    return fail ? nan : cost;
+  }
+
+ private:
+  int finite_calls_;
+  mutable int calls_ = 0;
+};
+
+TEST(Solve, NonFiniteObjectiveStopsWithTheLastFiniteIterate) {
+  for (const int finite_calls : {0, 12}) {
+    Problem problem(2, 10, 0.5);
+    problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(3, 0)));
+    problem.AddZone(
+        "box", ConvexZone::Box(Eigen::Vector2d(1, -1), Eigen::Vector2d(2, 1)));
+    problem.AddObjectiveTerm(std::make_unique<FailingObjective>(finite_calls));
+    Trajectory q = problem.StraightLine();
+    SolverSummary summary;
+    Solve(SolverOptions(), &problem, &q, &summary);
+    EXPECT_EQ(summary.status, SolverStatus::kNumericalFailure)
+        << finite_calls << ": " << summary.FullReport();
+    for (const double x : q.data()) EXPECT_TRUE(std::isfinite(x));
+    EXPECT_TRUE(summary.IsSolutionUsable());
+  }
+}
+
+TEST(ToString, NamesEveryStatus) {
+  EXPECT_STREQ(ToString(SolverStatus::kConverged), "CONVERGED");
+  EXPECT_STREQ(ToString(SolverStatus::kInfeasible), "INFEASIBLE");
+  EXPECT_STREQ(ToString(SolverStatus::kMaxIterations), "MAX_ITERATIONS");
+  EXPECT_STREQ(ToString(SolverStatus::kTimeLimit), "TIME_LIMIT");
+  EXPECT_STREQ(ToString(SolverStatus::kUserStop), "USER_STOP");
+  EXPECT_STREQ(ToString(SolverStatus::kNumericalFailure), "NUMERICAL_FAILURE");
+  EXPECT_STREQ(ToString(SolverStatus::kInvalidInput), "INVALID_INPUT");
+}
+
+}  // namespace
+}  // namespace vigil
