@@ -308,6 +308,18 @@ void Label(SvgWriter* svg, double x, double y, const std::string& text,
                text);
 }
 
+// A label beside a marker at (x, y): to its right when it fits inside the
+// plot, else to its left (so that it stays off the colour bar).
+void SideLabel(SvgWriter* svg, const Frame& frame, double x, double y,
+               double offset, const std::string& text) {
+  const double width = 6.5 * static_cast<double>(text.size());  // 11 px font
+  if (x + offset + width <= frame.left + frame.width()) {
+    Label(svg, x + offset, y, text);
+  } else {
+    Label(svg, x - offset, y, text, "end");
+  }
+}
+
 void DrawZones(const Scene& scene, const Frame& frame, SvgWriter* svg) {
   for (const ZoneConstraint* zone : scene.zones) {
     const auto outline =
@@ -361,8 +373,8 @@ void DrawWaypoints(const Problem& problem, const Scene& scene,
                                 SvgNumber(x), ",", SvgNumber(y - 3), "v6"})},
                  {"stroke", kInk},
                  {"stroke-width", "1.2"}});
-    Label(svg, x + r + 3, y - r - 2,
-          w->name() + AgentLabel(problem, w->agents()));
+    SideLabel(svg, frame, x, y - r - 2, r + 3,
+              w->name() + AgentLabel(problem, w->agents()));
   }
 }
 
@@ -394,9 +406,9 @@ void DrawMeetings(const Scene& scene, const Trajectory& q, const Frame& frame,
                   {"fill", "#ffffff"},
                   {"stroke", kInk},
                   {"stroke-width", "1.5"}});
-    Label(svg, x + 10, y - 8,
-          SvgJoin({m->name(), " @ t=", Format("%g", best * dt), " s (",
-                   Format("%.2g", best_distance), " m)"}));
+    SideLabel(svg, frame, x, y - 8, 10,
+              SvgJoin({m->name(), " @ t=", Format("%g", best * dt), " s (",
+                       Format("%.2g", best_distance), " m)"}));
   }
 }
 
@@ -445,10 +457,8 @@ void DrawAgents(const Problem& problem, const Trajectory& q, const Frame& frame,
                           {"fill", fixed ? fill : "none"},
                           {"stroke", kInk},
                           {"stroke-width", fixed ? "1.5" : "2.5"}});
-    // Name by the start, on the side that stays inside the plot.
-    const bool right_half = frame.X(s.x()) > frame.left + 0.8 * frame.width();
-    Label(svg, frame.X(s.x()) + (right_half ? -9 : 9), frame.Y(s.y()) - 8,
-          problem.agent(a).name, right_half ? "end" : "start");
+    SideLabel(svg, frame, frame.X(s.x()), frame.Y(s.y()) - 8, 9,
+              problem.agent(a).name);
     svg->Close();
   }
 }
