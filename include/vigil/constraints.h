@@ -1,6 +1,9 @@
 // The built-in constraints (paper section VI).  Most users add them through
 // Problem's Add* methods; the classes are public so that tools (verifier,
-// renderer) can read their parameters.
+// renderer) can read their parameters.  Constructors throw
+// std::invalid_argument on bad parameters (dimension other than 2 or 3,
+// negative radius, ...).  Term lists, values and projections are documented
+// in docs/constraints.md.
 #ifndef VIGIL_CONSTRAINTS_H_
 #define VIGIL_CONSTRAINTS_H_
 
@@ -45,10 +48,15 @@ struct ZoneOptions {
   bool segments = true;  // also keep each segment q_j -> q_{j+1} outside
 };
 
-// No agent inside a convex zone: at each position (Eq. 24-28) and, by
-// default, on each segment between consecutive positions.  A term's value is
-// the deepest penetration of its segment (or position), max over the
-// segment of min_k (b_k - n_k . p); Z = {d <= -margin}.
+// No agent inside a convex zone (Eq. 24-28, extended to segments).  With
+// options.segments (the default) one term per agent and segment
+// q_j -> q_{j+1}, j = 0..T-1, which covers its end positions too; otherwise
+// one term per agent and position j = 0..T.  A term's value is the deepest
+// penetration of its segment (or position), max over the segment of
+// min_k (b_k - n_k . p), found exactly; Z = {d <= -margin}.  The Jacobian
+// uses the linear-programming duals of that max-min (exact where the
+// maximum is unique); a segment running through the zone is pushed out
+// sideways.  Formulas: docs/constraints.md.
 class ZoneConstraint : public SeparableConstraint {
  public:
   ZoneConstraint(std::string name, ConvexZone zone, int num_agents, int horizon,
