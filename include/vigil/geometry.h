@@ -12,12 +12,17 @@ namespace vigil {
 // to face k's plane.
 class ConvexZone {
  public:
-  // Axis-aligned box min < p < max (2-D or 3-D).
+  // Axis-aligned box min < p < max (2-D or 3-D); faces x-, x+, y-, y+(, z-,
+  // z+).  Throws std::invalid_argument unless min < max on every axis.
   static ConvexZone Box(const Eigen::VectorXd& min, const Eigen::VectorXd& max);
-  // 2-D convex polygon, vertices in any order.  Throws std::invalid_argument
-  // when fewer than 3 distinct vertices, collinear, or not convex.
+  // 2-D convex polygon, vertices in any order (CCW, CW or shuffled;
+  // duplicates and mid-edge vertices are dropped).  Throws
+  // std::invalid_argument when fewer than 3 distinct vertices, collinear, or
+  // not convex.
   static ConvexZone Polygon(const std::vector<Eigen::Vector2d>& vertices);
-  // General half-spaces n_k . p < b_k.  Throws on zero or non-finite normals.
+  // General half-spaces n_k . p < b_k, stored as n_k/|n_k|, b_k/|n_k|.
+  // Throws std::invalid_argument on no faces, mismatched sizes or
+  // dimensions, zero or non-finite normals.
   static ConvexZone Halfspaces(const std::vector<Eigen::VectorXd>& normals,
                                const std::vector<double>& offsets);
 
@@ -27,12 +32,14 @@ class ConvexZone {
   const std::vector<double>& offsets() const { return offsets_; }
 
   // min_k (b_k - n_k . p): inside (> 0) it is the distance to the boundary.
+  // Throws std::invalid_argument if p has the wrong dimension.
   double Depth(const Eigen::VectorXd& p) const;
   bool Contains(const Eigen::VectorXd& p) const { return Depth(p) > 0.0; }
   // The same zone grown by `margin` on every face.
   ConvexZone Inflated(double margin) const;
   // For 2-D zones: the polygon's vertices counter-clockwise, clipped to a
-  // large box when the zone is unbounded.
+  // large box when the zone is unbounded (exact when bounded); empty for an
+  // empty zone.  Throws std::invalid_argument for a 3-D zone.
   std::vector<Eigen::Vector2d> PolygonVertices() const;
 
  private:
