@@ -67,7 +67,14 @@ INSTANTIATE_TEST_SUITE_P(AllModes, InformationGradientTest,
                                            Case{3, Fusion::kJoint, false},
                                            Case{3, Fusion::kJoint, true},
                                            Case{3, Fusion::kPerAgent, false},
-                                           Case{3, Fusion::kPerAgent, true}));
+                                           Case{3, Fusion::kPerAgent, true}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           const Case& c = info.param;
+                           return std::to_string(c.dim) + "D_" +
+                                  (c.fusion == Fusion::kJoint ? "joint"
+                                                              : "per_agent") +
+                                  (c.range ? "_range" : "_exact");
+                         });
 
 // Every measured position sits in the taper band [0.8 r, r] of the single
 // location, where only the smootherstep shapes the footprint.

@@ -64,7 +64,14 @@ INSTANTIATE_TEST_SUITE_P(
     AllModes, InformationReferenceTest,
     ::testing::Combine(::testing::Values(2, 3),
                        ::testing::Values(Fusion::kJoint, Fusion::kPerAgent),
-                       ::testing::Bool()));
+                       ::testing::Bool()),
+    [](const auto& info) {
+      const int dim = std::get<0>(info.param);
+      const bool joint = std::get<1>(info.param) == Fusion::kJoint;
+      const bool range = std::get<2>(info.param);
+      return std::to_string(dim) + "D_" + (joint ? "joint" : "per_agent") +
+             (range ? "_range" : "_exact");
+    });
 
 // A location visited at two steps far apart: the closed-form decay over the
 // gap and the final decay to the last measured step.
