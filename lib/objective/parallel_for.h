@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -25,8 +26,12 @@ void ParallelFor(int num_threads, int64_t n, F&& f) {
   std::vector<std::thread> pool;
   pool.reserve(chunks - 1);
   for (int64_t c = 1; c < chunks; ++c) {
-    pool.emplace_back(
-        [&f, &bound, c] { f(bound(c), bound(c + 1), static_cast<int>(c)); });
+    try {
+      pool.emplace_back(
+          [&f, &bound, c] { f(bound(c), bound(c + 1), static_cast<int>(c)); });
+    } catch (const std::system_error&) {
+      f(bound(c), bound(c + 1), static_cast<int>(c));  // no thread: run here
+    }
   }
   f(bound(0), bound(1), 0);
   for (auto& t : pool) t.join();
