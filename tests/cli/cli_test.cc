@@ -244,7 +244,8 @@ TEST_F(Cli, WarmStartsFromScenarioOrCommandLine) {
       Run({"solve", second.string(), "-o", Path("second.json").string(), "-v"}),
       0)
       << err_;
-  EXPECT_NE(err_.find("warm start from"), std::string::npos) << err_;
+  // Same constraints as the first solve: its ADMM state is reused too.
+  EXPECT_NE(err_.find("positions and solver state"), std::string::npos) << err_;
   // A missing initial plan says how to proceed; --straight-line ignores it.
   fs::remove(Path("first.json"));
   EXPECT_EQ(Run({"solve", second.string(), "-o", Path("x.json").string()}), 66);

@@ -191,6 +191,14 @@ TEST(ScenarioLoader, NameDefaultsToFileStem) {
   EXPECT_EQ(ParseScenario(text, "dir/my-mission.yaml").name, "my-mission");
 }
 
+TEST(ScenarioLoader, AbsoluteInitialPlanStaysAbsolute) {
+  const Scenario s = ParseScenario(
+      std::string(testing::kBaseScenario) + "initial: {plan: /plans/p.json}\n",
+      "dir/s.yaml");
+  ASSERT_TRUE(s.initial_plan.has_value());
+  EXPECT_EQ(*s.initial_plan, std::filesystem::path("/plans/p.json"));
+}
+
 TEST(ScenarioLoader, MapLocationsAndJointFusion) {
   const std::string text =
       std::string(testing::kBaseScenario) +
