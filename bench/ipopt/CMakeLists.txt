@@ -24,10 +24,14 @@ target_link_libraries(ipopt_peer_bench PRIVATE vigil_ipopt_peer
                       vigil_warnings)
 
 # Its test runs with the rest of the suite (ctest) when tests are built.
+# bench/ is configured before the top level calls enable_testing(), so
+# bench/CMakeLists.txt calls enable_testing() before add_subdirectory(ipopt);
+# without it ctest would not see this test.
 find_package(GTest 1.12 QUIET)
 if(VIGIL_BUILD_TESTS AND GTest_FOUND)
   add_executable(ipopt_trajectory_nlp_test trajectory_nlp_test.cc)
   target_link_libraries(ipopt_trajectory_nlp_test PRIVATE vigil_ipopt_peer
                         GTest::gtest_main vigil_warnings)
-  add_test(NAME ipopt_trajectory_nlp_test COMMAND ipopt_trajectory_nlp_test)
+  include(GoogleTest)
+  gtest_discover_tests(ipopt_trajectory_nlp_test DISCOVERY_TIMEOUT 60)
 endif()
