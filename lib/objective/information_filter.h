@@ -30,7 +30,7 @@ struct InformationModel {
   int num_locations;
   std::vector<double> coords;  // packed, location-major
   SensorFootprint footprint;
-  LocationIndex index;  // over coords; used only with a sensor range
+  LocationIndex index;  // over coords (which it points to); range only
   double process_noise;
   double beta;
   double weight;
@@ -48,16 +48,15 @@ class PositionTerms {
   // One event at location c: softmax weight p of c, A = dY_T/dY_j and
   // B = d2Y_T/dY_j^2 of its update, dinfo = 2 d(K G)/du.
   void Add(const double* c, double p, double a, double b, double dinfo);
-  // Adds -weight * gradient to g (dimension entries) and, when curvature
-  // was requested, the projected block to block (row-major).
+  // Adds dCost/dx to g (dimension entries) when g is not null, and the
+  // projected block to block (row-major) when block is not null.
   void Finish(double* g, double* block);
 
  private:
   const InformationModel& model_;
   const double* x_;
   bool curvature_;
-  double grad_[3] = {0, 0, 0};
-  double mean_[3] = {0, 0, 0};  // sum p A grad g
+  double grad_[3] = {0, 0, 0};  // sum p A v: dCost/dx = -weight grad_
   double hess_[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
 };
 
