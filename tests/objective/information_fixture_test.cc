@@ -89,5 +89,29 @@ TEST(InformationFixtures, ReproduceStoredMapsAndObjectives) {
   }
 }
 
+// The fixtures also hold an independent recomputation with one joint filter
+// (all agents' measurements of a step added in the same update).
+TEST(InformationFixtures, JointFilterMatchesIndependentRecomputation) {
+  const auto files = FixtureFiles();
+  if (files.empty()) GTEST_SKIP() << "no fixtures in " << VIGIL_FIXTURES_DIR;
+  InformationOptions options = ToolboxOptions();
+  options.fusion = Fusion::kJoint;
+  const InformationObjective objective(options);
+  for (const fs::path& path : files) {
+    SCOPED_TRACE(path.filename().string());
+    std::ifstream in(path);
+    const nlohmann::json fixture = nlohmann::json::parse(in);
+    const auto& joint =
+        fixture.at("independent_recomputation_python").at("joint_filter");
+    const Trajectory q = ReadTrajectory(fixture.at("final_trajectory"));
+    const InformationStatistics s = objective.Statistics(q);
+    EXPECT_NEAR(s.min, joint.at("min").get<double>(), 1e-9);
+    EXPECT_NEAR(s.max, joint.at("max").get<double>(), 1e-9);
+    EXPECT_NEAR(s.mean, joint.at("mean").get<double>(), 1e-9);
+    EXPECT_NEAR(objective.Evaluate(q, nullptr),
+                joint.at("objective").get<double>(), 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace vigil
