@@ -63,6 +63,12 @@ void WriteFileAtomically(const std::filesystem::path& path,
     ::unlink(temporary.c_str());
     Fail(path, "rename", error);
   }
+  // Make the rename itself durable (best effort: the file is complete).
+  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
+  if (dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
+  }
 }
 
 }  // namespace vigil

@@ -41,6 +41,13 @@ struct FixedPoint {
   std::string what;  // "start of agent 'r1'"
 };
 
+// A zone as read, to check waypoints against it.
+struct ReadZone {
+  std::string name, path;
+  ConvexZone zone;
+  double margin;
+};
+
 class Loader {
  public:
   Loader(const YAML::Node& root, const std::filesystem::path& source)
@@ -69,6 +76,7 @@ class Loader {
   int horizon_ = 1;
   double max_step_ = 1.0;
   std::vector<FixedPoint> fixed_points_;
+  std::vector<ReadZone> zones_;
 };
 
 void Loader::ReadHeader() {
@@ -201,6 +209,7 @@ void Loader::ReadObstacles(Problem* problem) {
     }
     const YamlField where = o.Has("name") ? o["name"] : o;
     AtField(where, [&] { return &problem->AddZone(name, zone, options); });
+    zones_.push_back({name, o.path(), zone, options.margin});
   }
 }
 
@@ -230,6 +239,16 @@ void Loader::ReadWaypoints(Problem* problem) {
     const StepWindow window = w.Has("window") ? w["window"].Window(horizon_)
                                               : StepWindow{0, horizon_};
     const int agent = w.Has("agent") ? AgentIndex(*problem, w["agent"]) : -1;
+    // Unreachable when the whole ball lies in a (grown) zone.
+    for (const ReadZone& z : zones_) {
+      if (z.zone.Depth(point) + z.margin > radius) {
+        std::ostringstream what;
+        what << "the ball of radius " << radius << " around " << Describe(point)
+             << " lies inside obstacle '" << z.name << "' (" << z.path
+             << "): the waypoint cannot be reached";
+        w["point"].Fail(what.str());
+      }
+    }
     const YamlField where = w.Has("name") ? w["name"] : w;
     AtField(where, [&] {
       return &problem->AddWaypoint(name, point, radius, window, agent);
@@ -328,7 +347,7 @@ void Loader::ReadMap(Problem* problem) {
   }
   if (map.Has("weight")) options.weight = map["weight"].NonNegativeNumber();
   const std::string invalid = options.Validate();
-  if (!invalid.empty()) map.Fail(invalid);
+  if (!invalid.empty()) map.FailAtNamedChild(invalid);
   AtField(map, [&] {
     return &problem->AddObjectiveTerm(
         std::make_unique<InformationObjective>(options));

@@ -69,7 +69,7 @@ void ReadSolverOptions(const YamlField& solver, SolverOptions* options) {
         f.member);
   }
   const std::string invalid = options->Validate();
-  if (!invalid.empty()) solver.Fail(invalid);
+  if (!invalid.empty()) solver.FailAtNamedChild(invalid);
 }
 
 }  // namespace vigil::internal

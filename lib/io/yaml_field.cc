@@ -77,6 +77,19 @@ void YamlField::FailAt(const YAML::Mark& mark, const std::string& what) const {
 
 void YamlField::Fail(const std::string& what) const { FailAt(mark_, what); }
 
+void YamlField::FailAtNamedChild(const std::string& message) const {
+  if (exists() && node_.IsMap()) {
+    for (const auto& entry : node_) {
+      const std::string key = entry.first.Scalar();
+      if (message.size() > key.size() && message.rfind(key, 0) == 0 &&
+          (message[key.size()] == ' ' || message[key.size()] == ':')) {
+        (*this)[key.c_str()].Fail(message);
+      }
+    }
+  }
+  Fail(message);
+}
+
 void YamlField::ExpectMap() const {
   if (!exists()) Fail("missing (expected a mapping)");
   if (!node_.IsMap()) Fail("expected a mapping, got " + TypeName(node_));

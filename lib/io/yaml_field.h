@@ -29,6 +29,10 @@ class YamlField {
   // Throws ScenarioError: "<file>:<line>:<col>: <path>: <what>".
   [[noreturn]] void Fail(const std::string& what) const;
 
+  // Fails at the child whose key starts `message` ("sigma = -1: ..."), as
+  // validators name their field first; at this field otherwise.
+  [[noreturn]] void FailAtNamedChild(const std::string& message) const;
+
   // Mappings.  CheckKeys fails on keys outside `allowed` (with a
   // suggestion for near misses) and on repeated keys.
   void ExpectMap() const;

@@ -191,6 +191,15 @@ TEST(ScenarioLoader, NameDefaultsToFileStem) {
   EXPECT_EQ(ParseScenario(text, "dir/my-mission.yaml").name, "my-mission");
 }
 
+TEST(ScenarioLoader, WaypointReachingOutOfAZoneIsAccepted) {
+  // Depth 1 + margin 0.2 < radius 1.3: part of the ball is outside.
+  EXPECT_NO_THROW(ParseScenario(
+      std::string(testing::kBaseScenario) +
+          "obstacles: [{box: {min: [1, 1], max: [3, 3]}, margin: 0.2}]\n"
+          "waypoints: [{point: [2, 2], radius: 1.3}]\n",
+      "w.yaml"));
+}
+
 TEST(ScenarioLoader, AbsoluteInitialPlanStaysAbsolute) {
   const Scenario s = ParseScenario(
       std::string(testing::kBaseScenario) + "initial: {plan: /plans/p.json}\n",
