@@ -6,6 +6,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "vigil/plan.h"
+#include "vigil/problem.h"
 #include "vigil/scenario.h"
 
 namespace vigil::cli {
@@ -22,6 +23,9 @@ int Guarded(const std::string& command, const std::function<int()>& body) {
     std::cerr << prefix << error.what() << "\n";
     return error.kind() == PlanError::Kind::kMissingFile ? kExitNoInput
                                                          : kExitDataError;
+  } catch (const ProblemError& error) {
+    std::cerr << prefix << error.what() << "\n";
+    return kExitDataError;
   } catch (const OutputError& error) {
     std::cerr << prefix << error.what() << "\n";
     return kExitCannotCreate;
