@@ -69,7 +69,7 @@ struct Scene {
   std::vector<const WaypointConstraint*> waypoints;
   std::vector<const MeetingConstraint*> meetings;
   std::optional<internal::HeatField> heat;
-  bool any_free_end = false;
+  bool any_free_end = false, any_goal = false;
 };
 
 Scene Gather(const Problem& problem, const Trajectory& q) {
@@ -89,7 +89,10 @@ Scene Gather(const Problem& problem, const Trajectory& q) {
   if (const InformationObjective* info = problem.information()) {
     scene.heat = internal::ComputeHeatField(*info, q);
   }
-  for (const Agent& a : problem.agents()) scene.any_free_end |= !a.goal;
+  for (const Agent& a : problem.agents()) {
+    scene.any_free_end |= !a.goal;
+    scene.any_goal |= a.goal.has_value();
+  }
   return scene;
 }
 
@@ -138,13 +141,26 @@ void DrawHeatMap(const internal::HeatField& heat, const Frame& frame,
   };
   svg->Open("g",
             {{"shape-rendering", "crispEdges"}, {"clip-path", "url(#plot)"}});
-  if (!heat.regular || heat.nx < 2 || heat.ny < 2) {
+  if (!heat.regular) {
+    // Scattered locations: discs of half the nearest-neighbour distance.
+    svg->Close();
+    svg->Open("g", {{"clip-path", "url(#plot)"}});
     for (size_t i = 0; i < heat.values.size(); ++i) {
-      const Vec2 p = heat.regular ? Vec2(heat.x0 + (i % heat.nx) * heat.spacing,
-                                         heat.y0 + (i / heat.nx) * heat.spacing)
-                                  : heat.points[i];
-      const double r = heat.regular ? 0.5 * heat.spacing : heat.radius;
       if (!std::isfinite(heat.values[i])) continue;
+      svg->Element("circle", {{"cx", SvgNumber(frame.X(heat.points[i].x()))},
+                              {"cy", SvgNumber(frame.Y(heat.points[i].y()))},
+                              {"r", SvgNumber(heat.radius * frame.scale)},
+                              {"fill", colour(heat.values[i])}});
+    }
+    svg->Close();
+    return;
+  }
+  if (heat.nx < 2 || heat.ny < 2) {  // a row or column: one cell per point
+    for (size_t i = 0; i < heat.values.size(); ++i) {
+      if (!std::isfinite(heat.values[i])) continue;
+      const double r = 0.5 * heat.spacing;
+      const Vec2 p(heat.x0 + (i % heat.nx) * heat.spacing,
+                   heat.y0 + (i / heat.nx) * heat.spacing);
       svg->Element("rect", {{"x", SvgNumber(frame.X(p.x() - r))},
                             {"y", SvgNumber(frame.Y(p.y() + r))},
                             {"width", SvgNumber(2 * r * frame.scale + 0.5)},
@@ -528,14 +544,16 @@ void DrawLegend(const Problem& problem, const Scene& scene, double x, double y,
                           {"stroke", kInk},
                           {"stroke-width", "1.5"}});
   y = DrawLegendRow(svg, x, y, "start");
-  svg->Element("rect", {{"x", SvgNumber(x + 6.5)},
-                        {"y", SvgNumber(y - 5.5)},
-                        {"width", "11"},
-                        {"height", "11"},
-                        {"fill", grey},
-                        {"stroke", kInk},
-                        {"stroke-width", "1.5"}});
-  y = DrawLegendRow(svg, x, y, "goal");
+  if (scene.any_goal) {
+    svg->Element("rect", {{"x", SvgNumber(x + 6.5)},
+                          {"y", SvgNumber(y - 5.5)},
+                          {"width", "11"},
+                          {"height", "11"},
+                          {"fill", grey},
+                          {"stroke", kInk},
+                          {"stroke-width", "1.5"}});
+    y = DrawLegendRow(svg, x, y, "goal");
+  }
   if (scene.any_free_end) {
     svg->Element("rect", {{"x", SvgNumber(x + 6.5)},
                           {"y", SvgNumber(y - 5.5)},
