@@ -298,6 +298,26 @@ obstacles: [{box: {min: [1, 0, 0.5], max: [1.5, 0.5, 1]}}]
   EXPECT_EQ(svg.find("final information"), std::string::npos);  // no map
 }
 
+TEST(RenderSvg, ScatteredLocationsAreDiscs) {
+  const Scenario s = ParseScenario(R"(format: vigil-scenario/1
+dimension: 2
+horizon: 4
+max_step: 2
+agents: [{name: a, start: [0, 0], goal: [2, 2]}]
+map: {locations: [[0, 2], [1, 1], [2, 0]]}
+)",
+                                   "s.yaml");
+  const Trajectory q = s.problem.StraightLine();
+  const auto field = internal::ComputeHeatField(*s.problem.information(), q);
+  EXPECT_FALSE(field.regular);
+  ASSERT_EQ(field.points.size(), 3u);
+  EXPECT_NEAR(field.radius, 0.5 * std::sqrt(2.0), 1e-12);
+  const std::string svg = RenderSvg(s.problem, q, {});
+  // Three map discs, the agent's start and 3 step dots, the legend's start.
+  EXPECT_EQ(Count(svg, "<circle"), 3 + 4 + 1);
+  EXPECT_EQ(svg.find("free end"), std::string::npos);
+}
+
 TEST(RenderSvg, RsvgReadsTheFigure) {
   if (std::system("rsvg-convert --version >/dev/null 2>&1") != 0) {
     GTEST_SKIP() << "rsvg-convert not installed";
