@@ -1,7 +1,5 @@
 // LoadScenario: scenario file -> checked Problem, options and start.
 #include <fstream>
-#include <functional>
-#include <map>
 #include <memory>
 #include <sstream>
 
