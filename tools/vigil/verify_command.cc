@@ -20,6 +20,10 @@ struct VerifyArgs {
 int RunVerify(const VerifyArgs& args) {
   const Scenario scenario = LoadScenario(args.scenario);
   const Plan plan = ReadPlan(args.plan);
+  if (!plan.scenario.empty() && plan.scenario != scenario.name) {
+    std::cerr << "vigil verify: note: " << args.plan << " was written for '"
+              << plan.scenario << "', not '" << scenario.name << "'\n";
+  }
   const Trajectory q =
       PlanTrajectoryFor(plan, scenario.problem, false, args.plan);
   const double tolerance =
