@@ -261,41 +261,66 @@ TEST_F(Cli, WarmStartsFromScenarioOrCommandLine) {
             64);
 }
 
-TEST_F(Cli, SigintStopsAtAnIterationAndWritesThePlan) {
+// Kills the child on the way out unless it was reaped: a failed assertion
+// must not leave a solver running.
+struct ChildGuard {
+  pid_t pid;
+  bool reaped = false;
+  ~ChildGuard() {
+    if (!reaped) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, nullptr, 0);
+    }
+  }
+};
+
+class CliSignal : public Cli, public ::testing::WithParamInterface<int> {};
+
+TEST_P(CliSignal, StopsAtAnIterationAndWritesThePlan) {
   const auto scenario = Write("long.yaml", kLong);
   const std::string plan = Path("p.json").string();
+  const std::string err = Path("stderr").string();
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    const std::string err = Path("stderr").string();
-    std::freopen(err.c_str(), "w", stderr);
-    std::freopen("/dev/null", "w", stdout);
+    if (!std::freopen(err.c_str(), "w", stderr) ||
+        !std::freopen("/dev/null", "w", stdout)) {
+      ::_exit(126);
+    }
     ::execl(VIGIL_CLI, VIGIL_CLI, "solve", scenario.c_str(), "-o", plan.c_str(),
             "-v", "--time-limit", "120", static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  // Wait until the solver has printed iterations, then interrupt.
+  ChildGuard guard{child};
+  // Wait until the solver has printed iterations, then signal.
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::seconds(60);
   int status = 0;
   for (;;) {
     ASSERT_EQ(::waitpid(child, &status, WNOHANG), 0)
-        << "vigil ended early: " << Read(Path("stderr"));
-    const std::string log = Read(Path("stderr"));
+        << "vigil ended early: " << Read(err);
+    const std::string log = Read(err);
     if (std::count(log.begin(), log.end(), '\n') >= 4 ||
         std::chrono::steady_clock::now() > deadline) {
       break;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  ASSERT_EQ(::kill(child, SIGINT), 0);
+  ASSERT_EQ(::kill(child, GetParam()), 0);
   ASSERT_EQ(::waitpid(child, &status, 0), child);
+  guard.reaped = true;
   ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
   EXPECT_EQ(WEXITSTATUS(status), 1);
   const auto json = ReadJson(plan);
   EXPECT_EQ(json["status"], ToString(SolverStatus::kUserStop));
   EXPECT_GE(json["iterations"].get<int>(), 1);
+  EXPECT_NE(Read(err).find("stopped by signal"), std::string::npos);
 }
+
+INSTANTIATE_TEST_SUITE_P(Cli, CliSignal, ::testing::Values(SIGINT, SIGTERM),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                           return info.param == SIGINT ? "Sigint" : "Sigterm";
+                         });
 
 }  // namespace
 }  // namespace vigil
