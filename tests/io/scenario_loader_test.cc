@@ -318,6 +318,18 @@ TEST(ScenarioLoader, PaperScenariosMatchThePaperSetup) {
   ASSERT_TRUE(t2.initial_plan.has_value());
   EXPECT_EQ(t2.initial_plan->filename(), "test1.plan.json");
   EXPECT_EQ(p.information()->options().fusion, Fusion::kPerAgent);
+  const auto& zone1 = Get<ZoneConstraint>(p, "zone1").zone();
+  EXPECT_TRUE(zone1.Contains(Eigen::Vector2d(7, 0)));
+  EXPECT_FALSE(zone1.Contains(Eigen::Vector2d(8.5, 0)));
+  EXPECT_FALSE(zone1.Contains(Eigen::Vector2d(7, 4.5)));
+  const auto& zone2 = Get<ZoneConstraint>(p, "zone2").zone();
+  EXPECT_TRUE(zone2.Contains(Eigen::Vector2d(1, 7)));
+  EXPECT_FALSE(zone2.Contains(Eigen::Vector2d(0.4, 7)));
+  const Scenario t1 = LoadScenario(dir / "test1.yaml");
+  EXPECT_FALSE(t1.initial_plan.has_value());  // straight-line start
+  EXPECT_EQ(t1.problem.FindConstraint("zone1"), nullptr);
+  EXPECT_NE(t1.problem.FindConstraint("bounds"), nullptr);
+  EXPECT_DOUBLE_EQ(t1.problem.default_max_step(), 0.5);
   const Scenario t3 = LoadScenario(dir / "test3.yaml");
   EXPECT_EQ(Get<MeetingConstraint>(t3.problem, "m13").window(),
             (StepWindow{33, 37}));
