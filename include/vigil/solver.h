@@ -58,7 +58,7 @@ struct SolverOptions {
   int max_inner_iterations = 5;
 
   // Penalty.  rho_c starts at initial_rho for every constraint block c.
-  double initial_rho = 1.0;
+  double initial_rho = 0.1;
   bool adaptive_rho = true;
   double rho_mu = 2.0;   // residual ratio that triggers a change (paper)
   double rho_tau = 1.4;  // factor of each change (paper)

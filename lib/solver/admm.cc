@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <ostream>
 
@@ -39,8 +38,8 @@ Admm::Admm(const SolverOptions& options, Problem* problem,
       num_constraints_(problem->num_constraints()),
       layout_(*problem),
       q_step_(*problem, layout_, options, &times_),
-      detector_(options.infeasibility_window, options.infeasibility_threshold) {
-}
+      detector_(options.infeasibility_window, options.infeasibility_threshold,
+                options.adaptive_rho, options.max_rho) {}
 
 double Admm::Seconds() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() -
@@ -266,24 +265,8 @@ Admm::Next Admm::Iterate(int k) {
     return Next::kStop;
   }
   if (k % options_.rho_update_interval == 0) {
-    AdaptPenalty(options_, residuals_, *rows_, &rho_, &u_);
-  }
-  if (std::getenv("X_DEBUG")) {
-    std::printf(
-        "   dbg k=%d lambda=%.3e grad=%.3e stat=%d inner=%d conv=%d ptol=%.3e "
-        "dtol=%.3e |",
-        k, q_step_.damping(), step.gradient_norm, step.stationary,
-        step.iterations, residuals_.Converged(), residuals_.primal_tolerance(),
-        residuals_.dual_tolerance());
-    for (int c = 0; c < num_constraints_; ++c) {
-      std::printf(" %s r=%.2e/%.2e s=%.2e/%.2e rho=%.2e;",
-                  problem_.constraint(c).name().c_str(),
-                  residuals_.constraints()[c].primal,
-                  residuals_.constraints()[c].primal_tolerance,
-                  residuals_.constraints()[c].dual,
-                  residuals_.constraints()[c].dual_tolerance, rho_[c]);
-    }
-    std::printf("\n");
+    AdaptPenalty(options_, residuals_, *rows_, &rho_, &u_, &previous_primal_,
+                 k);
   }
   RefreshTerms();
   return Next::kContinue;

@@ -62,7 +62,7 @@ class Admm {
   QStepSolver q_step_;
   ResidualMeter residuals_;
   InfeasibilityDetector detector_;
-  std::vector<double> z_, z_prev_, u_, rho_, target_;
+  std::vector<double> z_, z_prev_, u_, rho_, target_, previous_primal_;
   Trajectory last_finite_;
   VerificationReport report_;
   int last_polish_iteration_ = -1000000;

@@ -9,7 +9,9 @@
 // constraints).  It reports infeasibility when the total primal residual
 // stays above its tolerance and did not halve over the window while some
 // g_c exceeds the threshold without decaying (at least half its value in
-// the previous window); those constraints are the ones at fault.  The first
+// the previous window) while its rho climbed tenfold over the window (or
+// sits at max_rho; not required without adaptive rho); those constraints
+// are the ones at fault.  The first
 // window is not judged (it holds the transient from the initial guess) and
 // the verdict needs two consecutive suspicious windows.
 #ifndef VIGIL_SOLVER_INFEASIBILITY_DETECTOR_H_
@@ -24,8 +26,12 @@ namespace vigil::internal {
 
 class InfeasibilityDetector {
  public:
-  InfeasibilityDetector(int window, double threshold)
-      : window_(window), threshold_(threshold) {}
+  InfeasibilityDetector(int window, double threshold, bool adaptive_rho,
+                        double max_rho)
+      : window_(window),
+        threshold_(threshold),
+        adaptive_rho_(adaptive_rho),
+        max_rho_(max_rho) {}
 
   // Starts a new window from the current duals (after a structure change
   // too: rows were appended).
@@ -41,17 +47,24 @@ class InfeasibilityDetector {
 
   // g_c of the last closed window (0 before the first one closes).
   const std::vector<double>& growth() const { return growth_; }
-  // Constraints with g_c > threshold at the last closed window.
+  // Constraints at fault at the verdict: g_c > threshold without decay,
+  // plus the binding ones (multiplier |rho_c u_c| at least a tenth of the
+  // largest among the former).
   const std::vector<int>& at_fault() const { return at_fault_; }
 
  private:
+  void AddBinding(const AdmmConstraints& admm, std::span<const double> u,
+                  std::span<const double> rho);
+
   int window_;
   double threshold_;
+  bool adaptive_rho_;
+  double max_rho_;
   int count_ = 0;
   int windows_closed_ = 0;
   bool previous_suspicious_ = false;
   double primal_at_start_ = 0.0;
-  std::vector<double> y_start_, rho_sum_, growth_;
+  std::vector<double> y_start_, rho_sum_, rho_start_, growth_;
   std::vector<int> at_fault_;
 };
 

@@ -5,6 +5,9 @@
 namespace vigil::internal {
 namespace {
 
+// Scalar rows are judged every this many iterations.
+constexpr int kScalarInterval = 5;
+
 // The factor by which rho should change for residuals (r, s).
 double Factor(const SolverOptions& options, double r, double s,
               double r_tolerance, double s_tolerance) {
@@ -18,7 +21,9 @@ double Factor(const SolverOptions& options, double r, double s,
 
 bool AdaptPenalty(const SolverOptions& options, const ResidualMeter& residuals,
                   const AdmmConstraints& admm, std::vector<double>* rho,
-                  std::vector<double>* u) {
+                  std::vector<double>* u, std::vector<double>* previous_primal,
+                  int iteration) {
+  previous_primal->resize(rho->size(), 0.0);
   if (!options.adaptive_rho) return false;
   const double shared =
       Factor(options, residuals.primal(), residuals.dual(),
@@ -26,10 +31,18 @@ bool AdaptPenalty(const SolverOptions& options, const ResidualMeter& residuals,
   bool changed = false;
   for (size_t c = 0; c < rho->size(); ++c) {
     const ConstraintResidual& rc = residuals.constraints()[c];
-    const double factor = options.per_constraint_rho
-                              ? Factor(options, rc.primal, rc.dual,
-                                       rc.primal_tolerance, rc.dual_tolerance)
-                              : shared;
+    const int c_index = static_cast<int>(c);
+    double factor = options.per_constraint_rho
+                        ? Factor(options, rc.primal, rc.dual,
+                                 rc.primal_tolerance, rc.dual_tolerance)
+                        : shared;
+    if (admm.scalar(c_index)) {
+      if (iteration % kScalarInterval != 0) continue;
+      const bool stalled = rc.primal > rc.primal_tolerance &&
+                           rc.primal > 0.5 * (*previous_primal)[c];
+      factor = stalled ? options.rho_tau : 1.0;
+      (*previous_primal)[c] = rc.primal;
+    }
     const double old_rho = (*rho)[c];
     const double new_rho =
         std::clamp(old_rho * factor, options.min_rho, options.max_rho);
@@ -37,7 +50,6 @@ bool AdaptPenalty(const SolverOptions& options, const ResidualMeter& residuals,
     changed = true;
     (*rho)[c] = new_rho;
     const double scale = old_rho / new_rho;
-    const int c_index = static_cast<int>(c);
     for (int r = admm.row_begin(c_index); r < admm.row_end(c_index); ++r) {
       (*u)[r] *= scale;
     }

@@ -18,10 +18,16 @@ namespace vigil::internal {
 // their tolerances keeps its rho.  With per_constraint_rho each constraint
 // uses its own residuals, else all share the totals.  The scaled duals u
 // are multiplied by rho_old / rho_new so that rho u is unchanged.
+// A scalar (distance) row has z pinned at 0 while violated, so its dual
+// residual is 0 and the rule above would raise its rho every iteration
+// (x1.4^k); it follows the method-of-multipliers rule instead: every 5
+// iterations, rho *= tau when its residual is above tolerance and did not
+// halve since the last such check (`previous_primal`, updated here).
 // Returns true when some rho changed.
 bool AdaptPenalty(const SolverOptions& options, const ResidualMeter& residuals,
                   const AdmmConstraints& admm, std::vector<double>* rho,
-                  std::vector<double>* u);
+                  std::vector<double>* u, std::vector<double>* previous_primal,
+                  int iteration);
 
 }  // namespace vigil::internal
 

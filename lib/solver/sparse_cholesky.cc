@@ -3,7 +3,6 @@
 #include <cholmod.h>
 
 #include <algorithm>
-#include <cstdlib>
 
 namespace vigil::internal {
 
@@ -22,8 +21,7 @@ struct SparseCholesky::Impl {
     // CHOLMOD_AUTO: supernodal when the factor is dense enough for BLAS to
     // pay (CHOLMOD's flop/nnz switch); the small banded normal matrices of
     // short horizons factor ~30x faster simplicially (measured).
-    common.supernodal =
-        std::getenv("X_SUPER") ? CHOLMOD_SUPERNODAL : CHOLMOD_AUTO;
+    common.supernodal = CHOLMOD_AUTO;
     common.final_ll = 1;
     common.quick_return_if_not_posdef = 1;
     common.print = 0;  // NOT_POSDEF is expected and handled by the caller

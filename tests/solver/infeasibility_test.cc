@@ -92,28 +92,28 @@ TEST(Infeasibility, GoalOutOfReachOfTheTravelBoundIsReported) {
   EXPECT_TRUE(Lists(summary, "travel/a")) << summary.FullReport();
 }
 
-// A waypoint at (3, 0) and a box around it of half-width h.
+// A box above the straight path from (0, 0) to (6, 0) and a waypoint.
 Problem WaypointAndZoneProblem(Eigen::Vector2d point) {
   Problem problem(2, 20, 0.5);
   problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(6, 0)));
   problem.AddZone(
-      "box", ConvexZone::Box(Eigen::Vector2d(2, -1), Eigen::Vector2d(4, 1)));
+      "box", ConvexZone::Box(Eigen::Vector2d(2, 0.5), Eigen::Vector2d(4, 2.5)));
   problem.AddWaypoint("visit", point, 0.1, StepWindow{0, 20});
   AddPathEnergy(&problem);
   return problem;
 }
 
 TEST(Infeasibility, WaypointInsideAZoneIsReported) {
-  Problem problem = WaypointAndZoneProblem({3, 0});
+  Problem problem = WaypointAndZoneProblem({3, 1.5});
   Trajectory q;
   const SolverSummary summary = SolveFromStraightLine(&problem, &q);
   ASSERT_EQ(summary.status, SolverStatus::kInfeasible) << summary.FullReport();
-  EXPECT_TRUE(Lists(summary, "visit") || Lists(summary, "box"))
-      << summary.FullReport();
+  EXPECT_TRUE(Lists(summary, "visit")) << summary.FullReport();
+  EXPECT_TRUE(Lists(summary, "box")) << summary.FullReport();
 }
 
-TEST(Infeasibility, WaypointNextToAZoneConverges) {
-  Problem problem = WaypointAndZoneProblem({3, 1.3});
+TEST(Infeasibility, WaypointJustOutsideAZoneConverges) {
+  Problem problem = WaypointAndZoneProblem({3, 0.3});
   Trajectory q;
   const SolverSummary summary = SolveFromStraightLine(&problem, &q);
   EXPECT_EQ(summary.status, SolverStatus::kConverged) << summary.FullReport();

@@ -3,6 +3,7 @@
 // measured by vigil::Verify on the returned trajectory.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <iostream>
 
 #include "paper_scenarios.h"
@@ -18,25 +19,6 @@ struct Outcome {
 Outcome SolvePaper(Problem* problem, Trajectory q) {
   SolverOptions options;
   if (std::getenv("VIGIL_SOLVER_LOG")) options.log = &std::cout;
-  if (const char* v = std::getenv("X_INNER"))
-    options.max_inner_iterations = std::atoi(v);
-  if (const char* v = std::getenv("X_RHO")) options.initial_rho = std::atof(v);
-  if (const char* v = std::getenv("X_PER"))
-    options.per_constraint_rho = std::atoi(v);
-  if (const char* v = std::getenv("X_ADAPT"))
-    options.adaptive_rho = std::atoi(v);
-  if (const char* v = std::getenv("X_PABS"))
-    options.primal_tolerance_abs = std::atof(v);
-  if (const char* v = std::getenv("X_PREL"))
-    options.primal_tolerance_rel = std::atof(v);
-  if (const char* v = std::getenv("X_DABS"))
-    options.dual_tolerance_abs = std::atof(v);
-  if (const char* v = std::getenv("X_DREL"))
-    options.dual_tolerance_rel = std::atof(v);
-  if (const char* v = std::getenv("X_INTERVAL"))
-    options.rho_update_interval = std::atoi(v);
-  if (const char* v = std::getenv("X_MAXIT"))
-    options.max_iterations = std::atoi(v);
   Outcome out;
   Solve(options, problem, &q, &out.summary);
   out.q = q;

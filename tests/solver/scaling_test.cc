@@ -28,24 +28,33 @@ Endpoints RandomEndpoints(std::mt19937* rng) {
   return out;
 }
 
-// Boxes at least `clearance` away from every start and goal.
+// Boxes at least `clearance` away from every start and goal that the
+// straight-line paths (the initial guess) enter by at most `max_cut`: a
+// local method cannot choose a side for a path through a box's middle
+// (docs/algorithm.md, limitations), so paths may only cut corners.
 std::vector<ConvexZone> RandomBoxes(const Endpoints& ends, int count,
                                     std::mt19937* rng) {
   std::uniform_real_distribution<double> corner(2.0, kSide - 6.0);
   std::uniform_real_distribution<double> size(1.5, 4.0);
   std::vector<ConvexZone> boxes;
-  const double clearance = 2.0;
+  const double clearance = 2.0, max_cut = 0.3;
   while (static_cast<int>(boxes.size()) < count) {
     const Eigen::Vector2d lo(corner(*rng), corner(*rng));
     const Eigen::Vector2d hi = lo + Eigen::Vector2d(size(*rng), size(*rng));
+    const ConvexZone box = ConvexZone::Box(lo, hi);
     bool clear = true;
     for (int a = 0; a < kAgents && clear; ++a) {
       for (const Eigen::Vector2d& p : {ends.starts[a], ends.goals[a]}) {
         const Eigen::Vector2d nearest = p.cwiseMax(lo).cwiseMin(hi);
         if ((p - nearest).norm() < clearance) clear = false;
       }
+      for (int i = 0; i <= 400 && clear; ++i) {
+        const double s = i / 400.0;
+        const Eigen::VectorXd p = (1 - s) * ends.starts[a] + s * ends.goals[a];
+        if (box.Depth(p) > max_cut) clear = false;
+      }
     }
-    if (clear) boxes.push_back(ConvexZone::Box(lo, hi));
+    if (clear) boxes.push_back(box);
   }
   return boxes;
 }
