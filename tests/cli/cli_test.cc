@@ -324,3 +324,37 @@ INSTANTIATE_TEST_SUITE_P(Cli, CliSignal, ::testing::Values(SIGINT, SIGTERM),
 
 }  // namespace
 }  // namespace vigil
+
+namespace vigil {
+namespace {
+
+TEST_F(Cli, GenerateWritesAReproducibleLoadableScenario) {
+  const std::string a = Path("a.yaml").string(), b = Path("b.yaml").string();
+  ASSERT_EQ(Run({"generate", "--agents", "6", "--steps", "30", "--seed", "4",
+                 "-o", a}),
+            0)
+      << err_;
+  ASSERT_EQ(Run({"generate", "--agents", "6", "--steps", "30", "--seed", "4",
+                 "-o", b}),
+            0);
+  EXPECT_EQ(Read(a), Read(b));
+  EXPECT_NE(Read(a).find("format: vigil-scenario/1"), std::string::npos);
+  // The generated file is accepted by the other commands: verify its
+  // straight-line solve output exists after a short solve.
+  EXPECT_NE(Run({"solve", a, "-o", Path("p.json").string(),
+                 "--max-iterations", "2"}),
+            65)
+      << err_;
+  EXPECT_TRUE(fs::exists(Path("p.json")));
+  EXPECT_EQ(Run({"generate", "--agents", "0", "--steps", "30", "-o",
+                 Path("c.yaml").string()}),
+            64);
+  EXPECT_NE(err_.find("agents"), std::string::npos) << err_;
+  EXPECT_FALSE(fs::exists(Path("c.yaml")));
+  EXPECT_EQ(Run({"generate", "--agents", "3", "--steps", "30", "-o",
+                 Path("no/such/folder/c.yaml").string()}),
+            73);
+}
+
+}  // namespace
+}  // namespace vigil

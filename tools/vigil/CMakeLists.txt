@@ -1,6 +1,7 @@
 # `vigil`: solve, verify and render scenarios from the command line.
 add_executable(vigil_cli
   command_guard.cc
+  generate_command.cc
   main.cc
   plan_figure.cc
   render_command.cc

@@ -14,6 +14,7 @@ using Runner = std::function<int()>;
 Runner AddSolveCommand(CLI::App* app);
 Runner AddVerifyCommand(CLI::App* app);
 Runner AddRenderCommand(CLI::App* app);
+Runner AddGenerateCommand(CLI::App* app);
 
 // Runs `body`; prints "vigil <command>: <message>" to stderr and returns the
 // matching exit code for ScenarioError, PlanError, OutputError and others.

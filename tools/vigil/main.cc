@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   const Runner solve = AddSolveCommand(&app);
   const Runner verify = AddVerifyCommand(&app);
   const Runner render = AddRenderCommand(&app);
+  const Runner generate = AddGenerateCommand(&app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -27,5 +28,6 @@ int main(int argc, char** argv) {
   }
   if (app.got_subcommand("solve")) return solve();
   if (app.got_subcommand("verify")) return verify();
+  if (app.got_subcommand("generate")) return generate();
   return render();
 }
