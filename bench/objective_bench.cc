@@ -1,6 +1,6 @@
 // One value + gradient evaluation of the information objective (joint
 // fusion, sensor range 3 m, 1 m grid) across problem sizes, and with the map
-// grown at a fixed team.  The counter ns_per_agent_step must stay flat.
+// grown at a fixed team.  The counter s_per_agent_step must stay flat.
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -22,14 +22,14 @@ void EvaluateObjective(benchmark::State& state, BenchProblem& p) {
     benchmark::DoNotOptimize(objective.Evaluate(q, gradient.data(), options));
     benchmark::ClobberMemory();
   }
-  const double agent_steps =
-      static_cast<double>(q.num_agents()) * q.horizon();
+  const double agent_steps = static_cast<double>(q.num_agents()) * q.horizon();
   state.counters["agent_steps"] = agent_steps;
-  state.counters["locations"] = static_cast<double>(
-      p.scenario.problem.information()->locations().size());
-  state.counters["ns_per_agent_step"] = benchmark::Counter(
-      agent_steps * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
-                              benchmark::Counter::kInvert);
+  state.counters["locations"] =
+      static_cast<double>(p.scenario.problem.information()->locations().size());
+  // Seconds per agent-step (shown with an SI prefix, e.g. 750n = 750 ns).
+  state.counters["s_per_agent_step"] = benchmark::Counter(
+      agent_steps, benchmark::Counter::kIsIterationInvariantRate |
+                       benchmark::Counter::kInvert);
 }
 
 void BM_ObjectiveGradient(benchmark::State& state) {
