@@ -79,7 +79,15 @@ struct SolverOptions {
   double primal_tolerance_rel = 1e-4;
   double dual_tolerance_abs = 1e-5;
   double dual_tolerance_rel = 1e-3;
-  double feasibility_tolerance = 1e-6;  // metres, on the trajectory itself
+  double feasibility_tolerance = 1e-6;
+  // Acceptable level (as IPOPT's): when the residual tests hold with their
+  // tolerances multiplied by acceptable_residual_factor for
+  // acceptable_iterations consecutive iterations, ADMM is deemed stalled
+  // near a solution (typically oscillating at kinks); the trajectory is
+  // polished and, when the verifier accepts it, the solve ends kConverged
+  // with summary.acceptable_level set.  acceptable_iterations = 0 disables.
+  double acceptable_residual_factor = 30.0;
+  int acceptable_iterations = 10;  // metres, on the trajectory itself
 
   // Polishing: once the residuals meet their tolerances but the verifier
   // still sees a violation, move the trajectory the least amount onto the
@@ -145,8 +153,9 @@ struct SolverSummary {
   double polish_objective_change = 0.0;  // objective after - before
   double polish_max_displacement = 0.0;  // metres, largest position move
 
-  int inner_iterations = 0;  // accepted Levenberg-Marquardt steps in total
-  std::string warm_start;    // "used", "ignored: ..." or "" (cold start)
+  int inner_iterations = 0;       // accepted Levenberg-Marquardt steps in total
+  bool acceptable_level = false;  // converged at the acceptable level
+  std::string warm_start;         // "used", "ignored: ..." or "" (cold start)
 
   // Time per phase, seconds.
   double total_seconds = 0.0, objective_seconds = 0.0, jacobian_seconds = 0.0,

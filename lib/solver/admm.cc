@@ -273,11 +273,23 @@ Admm::Next Admm::Iterate(int k) {
 }
 
 Admm::Next Admm::CheckConvergence(bool stationary) {
-  if (!residuals_.Converged() || !stationary) return Next::kContinue;
+  const bool strict = residuals_.Converged() && stationary;
+  acceptable_count_ = residuals_.Converged(options_.acceptable_residual_factor)
+                          ? acceptable_count_ + 1
+                          : 0;
+  const bool acceptable = options_.acceptable_iterations > 0 &&
+                          acceptable_count_ >= options_.acceptable_iterations;
+  if (!strict && !acceptable) return Next::kContinue;
+  summary_.acceptable_level = !strict;
+  const std::string level =
+      strict ? "residuals and stationarity within tolerance"
+             : "residuals within " +
+                   std::to_string(options_.acceptable_residual_factor) +
+                   " x tolerance for " +
+                   std::to_string(options_.acceptable_iterations) +
+                   " iterations (acceptable level)";
   if (report_.worst <= options_.feasibility_tolerance) {
-    Finish(SolverStatus::kConverged,
-           "residuals, stationarity and verifier "
-           "within tolerance");
+    Finish(SolverStatus::kConverged, level + "; verifier within tolerance");
     return Next::kStop;
   }
   if (!options_.polish ||
@@ -302,9 +314,7 @@ Admm::Next Admm::CheckConvergence(bool stationary) {
   summary_.polish_objective_change =
       polish.success ? ObjectiveAt(problem_, q_, options_) - before : 0.0;
   if (!polish.success) return Next::kContinue;
-  Finish(SolverStatus::kConverged,
-         "residuals and stationarity within tolerance; polished to "
-         "feasibility");
+  Finish(SolverStatus::kConverged, level + "; polished to feasibility");
   return Next::kStop;
 }
 
@@ -345,6 +355,7 @@ bool Admm::CallbacksAskToStop(int k) {
 void Admm::Finish(SolverStatus status, const std::string& message) {
   summary_.status = status;
   summary_.message = message;
+  if (status != SolverStatus::kConverged) summary_.acceptable_level = false;
   if (!summary_.warm_start.empty() && summary_.warm_start != "used") {
     summary_.message += "; warm start " + summary_.warm_start;
   }

@@ -66,6 +66,7 @@ class Admm {
   Trajectory last_finite_;
   VerificationReport report_;
   int last_polish_iteration_ = -1000000;
+  int acceptable_count_ = 0;
   bool finished_ = false;
 };
 

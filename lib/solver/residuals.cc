@@ -68,10 +68,10 @@ void ResidualMeter::Compute(
       options.dual_tolerance_rel * std::sqrt(SquaredNorm(scale_sum_));
 }
 
-bool ResidualMeter::Converged() const {
-  if (dual_ > dual_tolerance_) return false;
+bool ResidualMeter::Converged(double scale) const {
+  if (dual_ > scale * dual_tolerance_) return false;
   for (const ConstraintResidual& c : constraints_) {
-    if (c.primal > c.primal_tolerance) return false;
+    if (c.primal > scale * c.primal_tolerance) return false;
   }
   return true;
 }

@@ -36,7 +36,8 @@ class ResidualMeter {
   // Every constraint's primal residual within its own tolerance (so that a
   // constraint with large values, such as keep-in bounds on positions, does
   // not loosen the others') and the total dual residual within tolerance.
-  bool Converged() const;
+  // With `scale`, every tolerance is multiplied by it.
+  bool Converged(double scale = 1.0) const;
   const std::vector<ConstraintResidual>& constraints() const {
     return constraints_;
   }

@@ -85,6 +85,12 @@ std::string SolverOptions::Validate() const {
             "the absolute or the relative dual tolerance must be > 0");
   c.Require(Positive(feasibility_tolerance), "feasibility_tolerance",
             feasibility_tolerance, "must be finite and > 0");
+  c.Require(std::isfinite(acceptable_residual_factor) &&
+                acceptable_residual_factor >= 1.0,
+            "acceptable_residual_factor", acceptable_residual_factor,
+            "must be finite and >= 1");
+  c.Require(acceptable_iterations >= 0, "acceptable_iterations",
+            acceptable_iterations, "must be >= 0");
   c.Require(NonNegative(polish_margin), "polish_margin", polish_margin,
             "must be finite and >= 0");
   c.Require(max_polish_iterations >= 1, "max_polish_iterations",

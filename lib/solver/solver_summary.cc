@@ -49,6 +49,8 @@ std::string SolverSummary::FullReport() const {
   out += Format("%-28s%16.6e\n", "Primal residual", final_primal_residual);
   out += Format("%-28s%16.6e\n", "Dual residual", final_dual_residual);
   out += Format("%-28s%16.6e\n", "Worst violation (m)", worst_violation);
+  out += Format("%-28s%16s\n", "Acceptable level",
+                acceptable_level ? "yes" : "no");
   out += "\n";
   out += Format("%-28s%16s\n", "Polish",
                 !polish_ran        ? "not run"

@@ -27,7 +27,9 @@ Outcome SolvePaper(Problem* problem, Trajectory q) {
             << " max " << stats.max << " mean " << stats.mean << ", polish "
             << (out.summary.polish_succeeded ? "yes" : "no")
             << " (max displacement " << out.summary.polish_max_displacement
-            << " m)\n";
+            << " m, objective change " << out.summary.polish_objective_change
+            << ")" << (out.summary.acceptable_level ? ", acceptable level" : "")
+            << "\n";
   return out;
 }
 
@@ -39,21 +41,39 @@ void ExpectFeasible(const Problem& problem, const Outcome& out) {
   EXPECT_DOUBLE_EQ(report.worst, out.summary.worst_violation);
 }
 
-TEST(PaperExperiments, ChainOfThreeTests) {
+// Each stage re-runs the ones before it (the chain is deterministic), so
+// that the three experiments pass or fail on their own.
+Outcome Test1(Problem* problem) {
+  return SolvePaper(problem, problem->StraightLine());
+}
+
+Outcome Test2(Problem* problem) {
+  const Outcome test1 = Test1(problem);
+  testing::AddPaperTest2(problem);
+  return SolvePaper(problem, test1.q);
+}
+
+TEST(PaperExperiments, Test1TravelAndBoundsFromStraightLine) {
   Problem problem = testing::PaperBaseline();
-  const Outcome test1 = SolvePaper(&problem, problem.StraightLine());
-  std::cout << "  authors' test 1: min 1.85 max 5.51\n";
-  ExpectFeasible(problem, test1);
+  const Outcome out = Test1(&problem);
+  std::cout << "  authors' test 1: min 1.85 max 5.51 (objective 1.5606)\n";
+  ExpectFeasible(problem, out);
+}
 
-  testing::AddPaperTest2(&problem);
-  const Outcome test2 = SolvePaper(&problem, test1.q);
-  std::cout << "  authors' test 2: min 1.46 max 7.26\n";
-  ExpectFeasible(problem, test2);
+TEST(PaperExperiments, Test2BoxesAndMeetingFromTest1) {
+  Problem problem = testing::PaperBaseline();
+  const Outcome out = Test2(&problem);
+  std::cout << "  authors' test 2: min 1.46 max 7.26 (objective 1.7387)\n";
+  ExpectFeasible(problem, out);
+}
 
+TEST(PaperExperiments, Test3WaypointAndSecondMeetingFromTest2) {
+  Problem problem = testing::PaperBaseline();
+  const Outcome test2 = Test2(&problem);
   testing::AddPaperTest3(&problem);
-  const Outcome test3 = SolvePaper(&problem, test2.q);
-  std::cout << "  authors' test 3: min 1.3 max 10.0 (different horizon)\n";
-  ExpectFeasible(problem, test3);
+  const Outcome out = SolvePaper(&problem, test2.q);
+  std::cout << "  authors' test 3: min 1.3 max 10.0 (78-step horizon)\n";
+  ExpectFeasible(problem, out);
 }
 
 }  // namespace
