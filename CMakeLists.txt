@@ -20,6 +20,9 @@ option(VIGIL_BUILD_EXAMPLES "Build the example programs" ON)
 option(VIGIL_WERROR "Treat warnings as errors" OFF)
 
 include(GNUInstallDirs)
+if(VIGIL_BUILD_TESTS)
+  enable_testing()  # before examples/, which register a test too
+endif()
 include(cmake/VigilDependencies.cmake)
 
 # Warnings for our own targets only (not for third-party headers).
@@ -57,7 +60,6 @@ if(VIGIL_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 if(VIGIL_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 
