@@ -7,8 +7,14 @@ cd "$(dirname "$0")/.."
 out=${1:-results/paper}
 
 tools/setup.sh
-cmake --preset release -DVIGIL_BUILD_TESTS=OFF -DVIGIL_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build --preset release --target vigil_cli -j "$(nproc)" >/dev/null
+log=$(mktemp)
+if ! { cmake --preset release && cmake --build --preset release \
+         --target vigil_cli -j "$(nproc)"; } >"$log" 2>&1; then
+  tail -n 40 "$log" >&2
+  echo "run_paper: the build failed (full log: $log)" >&2
+  exit 1
+fi
+rm -f "$log"
 vigil=build/release/tools/vigil/vigil
 mkdir -p "$out"
 
