@@ -96,6 +96,14 @@ struct SolverOptions {
   double polish_margin = 1e-5;  // metres (units of D)
   int max_polish_iterations = 30;
 
+  // Presolve (docs/algorithm.md): before iterating, each union constraint
+  // (meeting, waypoint) drops the members (steps, segments) that no
+  // trajectory within the travel bounds can satisfy, given the fixed starts
+  // and goals; its projection then chooses among the reachable members only.
+  // A union with no reachable member ends the solve at once with
+  // kInfeasible (0 iterations), naming it.
+  bool presolve = true;
+
   // Infeasibility detection: over each window of iterations, the
   // rho-weighted mean primal residual of each constraint (the growth of its
   // unscaled dual rho u per unit of rho, metres for the built-ins).  When
@@ -131,6 +139,9 @@ struct ConstraintReport {
   double dual_growth = 0.0;      // detector's figure over its last window
   double rho = 0.0;              // final penalty
   double primal_residual = 0.0;  // |D_c(q) - z_c|
+  // Why the presolve excluded members of this constraint, or found none
+  // reachable; empty otherwise.
+  std::string presolve_note;
 };
 
 struct SolverSummary {
@@ -141,6 +152,8 @@ struct SolverSummary {
   double worst_violation = 0.0;  // from the verifier, on the result
   std::vector<ConstraintReport> constraints;
   std::vector<std::string> infeasible_constraints;  // names, when infeasible
+  // Union members (steps, segments) the presolve found out of reach.
+  int presolve_excluded_terms = 0;
 
   // Histories, one entry per ADMM iteration.
   std::vector<double> objective_history, primal_residual_history,

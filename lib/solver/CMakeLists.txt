@@ -8,6 +8,7 @@ target_sources(vigil PRIVATE
   penalty.cc
   polish.cc
   q_step.cc
+  reachability.cc
   residuals.cc
   solver_options.cc
   solver_summary.cc

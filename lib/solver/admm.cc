@@ -96,7 +96,8 @@ void Admm::BuildStructure() {
   }
   jacobian_ = std::make_unique<StackedJacobian>(std::move(functions), layout_,
                                                 options_.num_threads);
-  rows_ = std::make_unique<AdmmConstraints>(problem_, *jacobian_);
+  rows_ =
+      std::make_unique<AdmmConstraints>(problem_, *jacobian_, reachability_);
   normal_ = std::make_unique<NormalMatrix>(*jacobian_, layout_);
   if (normal_->size() > 0) {
     cholesky_.Analyze(normal_->size(), normal_->col_ptr().data(),
@@ -205,10 +206,14 @@ void Admm::Run() {
     summary_.message = "the initial trajectory has non-finite values";
     return;
   }
+  if (options_.presolve) {
+    reachability_ = Reachability(problem_, options_.feasibility_tolerance);
+  }
   RefreshTerms();
   InitializeDuals();
   last_finite_ = q_;
   summary_.initial_objective = ObjectiveAt(problem_, q_, options_);
+  if (!Presolve()) return;
   if (layout_.num_variables() == 0) {
     report_ = Verify(problem_, q_);
     Finish(report_.worst <= options_.feasibility_tolerance
@@ -226,6 +231,26 @@ void Admm::Run() {
   }
   Finish(SolverStatus::kMaxIterations,
          "reached max_iterations = " + std::to_string(options_.max_iterations));
+}
+
+// Logs the presolve's findings; ends the solve when a union has no
+// reachable member.
+bool Admm::Presolve() {
+  summary_.presolve_excluded_terms = reachability_.num_excluded_terms();
+  for (int c = 0; options_.log && c < num_constraints_; ++c) {
+    if (!reachability_.note(c).empty()) {
+      *options_.log << "presolve: " << reachability_.note(c) << "\n";
+    }
+  }
+  if (reachability_.unreachable().empty()) return true;
+  report_ = Verify(problem_, q_);
+  std::string message = "presolve:";
+  for (const UnreachableConstraint& u : reachability_.unreachable()) {
+    message += " " + u.message + ";";
+  }
+  message.pop_back();
+  Finish(SolverStatus::kInfeasible, message);
+  return false;
 }
 
 Admm::Next Admm::Iterate(int k) {
@@ -306,7 +331,7 @@ Admm::Next Admm::CheckConvergence(bool stationary) {
   ExpandToStackedRows(&z, &u);
   const PolishResult polish =
       Polish(problem_, layout_, *jacobian_, normal_.get(), &cholesky_,
-             num_constraints_, z, u, settings, &times_, &q_);
+             num_constraints_, reachability_, z, u, settings, &times_, &q_);
   summary_.polish_ran = true;
   summary_.polish_succeeded = polish.success;
   summary_.polish_iterations = polish.iterations;
@@ -386,9 +411,14 @@ void Admm::Finish(SolverStatus status, const std::string& message) {
     if (c < static_cast<int>(residuals_.constraints().size())) {
       row.primal_residual = residuals_.constraints()[c].primal;
     }
+    row.presolve_note = reachability_.note(c);
     summary_.constraints.push_back(row);
   }
   if (status == SolverStatus::kInfeasible) {
+    for (const UnreachableConstraint& u : reachability_.unreachable()) {
+      summary_.infeasible_constraints.push_back(
+          problem_.constraint(u.constraint).name());
+    }
     for (const int c : detector_.at_fault()) {
       summary_.infeasible_constraints.push_back(problem_.constraint(c).name());
     }

@@ -12,6 +12,7 @@
 #include "solver/normal_matrix.h"
 #include "solver/phase_timer.h"
 #include "solver/q_step.h"
+#include "solver/reachability.h"
 #include "solver/residuals.h"
 #include "solver/sparse_cholesky.h"
 #include "solver/stacked_jacobian.h"
@@ -30,6 +31,7 @@ class Admm {
  private:
   enum class Next { kContinue, kStop };
 
+  bool Presolve();
   void BuildStructure();
   void InitializeDuals();
   void RefreshTerms();
@@ -62,6 +64,7 @@ class Admm {
   QStepSolver q_step_;
   ResidualMeter residuals_;
   InfeasibilityDetector detector_;
+  Reachability reachability_;
   std::vector<double> z_, z_prev_, u_, rho_, target_, previous_primal_;
   Trajectory last_finite_;
   VerificationReport report_;

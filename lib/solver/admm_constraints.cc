@@ -6,8 +6,9 @@
 namespace vigil::internal {
 
 AdmmConstraints::AdmmConstraints(const Problem& problem,
-                                 const StackedJacobian& jacobian)
-    : problem_(problem), jacobian_(jacobian) {
+                                 const StackedJacobian& jacobian,
+                                 const Reachability& reachability)
+    : problem_(problem), jacobian_(jacobian), reachability_(reachability) {
   int widest = 0;
   for (int c = 0; c < problem.num_constraints(); ++c) {
     const Constraint& constraint = problem.constraint(c);
@@ -20,6 +21,7 @@ AdmmConstraints::AdmmConstraints(const Problem& problem,
   }
   projection_.resize(widest);
   normal_.resize(widest);
+  scratch_.resize(widest);
 }
 
 void AdmmConstraints::Transform(StackedValues* values, bool jacobian,
@@ -33,7 +35,8 @@ void AdmmConstraints::Transform(StackedValues* values, bool jacobian,
       std::copy_n(d, rows, w->data() + row_begin_[c]);
       continue;
     }
-    problem_.constraint(c).Project(d, projection_.data());
+    reachability_.Project(problem_.constraint(c), c, d, projection_.data(),
+                          scratch_.data());
     double sq = 0.0;
     for (int r = 0; r < rows; ++r) {
       normal_[r] = d[r] - projection_[r];

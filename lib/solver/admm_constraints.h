@@ -15,12 +15,15 @@
 // (row 0 of the block holds n_g^T J_g, the other rows zero), so the normal
 // matrix keeps its pattern; products across terms (when one projection
 // moves several terms) are dropped from J~^T J~ (block-diagonal
-// Gauss-Newton).
+// Gauss-Newton).  The distance of a union is taken to its admissible
+// members only (the presolve's Reachability), so phi_c is the distance to
+// the nearest member that the travel bounds can reach.
 #ifndef VIGIL_SOLVER_ADMM_CONSTRAINTS_H_
 #define VIGIL_SOLVER_ADMM_CONSTRAINTS_H_
 
 #include <vector>
 
+#include "solver/reachability.h"
 #include "solver/stacked_jacobian.h"
 #include "vigil/problem.h"
 
@@ -29,8 +32,10 @@ namespace vigil::internal {
 class AdmmConstraints {
  public:
   // Functions [0, problem.num_constraints()) of `jacobian` are the
-  // problem's constraints, in order.
-  AdmmConstraints(const Problem& problem, const StackedJacobian& jacobian);
+  // problem's constraints, in order.  `reachability` restricts the unions'
+  // projections; it must outlive this object.
+  AdmmConstraints(const Problem& problem, const StackedJacobian& jacobian,
+                  const Reachability& reachability);
 
   int num_constraints() const { return static_cast<int>(scalar_.size()); }
   int num_rows() const { return row_begin_.back(); }
@@ -51,9 +56,10 @@ class AdmmConstraints {
  private:
   const Problem& problem_;
   const StackedJacobian& jacobian_;
+  const Reachability& reachability_;
   std::vector<unsigned char> scalar_;
   std::vector<int> row_begin_{0};
-  mutable std::vector<double> projection_, normal_;
+  mutable std::vector<double> projection_, normal_, scratch_;
 };
 
 }  // namespace vigil::internal

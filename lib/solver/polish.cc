@@ -71,16 +71,19 @@ class ActiveSet {
 
 // Activates the terms whose current value lies outside their set.
 void ActivateViolated(const Problem& problem, const StackedJacobian& jacobian,
-                      int num_constraints, const std::vector<double>& d,
-                      double margin, std::vector<double>* projection,
+                      int num_constraints, const Reachability& reachability,
+                      const std::vector<double>& d, double margin,
+                      std::vector<double>* projection,
                       std::vector<double>* difference, ActiveSet* active,
                       PhaseTimes* times) {
   {
     ScopedTimer timer(&times->projection);
     for (int c = 0; c < num_constraints; ++c) {
       const int begin = jacobian.function_row_begin(c);
-      problem.constraint(c).Project(d.data() + begin,
-                                    projection->data() + begin);
+      // The scratch rows of the difference are overwritten below.
+      reachability.Project(problem.constraint(c), c, d.data() + begin,
+                           projection->data() + begin,
+                           difference->data() + begin);
     }
   }
   for (size_t r = 0; r < projection->size(); ++r) {
@@ -97,9 +100,9 @@ void ActivateViolated(const Problem& problem, const StackedJacobian& jacobian,
 PolishResult Polish(const Problem& problem, const VariableLayout& layout,
                     const StackedJacobian& jacobian, NormalMatrix* normal,
                     SparseCholesky* cholesky, int num_constraints,
-                    std::span<const double> z, std::span<const double> u,
-                    const PolishSettings& settings, PhaseTimes* times,
-                    Trajectory* q) {
+                    const Reachability& reachability, std::span<const double> z,
+                    std::span<const double> u, const PolishSettings& settings,
+                    PhaseTimes* times, Trajectory* q) {
   PolishResult result;
   const int n = layout.num_variables();
   const int m = static_cast<int>(z.size());
@@ -120,7 +123,7 @@ PolishResult Polish(const Problem& problem, const VariableLayout& layout,
       ScopedTimer timer(&times->jacobian);
       jacobian.Evaluate(trial, true, &values);
     }
-    ActivateViolated(problem, jacobian, num_constraints, values.d,
+    ActivateViolated(problem, jacobian, num_constraints, reachability, values.d,
                      settings.margin, &projection, &difference, &active, times);
     std::fill(weights.begin(), weights.end(), 0.0);
     for (int i = 0; i < n; ++i) rhs[i] = -settings.proximal * (x[i] - x0[i]);

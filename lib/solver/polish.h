@@ -9,7 +9,9 @@
 // and the scalar residual s_g = n_g . (D_g(q) - a_g), counted when positive
 // (a linearised inequality).  Gauss-Newton on
 //   sum_g max(0, s_g)^2 + eps |x - x_admm|^2
-// runs until the verifier's worst violation is within tolerance.
+// runs until the verifier's worst violation is within tolerance.  Unions are
+// projected onto their admissible members only (the presolve's
+// Reachability), so polishing never aims at an unreachable member.
 #ifndef VIGIL_SOLVER_POLISH_H_
 #define VIGIL_SOLVER_POLISH_H_
 
@@ -18,6 +20,7 @@
 
 #include "solver/normal_matrix.h"
 #include "solver/phase_timer.h"
+#include "solver/reachability.h"
 #include "solver/sparse_cholesky.h"
 #include "solver/stacked_jacobian.h"
 #include "solver/variable_layout.h"
@@ -44,9 +47,9 @@ struct PolishResult {
 PolishResult Polish(const Problem& problem, const VariableLayout& layout,
                     const StackedJacobian& jacobian, NormalMatrix* normal,
                     SparseCholesky* cholesky, int num_constraints,
-                    std::span<const double> z, std::span<const double> u,
-                    const PolishSettings& settings, PhaseTimes* times,
-                    Trajectory* q);
+                    const Reachability& reachability, std::span<const double> z,
+                    std::span<const double> u, const PolishSettings& settings,
+                    PhaseTimes* times, Trajectory* q);
 
 }  // namespace vigil::internal
 

@@ -41,6 +41,8 @@ std::string SolverSummary::FullReport() const {
   out += Format("%-28s%16d\n", "Inner (LM) steps", inner_iterations);
   out += Format("%-28s%16d\n", "Factorizations", num_factorizations);
   out += Format("%-28s%16d\n", "Symbolic analyses", num_analyses);
+  out += Format("%-28s%16d\n", "Presolve: excluded terms",
+                presolve_excluded_terms);
   out += Format("%-28s%16s\n", "Warm start",
                 warm_start.empty() ? "no" : warm_start.substr(0, 16).c_str());
   out += "\n";
@@ -78,6 +80,10 @@ std::string SolverSummary::FullReport() const {
       out += Format("%-24s %-11s %12.4e %12.4e %12.4e %12.4e\n",
                     c.name.substr(0, 24).c_str(), c.type.substr(0, 11).c_str(),
                     c.violation, c.primal_residual, c.dual_growth, c.rho);
+    }
+    for (const ConstraintReport& c : constraints) {
+      if (!c.presolve_note.empty())
+        out += "Presolve: " + c.presolve_note + "\n";
     }
   }
   if (!infeasible_constraints.empty()) {

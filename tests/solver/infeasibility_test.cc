@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cstdlib>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "solver_test_problems.h"
 
@@ -20,9 +22,11 @@ bool Lists(const SolverSummary& summary, const std::string& name) {
                    name) != summary.infeasible_constraints.end();
 }
 
-SolverSummary SolveFromStraightLine(Problem* problem, Trajectory* q) {
+SolverSummary SolveFromStraightLine(Problem* problem, Trajectory* q,
+                                    bool presolve = true) {
   SolverOptions options;
   options.max_iterations = 1000;
+  options.presolve = presolve;
   if (std::getenv("VIGIL_SOLVER_LOG")) options.log = &std::cout;
   *q = problem->StraightLine();
   SolverSummary summary;
@@ -39,13 +43,18 @@ Problem WaypointProblem(double x) {
   return problem;
 }
 
+// The presolve sees it before iterating; without it, the detector.
 TEST(Infeasibility, UnreachableWaypointIsReported) {
-  Problem problem = WaypointProblem(4.5);  // needs 4.4 m in 6 steps of 0.5
-  Trajectory q;
-  const SolverSummary summary = SolveFromStraightLine(&problem, &q);
-  ASSERT_EQ(summary.status, SolverStatus::kInfeasible) << summary.FullReport();
-  EXPECT_TRUE(Lists(summary, "visit")) << summary.FullReport();
-  EXPECT_GT(Verify(problem, q).worst, 0.1);
+  for (const bool presolve : {true, false}) {
+    Problem problem = WaypointProblem(4.5);  // needs 4.4 m in 6 steps of 0.5
+    Trajectory q;
+    const SolverSummary summary = SolveFromStraightLine(&problem, &q, presolve);
+    ASSERT_EQ(summary.status, SolverStatus::kInfeasible)
+        << summary.FullReport();
+    EXPECT_TRUE(Lists(summary, "visit")) << summary.FullReport();
+    EXPECT_EQ(summary.iterations == 0, presolve) << summary.FullReport();
+    EXPECT_GT(Verify(problem, q).worst, 0.1);
+  }
 }
 
 TEST(Infeasibility, ReachableWaypointConverges) {
@@ -67,11 +76,66 @@ Problem MeetingProblem(double max_step) {
 }
 
 TEST(Infeasibility, MeetingTooFarForTheTimeIsReported) {
-  Problem problem = MeetingProblem(0.3);  // closing speed 0.6 x 8 < 9.9
+  for (const bool presolve : {true, false}) {
+    Problem problem = MeetingProblem(0.3);  // closing speed 0.6 x 8 < 9.9
+    Trajectory q;
+    const SolverSummary summary = SolveFromStraightLine(&problem, &q, presolve);
+    ASSERT_EQ(summary.status, SolverStatus::kInfeasible)
+        << summary.FullReport();
+    EXPECT_TRUE(Lists(summary, "meet")) << summary.FullReport();
+    EXPECT_EQ(summary.iterations == 0, presolve) << summary.FullReport();
+  }
+}
+
+// Starts 10 m apart, 0.3 m/step each, goals at the starts, T = 20: meeting
+// within 0.1 at step j needs 9.9 <= 0.6 j and 9.9 <= 0.6 (20 - j), i.e.
+// 16.5 <= j <= 3.5.  The presolve stops before the first iteration.
+TEST(Infeasibility, MeetingNoStepCanReachIsReportedAtOnce) {
+  Problem problem(2, 20, 0.3);
+  problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(0, 0)));
+  problem.AddAgent(MakeAgent("b", {10, 0}, Eigen::Vector2d(10, 0)));
+  problem.AddMeeting("m13", 0, 1, StepWindow{3, 17}, 0.1);
+  AddPathEnergy(&problem);
   Trajectory q;
   const SolverSummary summary = SolveFromStraightLine(&problem, &q);
   ASSERT_EQ(summary.status, SolverStatus::kInfeasible) << summary.FullReport();
-  EXPECT_TRUE(Lists(summary, "meet")) << summary.FullReport();
+  EXPECT_EQ(summary.iterations, 0);
+  EXPECT_EQ(summary.infeasible_constraints, std::vector<std::string>{"m13"});
+  const std::string why =
+      "m13: no step of window 3..17 is reachable from the fixed starts/goals "
+      "under the travel bounds";
+  EXPECT_NE(summary.message.find(why), std::string::npos) << summary.message;
+  const auto row =
+      std::find_if(summary.constraints.begin(), summary.constraints.end(),
+                   [](const ConstraintReport& c) { return c.name == "m13"; });
+  ASSERT_NE(row, summary.constraints.end());
+  EXPECT_EQ(row->presolve_note, why);
+  EXPECT_GT(row->violation, 9.0);  // the straight lines stay 10 m apart
+  EXPECT_NE(summary.FullReport().find(why), std::string::npos);
+}
+
+// The same agents with goals 1 m apart may meet at steps 17..18 only
+// (1 <= 0.6 (20 - j) + 0.1 needs j <= 18).  The straight lines are closest
+// at step 19, out of reach; the presolve excludes it and the solve
+// converges.
+TEST(Infeasibility, MeetingAtTheReachableStepsConverges) {
+  Problem problem(2, 20, 0.3);
+  problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(4.5, 0)));
+  problem.AddAgent(MakeAgent("b", {10, 0}, Eigen::Vector2d(5.5, 0)));
+  problem.AddMeeting("m13", 0, 1, StepWindow{3, 19}, 0.1);
+  AddPathEnergy(&problem);
+  Trajectory q;
+  const SolverSummary summary = SolveFromStraightLine(&problem, &q);
+  EXPECT_EQ(summary.status, SolverStatus::kConverged) << summary.FullReport();
+  EXPECT_EQ(summary.presolve_excluded_terms, 15);  // steps 3..16 and 19
+  EXPECT_LE(Verify(problem, q).worst, 1e-6);
+  // Without the presolve the distance row pulls toward step 19 and the
+  // travel bounds fight it: the trap that the presolve removes.
+  Trajectory trapped;
+  const SolverSummary without =
+      SolveFromStraightLine(&problem, &trapped, /*presolve=*/false);
+  EXPECT_NE(without.status, SolverStatus::kConverged) << without.FullReport();
+  EXPECT_GT(Verify(problem, trapped).worst, 1e-2);
 }
 
 TEST(Infeasibility, MeetingWithinReachConverges) {
