@@ -14,3 +14,13 @@ function(vigil_add_benchmark name)
 endfunction()
 
 vigil_add_benchmark(objective_bench objective_bench.cc)
+vigil_add_benchmark(solver_bench solver_bench.cc)
+
+# CI smoke runs: the smallest size of each benchmark, so that they keep
+# building and running (the full sweep is in docs/benchmarks.md).
+if(VIGIL_BUILD_TESTS)
+  add_test(NAME bench.objective_smoke COMMAND objective_bench
+           --benchmark_filter=agents:3/ --benchmark_min_time=0.01)
+  add_test(NAME bench.solver_smoke COMMAND solver_bench
+           --benchmark_filter=agents:3/ --benchmark_min_time=0.01)
+endif()

@@ -1,0 +1,184 @@
+// The solver's phases on generated scenarios (zones, meetings, waypoints,
+// map with a 3 m sensor range): Jacobian evaluation, normal-matrix assembly,
+// CHOLMOD's one-time analysis and its numeric factorisation, one ADMM
+// iteration, and a complete solve.
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <vector>
+
+#include "bench_problems.h"
+#include "solver/normal_matrix.h"
+#include "solver/sparse_cholesky.h"
+#include "solver/stacked_jacobian.h"
+#include "solver/variable_layout.h"
+#include "vigil/solver.h"
+#include "vigil/verifier.h"
+
+namespace vigil::bench {
+namespace {
+
+using internal::NormalMatrix;
+using internal::SparseCholesky;
+using internal::StackedJacobian;
+using internal::StackedValues;
+using internal::VariableLayout;
+
+// The stacked constraint Jacobian and normal matrix of a generated problem,
+// at its straight-line start (separation and similar terms updated first).
+struct Assembled {
+  explicit Assembled(BenchProblem& p)
+      : problem(p.scenario.problem),
+        layout(problem),
+        jacobian(Functions(&problem, p.straight), layout, 1),
+        normal(jacobian, layout) {
+    jacobian.Evaluate(p.straight, true, &values);
+    weights.assign(jacobian.num_terms(), 1.0);
+    curvature.assign(p.straight.data().size() * problem.dimension(), 0.0);
+  }
+  static std::vector<const StencilFunction*> Functions(Problem* problem,
+                                                       const Trajectory& q) {
+    std::vector<const StencilFunction*> functions;
+    for (int c = 0; c < problem->num_constraints(); ++c) {
+      problem->mutable_constraint(c).UpdateTerms(q);
+      functions.push_back(&problem->constraint(c));
+    }
+    return functions;
+  }
+  void Assemble() {
+    normal.Assemble(jacobian, values, weights, curvature.data(), layout);
+    normal.SetDamping(1e-4, 1e-9, 0.0);
+  }
+
+  Problem& problem;
+  VariableLayout layout;
+  StackedJacobian jacobian;
+  NormalMatrix normal;
+  StackedValues values;
+  std::vector<double> weights, curvature;
+};
+
+void SetSizeCounters(benchmark::State& state, const Assembled& a) {
+  state.counters["variables"] = a.layout.num_variables();
+  state.counters["rows"] = a.jacobian.num_rows();
+  state.counters["normal_nnz"] = a.normal.num_nonzeros();
+  const double agent_steps =
+      static_cast<double>(a.problem.num_agents()) * a.problem.horizon();
+  state.counters["s_per_agent_step"] = benchmark::Counter(
+      agent_steps, benchmark::Counter::kIsIterationInvariantRate |
+                       benchmark::Counter::kInvert);
+}
+
+void BM_JacobianEvaluation(benchmark::State& state) {
+  BenchProblem& p = GetProblem(state.range(0), state.range(1));
+  Assembled a(p);
+  for (auto _ : state) {
+    a.jacobian.Evaluate(p.straight, true, &a.values);
+    benchmark::ClobberMemory();
+  }
+  SetSizeCounters(state, a);
+}
+
+void BM_NormalAssembly(benchmark::State& state) {
+  BenchProblem& p = GetProblem(state.range(0), state.range(1));
+  Assembled a(p);
+  for (auto _ : state) {
+    a.Assemble();
+    benchmark::ClobberMemory();
+  }
+  SetSizeCounters(state, a);
+}
+
+void BM_CholmodAnalysis(benchmark::State& state) {
+  BenchProblem& p = GetProblem(state.range(0), state.range(1));
+  Assembled a(p);
+  for (auto _ : state) {
+    SparseCholesky cholesky;
+    benchmark::DoNotOptimize(cholesky.Analyze(a.normal.size(),
+                                              a.normal.col_ptr().data(),
+                                              a.normal.row_index().data()));
+  }
+  SetSizeCounters(state, a);
+}
+
+void BM_CholmodFactorization(benchmark::State& state) {
+  BenchProblem& p = GetProblem(state.range(0), state.range(1));
+  Assembled a(p);
+  a.Assemble();
+  SparseCholesky cholesky;
+  if (!cholesky.Analyze(a.normal.size(), a.normal.col_ptr().data(),
+                        a.normal.row_index().data())) {
+    state.SkipWithError("analysis failed");
+    return;
+  }
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(cholesky.Factorize(a.normal.values().data()));
+  }
+  SetSizeCounters(state, a);
+}
+
+// Seconds per ADMM iteration over a 5-iteration solve, from the solver's own
+// clock, the one-time CHOLMOD analysis excluded.
+void BM_AdmmIteration(benchmark::State& state) {
+  BenchProblem& p = GetProblem(state.range(0), state.range(1));
+  SolverOptions options = p.scenario.solver;
+  options.max_iterations = 5;
+  double per_iteration = 0.0;
+  for (auto _ : state) {
+    Trajectory q = p.straight;
+    SolverSummary summary;
+    Solve(options, &p.scenario.problem, &q, &summary);
+    per_iteration = (summary.total_seconds - summary.analysis_seconds) /
+                    std::max(1, summary.iterations);
+  }
+  state.counters["seconds_per_iteration"] = per_iteration;
+}
+
+long PeakRssMegabytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024;
+}
+
+void BM_CompleteSolve(benchmark::State& state) {
+  BenchProblem& p = GetProblem(state.range(0), state.range(1));
+  SolverSummary summary;
+  double worst = 0.0;
+  for (auto _ : state) {
+    Trajectory q = p.straight;
+    Solve(p.scenario.solver, &p.scenario.problem, &q, &summary);
+    worst = Verify(p.scenario.problem, q).worst;
+  }
+  state.counters["iterations"] = summary.iterations;
+  state.counters["converged"] = summary.status == SolverStatus::kConverged;
+  state.counters["worst_violation"] = worst;
+  state.counters["peak_rss_mb"] = static_cast<double>(PeakRssMegabytes());
+}
+
+#define VIGIL_SIZES             \
+  ArgNames({"agents", "steps"}) \
+      ->Args({3, 40})           \
+      ->Args({10, 100})         \
+      ->Args({30, 300})         \
+      ->Args({100, 1000})       \
+      ->Args({300, 1000})       \
+      ->Args({1000, 1000})      \
+      ->Unit(benchmark::kMillisecond)
+
+BENCHMARK(BM_JacobianEvaluation)->VIGIL_SIZES;
+BENCHMARK(BM_NormalAssembly)->VIGIL_SIZES;
+BENCHMARK(BM_CholmodAnalysis)->VIGIL_SIZES->Iterations(1);
+BENCHMARK(BM_CholmodFactorization)->VIGIL_SIZES;
+BENCHMARK(BM_AdmmIteration)->VIGIL_SIZES->Iterations(1);
+BENCHMARK(BM_CompleteSolve)
+    ->ArgNames({"agents", "steps"})
+    ->Args({3, 40})
+    ->Args({10, 100})
+    ->Args({30, 300})
+    ->Args({100, 1000})
+    ->Args({1000, 1000})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+
+}  // namespace
+}  // namespace vigil::bench
