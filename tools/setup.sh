@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages that Vigil's build, tests and figures need.
 # Idempotent: prints nothing and touches nothing when all are present.
+# Usage: tools/setup.sh [--bench]   (--bench: also matplotlib and IPOPT, for
+# the benchmark figures and the IPOPT peer)
 set -euo pipefail
 
 packages=(
@@ -10,6 +12,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   librsvg2-bin clang-format
 )
+if [[ "${1:-}" == "--bench" ]]; then
+  packages+=(python3-matplotlib coinor-libipopt-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
