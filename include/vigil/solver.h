@@ -86,9 +86,7 @@ struct SolverOptions {
   // near a solution (typically oscillating at kinks); the trajectory is
   // polished and, when the verifier accepts it, the solve ends kConverged
   // with summary.acceptable_level set.  acceptable_iterations = 0 disables.
-  // The factor 100 is IPOPT's ratio of acceptable_tol to tol (and of
-  // acceptable_constr_viol_tol to constr_viol_tol).
-  double acceptable_residual_factor = 100.0;
+  double acceptable_residual_factor = 30.0;
   int acceptable_iterations = 10;
 
   // Polishing: once the residuals meet their tolerances but the verifier

@@ -38,9 +38,15 @@ bool AdaptPenalty(const SolverOptions& options, const ResidualMeter& residuals,
                         : shared;
     if (admm.scalar(c_index)) {
       if (iteration % kScalarInterval != 0) continue;
-      const bool stalled = rc.primal > rc.primal_tolerance &&
-                           rc.primal > 0.5 * (*previous_primal)[c];
-      factor = stalled ? options.rho_tau : 1.0;
+      const bool violated = rc.primal > rc.primal_tolerance;
+      const bool stalled = violated && rc.primal > 0.5 * (*previous_primal)[c];
+      // Raised while violated and not halving (method of multipliers);
+      // lowered when satisfied at the check, so that a row violated only
+      // now and then does not ratchet rho up without bound (paper test 3:
+      // 3.6e4 after 500 iterations, and the iterate diverged).
+      factor = stalled    ? options.rho_tau
+               : violated ? 1.0
+                          : 1.0 / options.rho_tau;
       (*previous_primal)[c] = rc.primal;
     }
     const double old_rho = (*rho)[c];

@@ -22,7 +22,9 @@ namespace vigil::internal {
 // residual is 0 and the rule above would raise its rho every iteration
 // (x1.4^k); it follows the method-of-multipliers rule instead: every 5
 // iterations, rho *= tau when its residual is above tolerance and did not
-// halve since the last such check (`previous_primal`, updated here).
+// halve since the last such check (`previous_primal`, updated here), and
+// rho /= tau when the row is satisfied at the check, so that a row violated
+// only now and then does not ratchet its rho up without bound.
 // Returns true when some rho changed.
 bool AdaptPenalty(const SolverOptions& options, const ResidualMeter& residuals,
                   const AdmmConstraints& admm, std::vector<double>* rho,
