@@ -338,3 +338,28 @@ TEST(ScenarioLoader, PaperScenariosMatchThePaperSetup) {
 
 }  // namespace
 }  // namespace vigil
+
+namespace vigil {
+namespace {
+
+TEST(SolverOptionsFields, ReadsThePresolvePolishAndAcceptableLevelFields) {
+  const Scenario s = ParseScenario(R"(format: vigil-scenario/1
+dimension: 2
+horizon: 4
+max_step: 1
+agents: [{name: a, start: [0, 0], goal: [1, 0]}]
+solver: {presolve: false, polish_margin: 2.0e-5, max_polish_iterations: 7,
+         acceptable_iterations: 0, acceptable_residual_factor: 50,
+         rho_update_interval: 3}
+)",
+                                   "fields.yaml");
+  EXPECT_FALSE(s.solver.presolve);
+  EXPECT_DOUBLE_EQ(s.solver.polish_margin, 2e-5);
+  EXPECT_EQ(s.solver.max_polish_iterations, 7);
+  EXPECT_EQ(s.solver.acceptable_iterations, 0);
+  EXPECT_DOUBLE_EQ(s.solver.acceptable_residual_factor, 50.0);
+  EXPECT_EQ(s.solver.rho_update_interval, 3);
+}
+
+}  // namespace
+}  // namespace vigil
