@@ -71,8 +71,8 @@ int main() {
   problem.AddObjectiveTerm(std::move(smooth));
 
   vigil::SolverOptions options;
-  // This problem needs about 1400 ADMM iterations with the default penalty
-  // (the half-plane and the zone press r3 and r2 against each other).
+  // Measured: this problem needs about 1400 ADMM iterations with the
+  // default options, more than the default limit of 500.
   options.max_iterations = 3000;
   if (std::string error = options.Validate(); !error.empty()) {
     std::cerr << error << "\n";
