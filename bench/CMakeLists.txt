@@ -24,3 +24,4 @@ if(VIGIL_BUILD_TESTS)
   add_test(NAME bench.solver_smoke COMMAND solver_bench
            --benchmark_filter=agents:3/ --benchmark_min_time=0.01)
 endif()
+add_subdirectory(ipopt)  # built only when IPOPT is installed
