@@ -23,10 +23,9 @@ target_link_libraries(ipopt_peer_bench PRIVATE vigil_ipopt_peer
                       benchmark::benchmark benchmark::benchmark_main
                       vigil_warnings)
 
-# Its test runs with the rest of the suite (ctest) when tests are built.
-# bench/ is configured before the top level calls enable_testing(), so
-# bench/CMakeLists.txt calls enable_testing() before add_subdirectory(ipopt);
-# without it ctest would not see this test.
+# Its test runs with the rest of the suite (ctest) when tests are built
+# (the top level calls enable_testing() before adding bench/; without that
+# ctest would not see this test).
 find_package(GTest 1.12 QUIET)
 if(VIGIL_BUILD_TESTS AND GTest_FOUND)
   add_executable(ipopt_trajectory_nlp_test trajectory_nlp_test.cc)
