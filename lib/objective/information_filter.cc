@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "objective/parallel_for.h"
+#include "common/parallel_for.h"
 
 namespace vigil::internal {
 

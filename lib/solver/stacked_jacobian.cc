@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "solver/parallel_for.h"
+#include "common/parallel_for.h"
 
 namespace vigil::internal {
 
@@ -77,33 +77,37 @@ void StackedJacobian::Evaluate(const Trajectory& q, bool jacobian,
                                StackedValues* out) const {
   out->d.resize(num_rows());
   if (jacobian) out->jacobian.resize(num_nonzeros_);
-  ParallelFor(num_threads_, num_terms(), [&](int begin, int end, int thread) {
-    double* x = scratch_x_[thread].data();
-    double* dense = scratch_jacobian_[thread].data();
-    for (int g = begin; g < end; ++g) {
-      const Term& term = terms_[g];
-      const StencilFunction& fn = *functions_[term.function];
-      const auto stencil = fn.term_stencil(term.term);
-      for (int s = 0; s < term.stencil_size; ++s) {
-        std::copy_n(q.at(stencil[s].agent, stencil[s].step), dimension_,
-                    x + s * dimension_);
-      }
-      fn.EvaluateTerm(term.term, x, out->d.data() + term.row_begin,
-                      jacobian ? dense : nullptr);
-      if (!jacobian) continue;
-      const int inputs = term.stencil_size * dimension_;
-      const int* map = coordinate_map_.data() + term.map_begin;
-      double* block = out->jacobian.data() + term.block_begin;
-      std::fill_n(block, term.rows * term.num_columns, 0.0);
-      for (int r = 0; r < term.rows; ++r) {
-        for (int i = 0; i < inputs; ++i) {
-          if (map[i] >= 0) {
-            block[r * term.num_columns + map[i]] += dense[r * inputs + i];
+  // Chunks of at least 64 terms: fewer are not worth a thread.
+  ParallelFor(
+      num_threads_, num_terms(),
+      [&](int64_t begin, int64_t end, int thread) {
+        double* x = scratch_x_[thread].data();
+        double* dense = scratch_jacobian_[thread].data();
+        for (int64_t g = begin; g < end; ++g) {
+          const Term& term = terms_[g];
+          const StencilFunction& fn = *functions_[term.function];
+          const auto stencil = fn.term_stencil(term.term);
+          for (int s = 0; s < term.stencil_size; ++s) {
+            std::copy_n(q.at(stencil[s].agent, stencil[s].step), dimension_,
+                        x + s * dimension_);
+          }
+          fn.EvaluateTerm(term.term, x, out->d.data() + term.row_begin,
+                          jacobian ? dense : nullptr);
+          if (!jacobian) continue;
+          const int inputs = term.stencil_size * dimension_;
+          const int* map = coordinate_map_.data() + term.map_begin;
+          double* block = out->jacobian.data() + term.block_begin;
+          std::fill_n(block, term.rows * term.num_columns, 0.0);
+          for (int r = 0; r < term.rows; ++r) {
+            for (int i = 0; i < inputs; ++i) {
+              if (map[i] >= 0) {
+                block[r * term.num_columns + map[i]] += dense[r * inputs + i];
+              }
+            }
           }
         }
-      }
-    }
-  });
+      },
+      /*min_items_per_chunk=*/64);
 }
 
 void StackedJacobian::TransposeMultiplyAdd(const StackedValues& values, int f,
