@@ -58,13 +58,20 @@ TEST(PaperExperiments, Test1TravelAndBoundsFromStraightLine) {
   const Outcome out = Test1(&problem);
   std::cout << "  authors' test 1: min 1.85 max 5.51 (objective 1.5606)\n";
   ExpectFeasible(problem, out);
+  // Quality, not only feasibility: within 5 % of the authors' saved
+  // objective (whose plan is 0.012 m over the travel bound).
+  EXPECT_LE(out.summary.final_objective, 1.05 * 1.5606);
 }
 
 TEST(PaperExperiments, Test2BoxesAndMeetingFromTest1) {
   Problem problem = testing::PaperBaseline();
   const Outcome out = Test2(&problem);
-  std::cout << "  authors' test 2: min 1.46 max 7.26 (objective 1.7387)\n";
+  // The authors' run with this window (seed_10x10_2Zone_1Observation).
+  std::cout << "  authors' test 2: min 1.46 max 7.26 (objective 1.7963)\n";
   ExpectFeasible(problem, out);
+  // Within 10 % of the authors' saved objective (their plan is 0.019 m
+  // over the travel bound, and zones were checked at positions only).
+  EXPECT_LE(out.summary.final_objective, 1.10 * 1.7963);
 }
 
 TEST(PaperExperiments, Test3WaypointAndSecondMeetingFromTest2) {
