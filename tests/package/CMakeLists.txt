@@ -8,7 +8,10 @@ add_test(NAME package.configure_consumer
   COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -B ${_consumer_build} -G ${CMAKE_GENERATOR}
           -DCMAKE_PREFIX_PATH=${_prefix} -DCMAKE_BUILD_TYPE=Release
-          -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+          -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+          # The same instrumentation as the library (sanitizer presets).
+          "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+          "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}")
 add_test(NAME package.build_consumer
   COMMAND ${CMAKE_COMMAND} --build ${_consumer_build})
 add_test(NAME package.run_consumer COMMAND ${_consumer_build}/consumer)
