@@ -18,6 +18,7 @@ option(VIGIL_BUILD_TOOLS "Build the vigil command" ON)
 option(VIGIL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(VIGIL_BUILD_EXAMPLES "Build the example programs" ON)
 option(VIGIL_WERROR "Treat warnings as errors" OFF)
+option(VIGIL_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 include(GNUInstallDirs)
 if(VIGIL_BUILD_TESTS)
@@ -46,7 +47,8 @@ target_link_libraries(vigil
           Threads::Threads)
 target_compile_definitions(vigil PRIVATE VIGIL_VERSION="${PROJECT_VERSION}")
 
-foreach(part model objective constraints verify solver io render generate)
+foreach(part model objective constraints verify solver io render generate
+             audit)
   add_subdirectory(lib/${part})
 endforeach()
 
@@ -61,6 +63,9 @@ if(VIGIL_BUILD_BENCHMARKS)
 endif()
 if(VIGIL_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(VIGIL_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 include(cmake/VigilInstall.cmake)

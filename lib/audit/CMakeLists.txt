@@ -1,0 +1,2 @@
+# Security audit: observation gaps, reach sets, shortest detours.
+target_sources(vigil PRIVATE)
