@@ -1,2 +1,9 @@
-# Security audit: observation gaps, reach sets, shortest detours.
-target_sources(vigil PRIVATE)
+# Security audit: observation gaps, reach sets, shortest detours, and the
+# reach-set constraint.
+target_sources(vigil PRIVATE
+  audit_plan.cc
+  audit_report.cc
+  detour_kernel.cc
+  observation_schedule.cc
+  reach_set_constraint.cc
+  shortest_detour.cc)

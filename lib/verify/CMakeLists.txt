@@ -5,6 +5,7 @@ target_sources(vigil PRIVATE
   measure_by_projection.cc
   measure_context.cc
   measure_fixed_travel.cc
+  measure_reach.cc
   measure_separation.cc
   measure_visits.cc
   measure_zone.cc

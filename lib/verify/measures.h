@@ -6,6 +6,7 @@
 
 #include "verify/measure_context.h"
 #include "vigil/constraints.h"
+#include "vigil/reach_set_constraint.h"
 #include "vigil/verifier.h"
 
 namespace vigil::internal {
@@ -37,6 +38,10 @@ ConstraintViolation MeasureBounds(const MeasureContext& ctx,
 // max(0, distance - closest approach over all pairs and segments).
 ConstraintViolation MeasureSeparation(const MeasureContext& ctx,
                                       const SeparationConstraint& c);
+// max over zones of max(0, v (t2 - t1) - shortest detour through the zone
+// grown by the margin); step = t1 (measure_reach.cc).
+ConstraintViolation MeasureReach(const MeasureContext& ctx,
+                                 const ReachSetConstraint& c);
 // |D(q) - Project(D(q))| with the constraint's own terms and projection.
 ConstraintViolation MeasureByOwnProjection(const MeasureContext& ctx,
                                            const Constraint& c);

@@ -32,6 +32,9 @@ ConstraintViolation MeasureConstraint(const MeasureContext& ctx,
   if (const auto* separation = dynamic_cast<const SeparationConstraint*>(&c)) {
     return internal::MeasureSeparation(ctx, *separation);
   }
+  if (const auto* reach = dynamic_cast<const ReachSetConstraint*>(&c)) {
+    return internal::MeasureReach(ctx, *reach);
+  }
   return internal::MeasureByOwnProjection(ctx, c);
 }
 

@@ -1,0 +1,72 @@
+// Secure by construction: keep the reach set of an unobserved interval
+// clear of protected zones.
+//
+// For one agent observed (by schedule) at steps t1 < t2, a robot with travel
+// bound v can reach unseen the set E = {x : |x - q(t1)| + |x - q(t2)| <=
+// v (t2 - t1)}.  E misses a zone (grown by `margin`) iff the shortest path
+// from q(t1) to q(t2) through the zone is at least v (t2 - t1).  The
+// constraint has one term per zone,
+//   D_k(q) = ShortestDetourThrough(zone_k grown by margin, q(t1), q(t2))
+//   Z_k    = [v (t2 - t1), +infinity),
+// projected by max(v (t2 - t1), .).  Its Jacobian (envelope theorem: the
+// gradient of a minimum over a fixed set is the gradient at the minimiser
+// x*) is that of |x* - q(t1)| + |x* - q(t2)| with x* held fixed, or of
+// |q(t1) - q(t2)| when the segment meets the zone.  Formulas and the
+// exactness argument: docs/reach-sets.md.
+#ifndef VIGIL_REACH_SET_CONSTRAINT_H_
+#define VIGIL_REACH_SET_CONSTRAINT_H_
+
+#include <string>
+#include <vector>
+
+#include "vigil/audit.h"
+#include "vigil/constraint.h"
+#include "vigil/geometry.h"
+#include "vigil/problem.h"
+
+namespace vigil {
+
+class ReachSetConstraint : public SeparableConstraint {
+ public:
+  // `max_step` is the agent's travel bound v.  Throws ProblemError unless
+  // 0 <= step_from < step_to, max_step > 0 and margin >= 0 (finite), and
+  // every zone has dimension `dimension`.  Zones that are empty (after
+  // growing) cannot be reached and get no term.
+  ReachSetConstraint(std::string name, int dimension, int agent, int step_from,
+                     int step_to, double max_step,
+                     std::vector<ProtectedZone> zones, double margin = 0.0);
+
+  std::string type() const override { return "reach"; }
+  void EvaluateTerm(int t, const double* x, double* d,
+                    double* jacobian) const override;
+  void ProjectTerm(int t, const double* v, double* z) const override;
+
+  int agent() const { return agent_; }
+  int step_from() const { return step_from_; }
+  int step_to() const { return step_to_; }
+  double max_step() const { return max_step_; }
+  double margin() const { return margin_; }
+  // v (t2 - t1): the path length a robot can cover unseen.
+  double budget() const { return max_step_ * (step_to_ - step_from_); }
+  // The zones that have terms (term k reads zones()[k]), as given, and
+  // grown by the margin (what D measures against).
+  const std::vector<ProtectedZone>& zones() const { return zones_; }
+  const std::vector<ConvexZone>& grown_zones() const { return grown_; }
+
+ private:
+  int agent_, step_from_, step_to_;
+  double max_step_, margin_;
+  std::vector<ProtectedZone> zones_;
+  std::vector<ConvexZone> grown_;
+};
+
+// Adds a ReachSetConstraint for `agent` between scheduled observations at
+// steps t1 < t2, with v = problem->max_step(agent).  Throws ProblemError on
+// an unknown agent, steps outside 0..T, or the constructor's conditions.
+ReachSetConstraint& AddReachSetConstraint(
+    Problem* problem, const std::string& name, int agent, int step_from,
+    int step_to, const std::vector<ProtectedZone>& zones, double margin = 0.0);
+
+}  // namespace vigil
+
+#endif  // VIGIL_REACH_SET_CONSTRAINT_H_

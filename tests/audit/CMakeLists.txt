@@ -1,0 +1,3 @@
+# The security audit: exact shortest detours, the audit, the reach-set
+# constraint and its verifier measure.
+vigil_add_test(audit_geometry_test shortest_detour_test.cc)
