@@ -9,7 +9,8 @@
 // when no such set meets a protected zone.  Before an agent's first
 // observation (when its start is not a checkpoint) and after its last (goal
 // not a checkpoint) the gap is open: the reach set is the ball of radius
-// v t around the one observed position.  Formulas: docs/security.md.
+// v t around the one observed position.  Formulas and the exactness
+// argument: docs/reach-sets.md; the CLI and files: docs/security.md.
 #ifndef VIGIL_AUDIT_H_
 #define VIGIL_AUDIT_H_
 
@@ -38,8 +39,12 @@ struct ProtectedZone {
 
 // The shortest path length from `p1` to `p2` through the closed zone:
 // min over x in closure(zone) of |x - p1| + |x - p2|, and the minimiser.
-// Exact (no sampling) for 2-D polygons and 3-D polytopes; +infinity for an
-// empty zone.  The reach set with budget L meets the zone iff length <= L.
+// Exact (no sampling) for 2-D polygons and 3-D polytopes, bounded or not;
+// +infinity for an empty zone.  The reach set with budget L meets the open
+// zone iff length < L (for a zone with an interior; a degenerate zone, e.g.
+// two opposite half-spaces, is measured by its closure).  Throws
+// std::invalid_argument when p1 or p2 has another dimension than the zone
+// or is not finite.
 struct ZoneDetour {
   double length = 0.0;
   Eigen::VectorXd point;  // a minimiser (empty for an empty zone)
@@ -73,15 +78,21 @@ struct AuditReport {
   std::vector<int> never_observed;
 
   // One line: "secure" or "insecure: N gaps reach protected zones; worst
-  // agent a steps t1-t2 reaches zone Z by depth d m".
+  // agent a steps t1-t2 reaches zone Z by depth d m" (open gaps read "before
+  // step t2" / "after step t1"), followed by "; K agents never observed
+  // (names)" when there are such agents.
   std::string BriefReport(const Problem& problem) const;
   // Observation steps per agent and every breach, as a table.
   std::string FullReport(const Problem& problem) const;
 };
 
-// Audits `q` (a trajectory of `problem`).  Throws ProblemError when q's
-// shape does not match, or ObservationModel::distance is not finite and
-// positive, or a zone's dimension differs from the problem's.
+// Audits `q` (a trajectory of `problem`); v = problem.max_step(agent).
+// Observed means another agent within distance (<=) at the same step.
+// Every pair of consecutive observations is a gap, one step apart included
+// (the robot moves between steps too).  Throws ProblemError when q's shape
+// does not match, q has a non-finite position, ObservationModel::distance
+// is not finite and positive, or a zone's dimension differs from the
+// problem's.
 AuditReport AuditPlan(const Problem& problem, const Trajectory& q,
                       const ObservationModel& observation,
                       const std::vector<ProtectedZone>& zones);
