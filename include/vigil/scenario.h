@@ -11,7 +11,9 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "vigil/audit.h"
 #include "vigil/problem.h"
 #include "vigil/solver.h"
 
@@ -48,6 +50,12 @@ struct Scenario {
   // `initial.plan`, resolved against the scenario file's folder; unset =
   // straight-line start (Problem::StraightLine()).
   std::optional<std::filesystem::path> initial_plan;
+  // `observation:` (when an agent counts as observed); unset = the scenario
+  // has no security model and is not audited.
+  std::optional<ObservationModel> observation;
+  // The obstacles marked `protected: true`, in file order (they are also
+  // forbidden zones of `problem`).  Non-empty only with an observation model.
+  std::vector<ProtectedZone> protected_zones;
 };
 
 // Reads and checks a scenario file.  Throws ScenarioError.

@@ -63,6 +63,8 @@ class Loader {
   void ReadMeetings(Problem* problem);
   void ReadSeparation(Problem* problem);
   void ReadMap(Problem* problem);
+  std::optional<ObservationModel> ReadObservation() const;
+  void CheckProtected(const std::optional<ObservationModel>& observation) const;
   int AgentIndex(const Problem& problem, const YamlField& field) const;
   std::optional<std::filesystem::path> ReadInitial() const;
   SolverOptions ReadSolver() const;
@@ -75,12 +77,26 @@ class Loader {
   double max_step_ = 1.0;
   std::vector<FixedPoint> fixed_points_;
   std::vector<ReadZone> zones_;
+  double separation_ = 0.0;  // 0 = none
+  // Obstacles marked protected, with their `protected` field for messages.
+  std::vector<ProtectedZone> protected_zones_;
+  std::vector<YamlField> protected_fields_;
 };
+
+// `protected` belongs to obstacles only: a clearer message than "unknown
+// key" for the likely mistake of marking a waypoint or an agent.
+void RejectProtected(const YamlField& field, const char* what) {
+  if (field.Has("protected")) {
+    field["protected"].Fail(
+        std::string("only obstacles can be protected, not ") + what);
+  }
+}
 
 void Loader::ReadHeader() {
   root_.CheckKeys({"format", "name", "description", "dimension", "horizon",
                    "dt", "max_step", "agents", "map", "obstacles", "waypoints",
-                   "meetings", "bounds", "separation", "initial", "solver"});
+                   "meetings", "bounds", "separation", "observation", "initial",
+                   "solver"});
   const YamlField format = root_.Required("format");
   if (format.String() != kScenarioFormat) {
     format.Fail("expected '" + std::string(kScenarioFormat) + "', got '" +
@@ -100,6 +116,7 @@ void Loader::ReadAgents(Problem* problem) {
   if (agents.size() == 0) agents.Fail("expected at least one agent");
   for (int i = 0; i < agents.size(); ++i) {
     const YamlField a = agents[i];
+    RejectProtected(a, "agents");
     a.CheckKeys({"name", "start", "goal", "max_step"});
     Agent agent;
     const YamlField name = a.Required("name");
@@ -123,6 +140,7 @@ void Loader::ReadAgents(Problem* problem) {
 void Loader::ReadBounds(Problem* problem) {
   const YamlField bounds = root_["bounds"];
   if (!bounds.exists()) return;
+  RejectProtected(bounds, "bounds");
   bounds.CheckKeys({"min", "max"});
   const Eigen::VectorXd min = bounds.Required("min").Point(dimension_);
   const Eigen::VectorXd max = bounds.Required("max").Point(dimension_);
@@ -191,7 +209,8 @@ void Loader::ReadObstacles(Problem* problem) {
   if (!obstacles.exists()) return;
   for (int i = 0; i < obstacles.size(); ++i) {
     const YamlField o = obstacles[i];
-    o.CheckKeys({"name", "box", "polygon", "halfspaces", "margin", "segments"});
+    o.CheckKeys({"name", "box", "polygon", "halfspaces", "margin", "segments",
+                 "protected"});
     const std::string name =
         o.Has("name") ? o["name"].String() : "obstacle" + std::to_string(i + 1);
     const ConvexZone zone = ReadZoneShape(o);
@@ -208,6 +227,10 @@ void Loader::ReadObstacles(Problem* problem) {
     const YamlField where = o.Has("name") ? o["name"] : o;
     AtField(where, [&] { return &problem->AddZone(name, zone, options); });
     zones_.push_back({name, o.path(), zone, options.margin});
+    if (o.Has("protected") && o["protected"].Boolean()) {
+      protected_zones_.push_back({name, zone});
+      protected_fields_.push_back(o["protected"]);
+    }
   }
 }
 
@@ -229,6 +252,7 @@ void Loader::ReadWaypoints(Problem* problem) {
   if (!waypoints.exists()) return;
   for (int i = 0; i < waypoints.size(); ++i) {
     const YamlField w = waypoints[i];
+    RejectProtected(w, "waypoints");
     w.CheckKeys({"name", "point", "radius", "window", "agent"});
     const std::string name =
         w.Has("name") ? w["name"].String() : "waypoint" + std::to_string(i + 1);
@@ -259,6 +283,7 @@ void Loader::ReadMeetings(Problem* problem) {
   if (!meetings.exists()) return;
   for (int i = 0; i < meetings.size(); ++i) {
     const YamlField m = meetings[i];
+    RejectProtected(m, "meetings");
     m.CheckKeys({"name", "agents", "window", "distance"});
     const std::string name =
         m.Has("name") ? m["name"].String() : "meeting" + std::to_string(i + 1);
@@ -283,6 +308,7 @@ void Loader::ReadSeparation(Problem* problem) {
   const YamlField separation = root_["separation"];
   if (!separation.exists()) return;
   const double distance = separation.PositiveNumber();
+  separation_ = distance;
   AtField(separation,
           [&] { return &problem->AddSeparation("separation", distance); });
 }
@@ -352,6 +378,43 @@ void Loader::ReadMap(Problem* problem) {
   });
 }
 
+std::optional<ObservationModel> Loader::ReadObservation() const {
+  const YamlField observation = root_["observation"];
+  if (!observation.exists()) return std::nullopt;
+  observation.CheckKeys({"distance", "checkpoints"});
+  ObservationModel model;
+  const YamlField distance = observation.Required("distance");
+  model.distance = distance.PositiveNumber();
+  if (separation_ > 0.0 && model.distance <= separation_) {
+    std::ostringstream what;
+    what << model.distance << " must exceed the separation (" << separation_
+         << "): agents kept that far apart never observe each other";
+    distance.Fail(what.str());
+  }
+  if (!observation.Has("checkpoints")) return model;
+  const YamlField checkpoints = observation["checkpoints"];
+  for (int i = 0; i < checkpoints.size(); ++i) {
+    const std::string which = checkpoints[i].String();
+    bool* flag = which == "start"  ? &model.start_checkpoint
+                 : which == "goal" ? &model.goal_checkpoint
+                                   : nullptr;
+    if (flag == nullptr) {
+      checkpoints[i].Fail("expected start or goal, got '" + which + "'");
+    }
+    if (*flag) checkpoints[i].Fail("'" + which + "' is given twice");
+    *flag = true;
+  }
+  return model;
+}
+
+void Loader::CheckProtected(
+    const std::optional<ObservationModel>& observation) const {
+  if (protected_fields_.empty() || observation) return;
+  protected_fields_.front().Fail(
+      "protected zones need an observation model (top-level observation: "
+      "{distance: D})");
+}
+
 std::optional<std::filesystem::path> Loader::ReadInitial() const {
   const YamlField initial = root_["initial"];
   if (!initial.exists()) return std::nullopt;
@@ -387,9 +450,17 @@ Scenario Loader::Load() {
   const double dt = root_.Has("dt") ? root_["dt"].PositiveNumber() : 1.0;
   std::optional<std::filesystem::path> initial = ReadInitial();
   SolverOptions solver = ReadSolver();
-  return Scenario{
-      std::move(name),    std::move(description), source_,           dt,
-      std::move(problem), std::move(solver),      std::move(initial)};
+  std::optional<ObservationModel> observation = ReadObservation();
+  CheckProtected(observation);
+  return Scenario{std::move(name),
+                  std::move(description),
+                  source_,
+                  dt,
+                  std::move(problem),
+                  std::move(solver),
+                  std::move(initial),
+                  observation,
+                  std::move(protected_zones_)};
 }
 
 }  // namespace
