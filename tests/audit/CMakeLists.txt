@@ -1,3 +1,4 @@
 # The security audit: exact shortest detours, the audit, the reach-set
 # constraint and its verifier measure.
 vigil_add_test(audit_geometry_test shortest_detour_test.cc)
+vigil_add_test(audit_test audit_plan_test.cc)

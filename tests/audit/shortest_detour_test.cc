@@ -188,7 +188,8 @@ void CheckRandomCases(int dim, bool bounded, int cases, int rays,
     EXPECT_LE(sampled, detour.length + closeness);
     worst_gap = std::max(worst_gap, sampled - detour.length);
   }
-  ::testing::Test::RecordProperty("worst_sampling_gap", std::to_string(worst_gap));
+  ::testing::Test::RecordProperty("worst_sampling_gap",
+                                  std::to_string(worst_gap));
   std::printf("worst sampling gap %.3g\n", worst_gap);
 }
 
