@@ -88,23 +88,45 @@ void PositionTerms::Finish(double* g, double* block) {
 // ---------------------------------------------------------------------------
 // InformationFilter
 
-// Per-location scratch.  `stamp` marks which agent's filter last touched a
-// location, so one state serves many agents without O(locations) resets.
-struct InformationFilter::FilterState {
-  explicit FilterState(int num_locations)
-      : value(num_locations),
-        slope(num_locations),
-        last(num_locations),
-        stamp(num_locations, -1) {}
-  std::vector<double> value;  // forward: Y; reverse: A
-  std::vector<double> slope;  // reverse: B
-  std::vector<int> last;      // step of the last update
-  std::vector<int> stamp;
-};
+namespace {
+
+// v.resize(n), reserving a quarter more when v must grow, so that buffers
+// whose size varies a little between evaluations settle after a few.
+template <class T>
+void Fit(std::vector<T>* v, size_t n) {
+  if (n > v->capacity()) v->reserve(n + n / 4);
+  v->resize(n);
+}
+
+}  // namespace
+
+void LocationScratch::Reset(int n) {
+  Fit(&value, n);
+  Fit(&slope, n);
+  Fit(&last, n);
+  stamp.assign(n, -1);
+}
+
+LocationScratch* InformationWorkspace::Scratch(int count, int n) {
+  if (static_cast<int>(scratch.size()) < count) scratch.resize(count);
+  for (int c = 0; c < count; ++c) scratch[c].Reset(n);
+  return scratch.data();
+}
 
 InformationFilter::InformationFilter(const InformationModel& model,
-                                     const Trajectory& q, int num_threads)
-    : model_(model), q_(q), num_threads_(std::max(1, num_threads)) {
+                                     const Trajectory& q, int num_threads,
+                                     InformationWorkspace* workspace)
+    : model_(model),
+      q_(q),
+      num_threads_(std::max(1, num_threads)),
+      workspace_(*workspace),
+      begin_(workspace->begin),
+      loc_(workspace->loc),
+      dinfo_(workspace->dinfo),
+      aux_(workspace->aux),
+      second_(workspace->second),
+      final_map_(workspace->final_map),
+      weights_(workspace->weights) {
   const int horizon = q.horizon();
   first_step_ = model.measure_start ? 0 : 1;
   last_step_ = model.measure_goal ? horizon : horizon - 1;
@@ -153,7 +175,8 @@ double InformationFilter::EventInfo(int64_t ev, const double* x) {
 void InformationFilter::CollectEvents() {
   const int n_loc = model_.num_locations;
   const SensorFootprint& fp = model_.footprint;
-  begin_.assign(num_positions_ + 1, 0);
+  Fit(&begin_, num_positions_ + 1);
+  std::fill(begin_.begin(), begin_.end(), 0);
   if (!fp.has_range()) {
     for (int64_t p = 0; p <= num_positions_; ++p) begin_[p] = p * n_loc;
   } else {
@@ -168,9 +191,9 @@ void InformationFilter::CollectEvents() {
     for (int64_t p = 0; p < num_positions_; ++p) begin_[p + 1] += begin_[p];
   }
   const int64_t num_events = begin_[num_positions_];
-  loc_.resize(num_events);
-  dinfo_.resize(num_events);
-  aux_.resize(num_events);
+  Fit(&loc_, num_events);
+  Fit(&dinfo_, num_events);
+  Fit(&aux_, num_events);
   ParallelFor(num_threads_, num_positions_, [&](int64_t b, int64_t e, int) {
     for (int64_t p = b; p < e; ++p) {
       int* out = loc_.data() + begin_[p];
@@ -186,11 +209,11 @@ void InformationFilter::CollectEvents() {
 
 void InformationFilter::Forward() {
   const int n_loc = model_.num_locations;
-  final_map_.assign(n_loc, 0.0);
+  Fit(&final_map_, n_loc);
+  std::fill(final_map_.begin(), final_map_.end(), 0.0);
   if (model_.fusion == Fusion::kPerAgent) {
     const int n = q_.num_agents();
-    std::vector<FilterState> states(NumChunks(num_threads_, n),
-                                    FilterState(n_loc));
+    FilterState* states = workspace_.Scratch(NumChunks(num_threads_, n), n_loc);
     ParallelFor(num_threads_, n, [&](int64_t b, int64_t e, int chunk) {
       for (int64_t a = b; a < e; ++a) {
         ForwardAgent(static_cast<int>(a), &states[chunk]);
@@ -199,9 +222,10 @@ void InformationFilter::Forward() {
     SumAgentMaps();
     return;
   }
-  FilterState state(n_loc);  // chunks own disjoint location ranges
+  // Chunks own disjoint location ranges of one state.
+  FilterState* state = workspace_.Scratch(1, n_loc);
   ParallelFor(num_threads_, n_loc, [&](int64_t lo, int64_t hi, int) {
-    ForwardJoint(static_cast<int>(lo), static_cast<int>(hi), &state);
+    ForwardJoint(static_cast<int>(lo), static_cast<int>(hi), state);
   });
 }
 
@@ -231,7 +255,9 @@ void InformationFilter::ForwardAgent(int agent, FilterState* state) {
 // thread count).  An agent's final value at a location is its Y after the
 // last event there (the first one seen backwards), decayed to step j1.
 void InformationFilter::SumAgentMaps() {
-  std::vector<int> stamp(model_.num_locations, -1);
+  std::vector<int>& stamp = workspace_.map_stamp;
+  Fit(&stamp, model_.num_locations);
+  std::fill(stamp.begin(), stamp.end(), -1);
   for (int a = 0; a < q_.num_agents(); ++a) {
     const int64_t p0 = static_cast<int64_t>(a) * num_steps_;
     for (int s = num_steps_ - 1; s >= 0; --s) {
@@ -296,7 +322,7 @@ void InformationFilter::ComputeStatistics() {
 // p_l = exp(-beta (Y_l - min)) / sum, so dCost/dY_T[l] = -weight p_l.
 void InformationFilter::ComputeWeights() {
   const int n_loc = model_.num_locations;
-  weights_.resize(n_loc);
+  Fit(&weights_, n_loc);
   const double at_zero = std::exp(model_.beta * min_);  // unvisited: Y_T = 0
   double sum = 0.0;
   for (int l = 0; l < n_loc; ++l) {
@@ -333,8 +359,7 @@ void InformationFilter::Reverse(double* gradient, double* blocks) {
   const int n_loc = model_.num_locations;
   if (model_.fusion == Fusion::kPerAgent) {
     const int n = q_.num_agents();
-    std::vector<FilterState> states(NumChunks(num_threads_, n),
-                                    FilterState(n_loc));
+    FilterState* states = workspace_.Scratch(NumChunks(num_threads_, n), n_loc);
     ParallelFor(num_threads_, n, [&](int64_t b, int64_t e, int chunk) {
       for (int64_t a = b; a < e; ++a) {
         ReverseAgent(static_cast<int>(a), &states[chunk], gradient, blocks);
@@ -343,11 +368,11 @@ void InformationFilter::Reverse(double* gradient, double* blocks) {
     return;
   }
   const bool second_order = blocks != nullptr;
-  if (second_order) second_.resize(loc_.size());
-  FilterState state(n_loc);
+  if (second_order) Fit(&second_, loc_.size());
+  FilterState* state = workspace_.Scratch(1, n_loc);
   ParallelFor(num_threads_, n_loc, [&](int64_t lo, int64_t hi, int) {
     ReverseJoint(static_cast<int>(lo), static_cast<int>(hi), second_order,
-                 &state);
+                 state);
   });
   GatherJoint(gradient, blocks);
 }

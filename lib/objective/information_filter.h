@@ -60,13 +60,49 @@ class PositionTerms {
   double hess_[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
 };
 
+// Per-location scratch of one chunk of work.  `stamp` marks which agent's
+// filter last touched a location, so one state serves many agents without
+// O(locations) resets.
+struct LocationScratch {
+  std::vector<double> value;  // forward: Y; reverse: A
+  std::vector<double> slope;  // reverse: B
+  std::vector<int> last;      // step of the last update
+  std::vector<int> stamp;
+  // Sizes the arrays to n locations and clears the stamps.
+  void Reset(int n);
+};
+
+// Every buffer of one evaluation.  An InformationFilter only resizes them,
+// so a workspace reused for evaluations of one problem allocates nothing
+// after the first (a buffer that must grow reserves a quarter more).
+struct InformationWorkspace {
+  // Events, position-major: position p = agent * num_steps + (j - j0);
+  // within a position, in LocationIndex order (location order without a
+  // range).  About 20 bytes per event.
+  std::vector<int64_t> begin;  // num_positions + 1
+  std::vector<int> loc;        // location of each event
+  std::vector<double> dinfo;   // 2 d(K G)/du: grad (K G) = dinfo (x - c)
+  // Forward: Y just after the event's update.  Joint reverse: A.
+  std::vector<double> aux;
+  std::vector<double> second;            // joint reverse with curvature: B
+  std::vector<double> final_map;         // Y_T
+  std::vector<double> weights;           // softmax weights p_l of -beta Y_T
+  std::vector<int> map_stamp;            // per-agent fusion: summing the maps
+  std::vector<LocationScratch> scratch;  // one per chunk
+
+  // The first `count` scratch states, reset for n locations.
+  LocationScratch* Scratch(int count, int n);
+};
+
 // One evaluation at trajectory q.  The constructor collects the events and
 // runs the forward filter; AddGradient / AddCurvature run the reverse pass.
-// All buffers belong to this object, so concurrent evaluations are safe.
+// All buffers belong to `workspace`, which must outlive the filter and serve
+// one filter at a time; distinct workspaces make concurrent evaluations
+// safe.
 class InformationFilter {
  public:
   InformationFilter(const InformationModel& model, const Trajectory& q,
-                    int num_threads);
+                    int num_threads, InformationWorkspace* workspace);
 
   const std::vector<double>& final_map() const { return final_map_; }
   InformationStatistics Statistics() const;
@@ -78,7 +114,7 @@ class InformationFilter {
   void AddCurvature(double* blocks) { Reverse(nullptr, blocks); }
 
  private:
-  struct FilterState;  // per-location scratch of one chunk of work
+  using FilterState = LocationScratch;
 
   const double* Position(int64_t p) const;
   int64_t PositionOffset(int64_t p) const;
@@ -109,18 +145,16 @@ class InformationFilter {
   int first_step_, last_step_, num_steps_;  // measured steps j0..j1
   int64_t num_positions_;                   // agents x measured steps
 
-  // Events, position-major: position p = agent * num_steps_ + (j - j0);
-  // within a position, in LocationIndex order (location order without a
-  // range).  About 20 bytes per event.
-  std::vector<int64_t> begin_;  // num_positions_ + 1
-  std::vector<int> loc_;        // location of each event
-  std::vector<double> dinfo_;   // 2 d(K G)/du: grad (K G) = dinfo (x - c)
-  // Forward: Y just after the event's update.  Joint reverse: A.
-  std::vector<double> aux_;
-  std::vector<double> second_;  // joint reverse with curvature: B
+  // The workspace's buffers (see InformationWorkspace).
+  InformationWorkspace& workspace_;
+  std::vector<int64_t>& begin_;
+  std::vector<int>& loc_;
+  std::vector<double>& dinfo_;
+  std::vector<double>& aux_;
+  std::vector<double>& second_;
+  std::vector<double>& final_map_;
+  std::vector<double>& weights_;
 
-  std::vector<double> final_map_;  // Y_T
-  std::vector<double> weights_;    // softmax weights p_l of -beta Y_T
   double min_ = 0, max_ = 0, mean_ = 0, softmin_ = 0;
   bool reversed_ = false;
 };

@@ -1,6 +1,9 @@
 #include "vigil/information_objective.h"
 
+#include <memory>
+#include <mutex>
 #include <stdexcept>
+#include <vector>
 
 #include "objective/information_filter.h"
 #include "objective/map_locations.h"
@@ -24,6 +27,43 @@ const InformationOptions& Validated(const InformationOptions& options) {
   return options;
 }
 
+// Workspaces for evaluations: one per concurrent caller, kept between calls
+// so that repeated evaluations reuse their buffers.
+struct WorkspacePool {
+  std::mutex mutex;
+  std::vector<std::unique_ptr<internal::InformationWorkspace>> owned;
+  std::vector<internal::InformationWorkspace*> idle;  // capacity >= owned
+};
+
+// Borrows an idle workspace from the pool (or a new one) for one evaluation
+// and returns it afterwards.
+class BorrowedWorkspace {
+ public:
+  explicit BorrowedWorkspace(WorkspacePool* pool) : pool_(pool) {
+    const std::lock_guard<std::mutex> lock(pool_->mutex);
+    if (pool_->idle.empty()) {
+      pool_->owned.push_back(
+          std::make_unique<internal::InformationWorkspace>());
+      pool_->idle.reserve(pool_->owned.size());  // returning cannot throw
+      workspace_ = pool_->owned.back().get();
+    } else {
+      workspace_ = pool_->idle.back();
+      pool_->idle.pop_back();
+    }
+  }
+  ~BorrowedWorkspace() {
+    const std::lock_guard<std::mutex> lock(pool_->mutex);
+    pool_->idle.push_back(workspace_);
+  }
+  BorrowedWorkspace(const BorrowedWorkspace&) = delete;
+  BorrowedWorkspace& operator=(const BorrowedWorkspace&) = delete;
+  internal::InformationWorkspace* get() { return workspace_; }
+
+ private:
+  WorkspacePool* pool_;
+  internal::InformationWorkspace* workspace_;
+};
+
 }  // namespace
 
 struct InformationObjective::Impl {
@@ -43,6 +83,7 @@ struct InformationObjective::Impl {
 
   std::vector<Eigen::VectorXd> locations;
   internal::InformationModel model;
+  WorkspacePool workspaces;
 };
 
 InformationObjective::InformationObjective(InformationOptions options)
@@ -59,7 +100,9 @@ int InformationObjective::dimension() const { return impl_->model.dimension; }
 double InformationObjective::Evaluate(const Trajectory& q, double* gradient,
                                       const EvaluateOptions& options) const {
   impl_->CheckShape(q);
-  internal::InformationFilter filter(impl_->model, q, options.num_threads);
+  BorrowedWorkspace workspace(&impl_->workspaces);
+  internal::InformationFilter filter(impl_->model, q, options.num_threads,
+                                     workspace.get());
   if (gradient) filter.AddGradient(gradient);
   return filter.Cost();
 }
@@ -67,21 +110,27 @@ double InformationObjective::Evaluate(const Trajectory& q, double* gradient,
 void InformationObjective::AddCurvature(const Trajectory& q, double* blocks,
                                         const EvaluateOptions& options) const {
   impl_->CheckShape(q);
-  internal::InformationFilter filter(impl_->model, q, options.num_threads);
+  BorrowedWorkspace workspace(&impl_->workspaces);
+  internal::InformationFilter filter(impl_->model, q, options.num_threads,
+                                     workspace.get());
   filter.AddCurvature(blocks);
 }
 
 std::vector<double> InformationObjective::FinalInformation(
     const Trajectory& q, const EvaluateOptions& options) const {
   impl_->CheckShape(q);
-  return internal::InformationFilter(impl_->model, q, options.num_threads)
+  BorrowedWorkspace workspace(&impl_->workspaces);
+  return internal::InformationFilter(impl_->model, q, options.num_threads,
+                                     workspace.get())
       .final_map();
 }
 
 InformationStatistics InformationObjective::Statistics(
     const Trajectory& q, const EvaluateOptions& options) const {
   impl_->CheckShape(q);
-  return internal::InformationFilter(impl_->model, q, options.num_threads)
+  BorrowedWorkspace workspace(&impl_->workspaces);
+  return internal::InformationFilter(impl_->model, q, options.num_threads,
+                                     workspace.get())
       .Statistics();
 }
 

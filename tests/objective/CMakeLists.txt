@@ -8,3 +8,5 @@ vigil_add_test(objective_test
   information_threads_test.cc
   location_index_test.cc
   sensor_footprint_test.cc)
+# Replaces global operator new to count allocations: a program of its own.
+vigil_add_test(objective_workspace_test information_workspace_test.cc)
