@@ -4,6 +4,7 @@
 #include <string>
 #include <tuple>
 
+#include "audit/detour_kernel.h"
 #include "audit/observation_schedule.h"
 #include "vigil/audit.h"
 
@@ -45,6 +46,24 @@ void CheckInputs(const Problem& problem, const Trajectory& q,
   }
 }
 
+// Shortest detour length from q(agent, first) to q(agent, last) through the
+// zone, with the allocation-free kernel (this runs per gap and zone).
+double DetourLength(const ConvexZone& zone, const Trajectory& q, int agent,
+                    int first, int last) {
+  if (q.dimension() == 2) {
+    using Vec = internal::DetourVector<2>;
+    return internal::SolveDetour<2>(zone,
+                                    Eigen::Map<const Vec>(q.at(agent, first)),
+                                    Eigen::Map<const Vec>(q.at(agent, last)))
+        .length;
+  }
+  using Vec = internal::DetourVector<3>;
+  return internal::SolveDetour<3>(zone,
+                                  Eigen::Map<const Vec>(q.at(agent, first)),
+                                  Eigen::Map<const Vec>(q.at(agent, last)))
+      .length;
+}
+
 // Appends a breach of `agent`'s gap for each zone its reach set meets.
 // Closed gap (both steps >= 0): E = {x : |x - p1| + |x - p2| <= budget};
 // open gap (one step -1): the ball of radius budget around the observed
@@ -55,10 +74,8 @@ void CheckGap(const Trajectory& q, int agent, int step_from, int step_to,
   const int first = step_from >= 0 ? step_from : step_to;
   const int last = step_to >= 0 ? step_to : step_from;
   const bool open = step_from < 0 || step_to < 0;
-  const Eigen::VectorXd p1 = q.position(agent, first);
-  const Eigen::VectorXd p2 = q.position(agent, last);
   for (const ProtectedZone& zone : zones) {
-    const double detour = ShortestDetourThrough(zone.zone, p1, p2).length;
+    const double detour = DetourLength(zone.zone, q, agent, first, last);
     // Open: budget - distance to the zone = budget - detour(p, p) / 2.
     const double depth = open ? budget - 0.5 * detour : budget - detour;
     // Zones are open sets: touching the boundary (depth 0) is no breach.
