@@ -25,8 +25,9 @@ class DetourSearch {
                             p2.template lpNorm<Eigen::Infinity>());
     for (double b : zone.offsets()) scale = std::max(scale, std::abs(b));
     // Membership slack: rounding in the candidates' coordinates, not
-    // geometry (a point this far outside a face counts as on it).
-    tol_ = 1e-11 * (1.0 + scale);
+    // geometry (a point this far outside a face counts as on it); relative,
+    // so that the kernel is scale-invariant from 1e-6 m to 1e6 m.
+    tol_ = 1e-11 * std::max(scale, std::numeric_limits<double>::min());
     best_.length = kInf;
   }
 

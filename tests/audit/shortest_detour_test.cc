@@ -150,6 +150,36 @@ TEST(ShortestDetourTest, DegenerateInputs) {
                std::invalid_argument);
 }
 
+// Scaling and translating the whole picture scales the detour (relative
+// accuracy holds from 1e-6 m to 1e6 m).
+TEST(ShortestDetourTest, ScaleAndTranslationInvariant) {
+  std::mt19937 rng(15);
+  for (int dim : {2, 3}) {
+    for (int c = 0; c < 50; ++c) {
+      const Eigen::VectorXd centre = RandomPoint(rng, dim, -2.0, 2.0);
+      const ConvexZone zone = RandomBoundedZone(rng, dim, centre);
+      const Eigen::VectorXd p1 = RandomPoint(rng, dim, -6.0, 6.0);
+      const Eigen::VectorXd p2 = RandomPoint(rng, dim, -6.0, 6.0);
+      const double base = ShortestDetourThrough(zone, p1, p2).length;
+      for (double scale : {1e-6, 1e6}) {
+        const Eigen::VectorXd shift = RandomPoint(rng, dim, -3.0, 3.0) * scale;
+        std::vector<double> offsets;
+        for (int k = 0; k < zone.num_faces(); ++k) {
+          offsets.push_back(scale * zone.offsets()[k] +
+                            zone.normals()[k].dot(shift));
+        }
+        const ConvexZone moved =
+            ConvexZone::Halfspaces(zone.normals(), offsets);
+        const double length =
+            ShortestDetourThrough(moved, scale * p1 + shift, scale * p2 + shift)
+                .length;
+        EXPECT_NEAR(length / scale, base, 1e-8 * (1.0 + base))
+            << "dim " << dim << " case " << c << " scale " << scale;
+      }
+    }
+  }
+}
+
 // Random zones and foci: the exact length is attained by a point of the
 // closed zone (so it is >= the true minimum), no sample of the zone does
 // better (so it is <= the true minimum up to rounding), and the samples come
