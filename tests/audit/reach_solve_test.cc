@@ -14,22 +14,33 @@ namespace vigil {
 namespace {
 
 // Path energy: r = q_j - q_{j-1}.
+template <int kDim>
 struct Step {
   template <typename T>
   void operator()(const T* x, T* r) const {
-    r[0] = x[2] - x[0];
-    r[1] = x[3] - x[1];
+    for (int i = 0; i < kDim; ++i) r[i] = x[kDim + i] - x[i];
   }
 };
+
+// (x, y) in 2-D, (x, y, z) in 3-D.
+template <int kDim>
+Eigen::VectorXd P(double x, double y, double z = 0.0) {
+  Eigen::VectorXd p(kDim);
+  p[0] = x, p[1] = y;
+  if (kDim == 3) p[2] = z;
+  return p;
+}
 
 // Two agents cross a 20 m field in 20 steps (v = 2) on parallel lines 1 m
 // apart and meet at steps 7 and 13 (one-step windows); in between b visits
 // a waypoint 4 m north, out of sight of a.  A protected vault lies 2.5 m
 // south of a's line, under the middle of the 7-13 gap: the ellipse of that
 // gap (budget 12 m, foci about 6 m apart) reaches it unless a's meeting
-// points move north or apart.
+// points move north or apart.  In 3-D the same happens in the plane z = 0,
+// with the vault 2 m thick.
+template <int kDim>
 struct Scenario {
-  Problem problem{2, 20, 2.0};
+  Problem problem{kDim, 20, 2.0};
   ObservationModel observation{0.75, true, true};
   std::vector<ProtectedZone> zones;
   std::vector<int> schedule = {0, 7, 13, 20};
@@ -38,24 +49,25 @@ struct Scenario {
     for (const auto& [name, y] : {std::pair{"a", 0.0}, std::pair{"b", -1.0}}) {
       Agent agent;
       agent.name = name;
-      agent.start = Eigen::Vector2d(0, y);
-      agent.goal = Eigen::VectorXd(Eigen::Vector2d(20, y));
+      agent.start = P<kDim>(0, y);
+      agent.goal = P<kDim>(20, y);
       problem.AddAgent(agent);
     }
-    auto energy = std::make_unique<AutoDiffObjectiveTerm<Step, 2, 2, 2>>(
-        "energy", Step{}, 1.0);
+    auto energy =
+        std::make_unique<AutoDiffObjectiveTerm<Step<kDim>, kDim, 2, kDim>>(
+            "energy", Step<kDim>{}, 1.0);
     for (int a = 0; a < 2; ++a) {
       for (int j = 1; j <= 20; ++j) {
         energy->AddStencil({PositionRef{a, j - 1}, PositionRef{a, j}});
       }
     }
     problem.AddObjectiveTerm(std::move(energy));
-    zones.push_back({"vault", ConvexZone::Box(Eigen::Vector2d(9, -4),
-                                              Eigen::Vector2d(11, -2.5))});
+    zones.push_back(
+        {"vault", ConvexZone::Box(P<kDim>(9, -4, -1), P<kDim>(11, -2.5, 1))});
     problem.AddZone("vault", zones[0].zone);  // protected zones stay forbidden
     problem.AddMeeting("meet/7", 0, 1, {7, 7}, 0.5);
     problem.AddMeeting("meet/13", 0, 1, {13, 13}, 0.5);
-    problem.AddWaypoint("north", Eigen::Vector2d(10, 4), 0.3, {10, 10}, 1);
+    problem.AddWaypoint("north", P<kDim>(10, 4), 0.3, {10, 10}, 1);
   }
 
   void AddReachSets(double margin) {
@@ -78,8 +90,9 @@ struct Scenario {
   }
 };
 
-TEST(ReachSolveTest, ReachSetConstraintsMakeThePlanSecure) {
-  Scenario plain;
+template <int kDim>
+void CheckReachSetsMakeThePlanSecure() {
+  Scenario<kDim> plain;
   SolverSummary summary;
   const Trajectory q = plain.Solve(&summary);
   ASSERT_EQ(summary.status, SolverStatus::kConverged) << summary.message;
@@ -90,10 +103,10 @@ TEST(ReachSolveTest, ReachSetConstraintsMakeThePlanSecure) {
   ASSERT_FALSE(before.breaches.empty());
   EXPECT_EQ(before.breaches[0].step_from, 7);
   EXPECT_EQ(before.breaches[0].step_to, 13);
-  std::printf("without reach sets: %s\n",
+  std::printf("%d-D without reach sets: %s\n", kDim,
               before.FullReport(plain.problem).c_str());
 
-  Scenario secure;
+  Scenario<kDim> secure;
   secure.AddReachSets(0.05);
   SolverSummary secure_summary;
   const Trajectory qs = secure.Solve(&secure_summary);
@@ -104,10 +117,19 @@ TEST(ReachSolveTest, ReachSetConstraintsMakeThePlanSecure) {
   const AuditReport after =
       AuditPlan(secure.problem, qs, secure.observation, secure.zones);
   EXPECT_TRUE(after.secure) << after.FullReport(secure.problem);
-  std::printf("with reach sets: %s after %d iterations, energy %.4g -> %.4g\n",
-              after.BriefReport(secure.problem).c_str(),
-              secure_summary.iterations, summary.final_objective,
-              secure_summary.final_objective);
+  std::printf(
+      "%d-D with reach sets: %s after %d iterations, energy %.4g -> "
+      "%.4g\n",
+      kDim, after.BriefReport(secure.problem).c_str(),
+      secure_summary.iterations, summary.final_objective,
+      secure_summary.final_objective);
+}
+
+TEST(ReachSolveTest, ReachSetConstraintsMakeThePlanSecure2d) {
+  CheckReachSetsMakeThePlanSecure<2>();
+}
+TEST(ReachSolveTest, ReachSetConstraintsMakeThePlanSecure3d) {
+  CheckReachSetsMakeThePlanSecure<3>();
 }
 
 }  // namespace
