@@ -26,7 +26,7 @@ namespace vigil {
 
 // When an agent counts as observed.
 struct ObservationModel {
-  double distance = 0.0;         // another agent within this (m)
+  double distance = 0.0;          // another agent within this (m)
   bool start_checkpoint = false;  // observed at step 0
   bool goal_checkpoint = false;   // observed at step T
 };
