@@ -8,6 +8,8 @@
 #define VIGIL_CONSTRAINTS_H_
 
 #include <Eigen/Core>
+#include <array>
+#include <limits>
 #include <string>
 #include <unordered_set>
 #include <vector>
@@ -44,19 +46,36 @@ class TravelBoundConstraint : public SeparableConstraint {
 };
 
 struct ZoneOptions {
+  // Values of all_terms_up_to: every term always / the broad phase always.
+  static constexpr long long kAllTerms = std::numeric_limits<long long>::max();
+  static constexpr long long kBroadPhase = -1;
+
   double margin = 0.0;   // keep this far outside the zone (m)
   bool segments = true;  // also keep each segment q_j -> q_{j+1} outside
+  // With at most this many units (agents x segments, or x positions) every
+  // unit has a term from the constructor; with more, only the units that
+  // come near the zone get terms (broad phase), appended by UpdateTerms().
+  long long all_terms_up_to = 20000;
 };
 
-// No agent inside a convex zone (Eq. 24-28, extended to segments).  With
-// options.segments (the default) one term per agent and segment
-// q_j -> q_{j+1}, j = 0..T-1, which covers its end positions too; otherwise
-// one term per agent and position j = 0..T.  A term's value is the deepest
-// penetration of its segment (or position), max over the segment of
-// min_k (b_k - n_k . p), found exactly; Z = {d <= -margin}.  The Jacobian
-// uses the linear-programming duals of that max-min (exact where the
-// maximum is unique); a segment running through the zone is pushed out
-// sideways.  Formulas: docs/constraints.md.
+// No agent inside a convex zone (Eq. 24-28, extended to segments).  A unit
+// is one agent and segment q_j -> q_{j+1}, j = 0..T-1, with
+// options.segments (the default; it covers its end positions too), else
+// one agent and position j = 0..T.  A term's value is the deepest
+// penetration of its unit, max over the segment of min_k (b_k - n_k . p),
+// found exactly; Z = {d <= -margin}.  The Jacobian uses the
+// linear-programming duals of that max-min (exact where the maximum is
+// unique); a segment running through the zone is pushed out sideways.
+// Formulas: docs/constraints.md.
+//
+// Small problems (agents x units <= options.all_terms_up_to) get one term
+// per unit, agent-major, from the constructor.  Larger ones get none there:
+// UpdateTerms(q) appends, in agent-major order, the term of every unit that
+// lies within the activation distance 2 L_a of the zone grown by the margin
+// (L_a: agent a's longest segment in q), so that the number of terms follows
+// the trajectory's contact with the zone, not zones x agents x steps.  A
+// term once added stays.  Every unit that violates the zone in q has a term
+// after UpdateTerms(q).
 class ZoneConstraint : public SeparableConstraint {
  public:
   ZoneConstraint(std::string name, ConvexZone zone, int num_agents, int horizon,
@@ -65,13 +84,28 @@ class ZoneConstraint : public SeparableConstraint {
   void EvaluateTerm(int t, const double* x, double* d,
                     double* jacobian) const override;
   void ProjectTerm(int t, const double* v, double* z) const override;
+  bool UpdateTerms(const Trajectory& q) override;
   const ConvexZone& zone() const { return zone_; }
   const ZoneOptions& options() const { return options_; }
+  // Whether terms come from the broad phase (see above).
+  bool broad_phase() const { return broad_phase_; }
 
  private:
+  // Segments (or positions) per agent: T (or T + 1).
+  int units_per_agent() const { return horizon_ + (options_.segments ? 0 : 1); }
+  void AddUnitTerm(int agent, int unit);
+  // Appends the terms of agent a's units near the zone; true when any.
+  bool UpdateAgentTerms(const Trajectory& q, int agent);
+
   ConvexZone zone_;
   ZoneOptions options_;
+  int num_agents_, horizon_;
+  bool broad_phase_ = false;
   std::vector<double> normals_flat_;  // num_faces x dimension, row-major
+  // Bounding box of the zone grown by the margin (broad phase).
+  std::array<double, 3> box_lo_{}, box_hi_{};
+  // Bit (agent x units_per_agent + unit) set when that unit has a term.
+  std::vector<unsigned long long> has_term_;
 };
 
 // Waypoint with a flexible deadline (Eq. 29-31): one of `agents` passes

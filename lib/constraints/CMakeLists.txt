@@ -7,5 +7,6 @@ target_sources(vigil PRIVATE
   separation_constraint.cc
   travel_bound_constraint.cc
   waypoint_constraint.cc
+  zone_bounding_box.cc
   zone_constraint.cc
   zone_depth.cc)

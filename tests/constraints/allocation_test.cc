@@ -42,10 +42,12 @@ std::vector<std::unique_ptr<Constraint>> OneOfEach(int dim) {
   const Eigen::VectorXd lo = Eigen::VectorXd::Constant(dim, -1.0);
   const Eigen::VectorXd hi = Eigen::VectorXd::Constant(dim, 1.0);
   out.push_back(std::make_unique<TravelBoundConstraint>("t", dim, 0, 3, 1.0));
-  out.push_back(std::make_unique<ZoneConstraint>("z", ConvexZone::Box(lo, hi),
-                                                 2, 3, ZoneOptions{0.1, true}));
   out.push_back(std::make_unique<ZoneConstraint>(
-      "zp", ConvexZone::Box(lo, hi), 2, 3, ZoneOptions{0.1, false}));
+      "z", ConvexZone::Box(lo, hi), 2, 3,
+      ZoneOptions{0.1, true, ZoneOptions::kAllTerms}));
+  out.push_back(std::make_unique<ZoneConstraint>(
+      "zp", ConvexZone::Box(lo, hi), 2, 3,
+      ZoneOptions{0.1, false, ZoneOptions::kAllTerms}));
   out.push_back(std::make_unique<WaypointConstraint>(
       "w", Eigen::VectorXd::Zero(dim), 0.5, StepWindow{0, 3},
       std::vector<int>{0, 1}));

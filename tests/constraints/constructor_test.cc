@@ -31,13 +31,29 @@ TEST(ConstructorTest, TravelTermsCoverEveryStep) {
 TEST(ConstructorTest, ZoneTermsAreAgentMajor) {
   const ConvexZone zone =
       ConvexZone::Box(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1));
-  ZoneConstraint segments("z", zone, 2, 3);
+  ZoneConstraint segments("z", zone, 2, 3, {0.0, true, ZoneOptions::kAllTerms});
   ASSERT_EQ(segments.num_terms(), 6);
   ExpectStencil(segments, 0, {{0, 0}, {0, 1}}, 1);
   ExpectStencil(segments, 5, {{1, 2}, {1, 3}}, 1);
-  ZoneConstraint positions("z", zone, 2, 3, {0.0, false});
+  ZoneConstraint positions("z", zone, 2, 3,
+                           {0.0, false, ZoneOptions::kAllTerms});
   ASSERT_EQ(positions.num_terms(), 8);
   ExpectStencil(positions, 4, {{1, 0}}, 1);
+  // The default gives small problems every term and large ones the broad
+  // phase, whose terms come from UpdateTerms only.
+  ZoneConstraint small("z", zone, 2, 3);
+  EXPECT_FALSE(small.broad_phase());
+  EXPECT_EQ(small.num_terms(), 6);
+  const long long limit = ZoneOptions().all_terms_up_to;
+  ZoneConstraint at_limit("z", zone, 1, static_cast<int>(limit));
+  EXPECT_FALSE(at_limit.broad_phase());
+  EXPECT_EQ(at_limit.num_terms(), limit);
+  ZoneConstraint above("z", zone, 1, static_cast<int>(limit) + 1);
+  EXPECT_TRUE(above.broad_phase());
+  EXPECT_EQ(above.num_terms(), 0);
+  ZoneConstraint forced("z", zone, 2, 3, {0.0, true, ZoneOptions::kBroadPhase});
+  EXPECT_TRUE(forced.broad_phase());
+  EXPECT_EQ(forced.num_terms(), 0);
   EXPECT_THROW(ZoneConstraint("z", ConvexZone(), 1, 1), std::invalid_argument);
 }
 

@@ -60,12 +60,14 @@ TEST_P(JacobianTest, TravelBound) {
 }
 
 TEST_P(JacobianTest, ZoneSegments) {
-  ZoneConstraint c("zone", TestZone(dim()), 2, 3, {0.1, true});
+  ZoneConstraint c("zone", TestZone(dim()), 2, 3,
+                   {0.1, true, ZoneOptions::kAllTerms});
   ExpectJacobiansMatch(c, -2.0, 2.0, 2000);
 }
 
 TEST_P(JacobianTest, ZonePositions) {
-  ZoneConstraint c("zone", TestZone(dim()), 2, 3, {0.1, false});
+  ZoneConstraint c("zone", TestZone(dim()), 2, 3,
+                   {0.1, false, ZoneOptions::kAllTerms});
   ExpectJacobiansMatch(c, -2.0, 2.0);
 }
 

@@ -155,7 +155,7 @@ TEST_P(ProjectionTest, ZoneIsHalfLine) {
   const int dim = this->dim();
   const ConvexZone zone = ConvexZone::Box(Eigen::VectorXd::Constant(dim, -1),
                                           Eigen::VectorXd::Constant(dim, 1));
-  ZoneConstraint c("zone", zone, 2, 2, {0.25, true});
+  ZoneConstraint c("zone", zone, 2, 2, {0.25, true, ZoneOptions::kAllTerms});
   auto in_set = [](const std::vector<double>& z) {
     for (double d : z) {
       if (d > -0.25) return false;

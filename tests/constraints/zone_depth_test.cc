@@ -11,6 +11,9 @@
 namespace vigil {
 namespace {
 
+// Every term from the constructor, so that term 0 is agent 0's first unit.
+const ZoneOptions kAllTerms{0.0, true, ZoneOptions::kAllTerms};
+
 double SegmentValue(const ZoneConstraint& c, const Eigen::VectorXd& a,
                     const Eigen::VectorXd& b, Eigen::VectorXd* gradient) {
   const int dim = c.dimension();
@@ -39,7 +42,7 @@ double SampledMaxDepth(const ConvexZone& zone, const Eigen::VectorXd& a,
 void ExpectDepthMatchesSampling(const ConvexZone& zone, double spread,
                                 double quantum = 0.0) {
   const int dim = zone.dimension();
-  ZoneConstraint c("zone", zone, 1, 1);
+  ZoneConstraint c("zone", zone, 1, 1, kAllTerms);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-spread, spread);
   auto coordinate = [&] {
@@ -86,7 +89,7 @@ TEST(ZoneDepthTest, MatchesDenseSamplingWithTiesAndPlateaus) {
 
 TEST(ZoneDepthTest, DegenerateSegmentIsPointDepth) {
   const ConvexZone zone = ConvexZone::Polygon({{1, 0}, {0, 1}, {-1, -1}});
-  ZoneConstraint c("zone", zone, 1, 1);
+  ZoneConstraint c("zone", zone, 1, 1, kAllTerms);
   const Eigen::Vector2d p(0.1, -0.2);
   Eigen::VectorXd g;
   EXPECT_NEAR(SegmentValue(c, p, p, &g), zone.Depth(p), 1e-15);
@@ -103,7 +106,7 @@ TEST(ZoneDepthTest, MatchesDenseSamplingForUnboundedHalfspaces) {
 TEST(ZoneDepthTest, PositionTermIsPointDepth) {
   const ConvexZone zone =
       ConvexZone::Box(Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 2));
-  ZoneConstraint c("zone", zone, 1, 2, {0.0, false});
+  ZoneConstraint c("zone", zone, 1, 2, {0.0, false, ZoneOptions::kAllTerms});
   ASSERT_EQ(c.num_terms(), 3);
   std::mt19937 rng(3);
   for (int trial = 0; trial < 100; ++trial) {
@@ -120,7 +123,7 @@ TEST(ZoneDepthTest, PositionTermIsPointDepth) {
 TEST(ZoneDepthTest, CrossingSegmentIsPushedSideways) {
   const ConvexZone zone =
       ConvexZone::Box(Eigen::Vector2d(-2, -1), Eigen::Vector2d(2, 1));
-  ZoneConstraint c("zone", zone, 1, 1);
+  ZoneConstraint c("zone", zone, 1, 1, kAllTerms);
   Eigen::VectorXd g;
   const double d =
       SegmentValue(c, Eigen::Vector2d(-3, 0.1), Eigen::Vector2d(3, 0.1), &g);
@@ -147,7 +150,7 @@ TEST(ZoneDepthTest, CrossingSegmentIsPushedSideways) {
 TEST(ZoneDepthTest, CentredCrossingIsPushedSideways) {
   const ConvexZone zone =
       ConvexZone::Box(Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1));
-  ZoneConstraint c("zone", zone, 1, 1);
+  ZoneConstraint c("zone", zone, 1, 1, kAllTerms);
   Eigen::VectorXd g;
   const double d =
       SegmentValue(c, Eigen::Vector2d(-1.5, 0), Eigen::Vector2d(1.5, 0), &g);
@@ -162,7 +165,7 @@ TEST(ZoneDepthTest, CentredCrossingIsPushedSideways) {
 TEST(ZoneDepthTest, CornerCutUsesDualWeights) {
   const ConvexZone zone =
       ConvexZone::Box(Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1));
-  ZoneConstraint c("zone", zone, 1, 1);
+  ZoneConstraint c("zone", zone, 1, 1, kAllTerms);
   Eigen::VectorXd g;
   // From above the top face to the right of the right face, through (0.8, 0.8)
   const double d =
@@ -176,7 +179,7 @@ TEST(ZoneDepthTest, CornerCutUsesDualWeights) {
 TEST(ZoneDepthTest, SegmentOutsideIsNegative) {
   const ConvexZone zone =
       ConvexZone::Box(Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1));
-  ZoneConstraint c("zone", zone, 1, 1, {0.2, true});
+  ZoneConstraint c("zone", zone, 1, 1, {0.2, true, ZoneOptions::kAllTerms});
   const double d = SegmentValue(c, Eigen::Vector2d(-3, 1.5),
                                 Eigen::Vector2d(3, 1.5), nullptr);
   EXPECT_NEAR(d, -0.5, 1e-12);

@@ -1,1 +1,2 @@
 vigil_add_test(generator_test generator_test.cc)
+vigil_add_test(term_count_test term_count_test.cc)
