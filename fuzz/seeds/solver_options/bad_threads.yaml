@@ -1,0 +1,1 @@
+num_threads: -1

@@ -1,0 +1,1 @@
+{max_iterations: 300, min_rho: 10, max_rho: 1}
