@@ -17,6 +17,10 @@ void EvaluateObjective(benchmark::State& state, BenchProblem& p) {
   std::vector<double> gradient(q.data().size());
   EvaluateOptions options;
   options.num_threads = 1;
+  // Untimed warm-up: the objective keeps its workspace between calls, so
+  // the steady state (what a solve sees after its first evaluation) is
+  // measured, not the first call's buffer allocation and page faults.
+  objective.Evaluate(q, gradient.data(), options);
   for (auto _ : state) {
     std::fill(gradient.begin(), gradient.end(), 0.0);
     benchmark::DoNotOptimize(objective.Evaluate(q, gradient.data(), options));

@@ -111,26 +111,50 @@ class ZoneConstraint : public SeparableConstraint {
 // Waypoint with a flexible deadline (Eq. 29-31): one of `agents` passes
 // within `radius` of `point` on some segment q_j -> q_{j+1} with
 // window.first <= j < window.last (a single position when first == last).
-// Terms: one per (agent, segment), value = distance from point to segment;
-// Z = {d : min_t d_t <= radius}, projected exactly (the closest term moves).
+// A unit is one (agent, segment) (or (agent, position)); a term's value is
+// the distance from the point to its unit; Z = {d : min_t d_t <= radius},
+// projected exactly (the closest term moves).
+//
+// With at most `all_terms_up_to` units (agents x window segments) every
+// unit has a term from the constructor, in agents order then step.  With
+// more (any-agent waypoints of large teams) the constructor adds none and
+// UpdateTerms(q) appends the units within radius + 2 L_a of the point (L_a:
+// agent a's longest segment touching the window) and, always, the unit
+// nearest the point, so that the union's nearest member is a term and the
+// set is never empty after the first update.
 class WaypointConstraint : public Constraint {
  public:
   WaypointConstraint(std::string name, Eigen::VectorXd point, double radius,
-                     StepWindow window, std::vector<int> agents);
+                     StepWindow window, std::vector<int> agents,
+                     long long all_terms_up_to = 20000);
   std::string type() const override { return "waypoint"; }
   void EvaluateTerm(int t, const double* x, double* d,
                     double* jacobian) const override;
   void Project(const double* v, double* z) const override;
+  bool UpdateTerms(const Trajectory& q) override;
   const Eigen::VectorXd& point() const { return point_; }
   double radius() const { return radius_; }
   StepWindow window() const { return window_; }
   const std::vector<int>& agents() const { return agents_; }
+  // Whether terms come from UpdateTerms (see above).
+  bool broad_phase() const { return broad_phase_; }
 
  private:
+  // Segments (or the one position) of the window per agent.
+  int units_per_agent() const {
+    return window_.first == window_.last ? 1 : window_.last - window_.first;
+  }
+  void AddUnitTerm(int agent, int unit);
+  // Distance from the point to unit `unit` of `agent` in q.
+  double UnitDistance(const Trajectory& q, int agent, int unit) const;
+
   Eigen::VectorXd point_;
   double radius_;
   StepWindow window_;
   std::vector<int> agents_;
+  bool broad_phase_ = false;
+  // Bit (index in agents_ x units_per_agent + unit) set when it has a term.
+  std::vector<unsigned long long> has_term_;
 };
 
 // Introspection meeting (Eq. 32): |q_{a,j} - q_{b,j}| <= distance for some

@@ -1,10 +1,14 @@
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
 
 #include "constraints/argument_checks.h"
 #include "constraints/dimension_dispatch.h"
 #include "constraints/point_segment_distance.h"
 #include "vigil/constraints.h"
+#include "vigil/trajectory.h"
 
 namespace vigil {
 namespace {
@@ -37,7 +41,8 @@ struct SegmentDistance {
 
 WaypointConstraint::WaypointConstraint(std::string name, Eigen::VectorXd point,
                                        double radius, StepWindow window,
-                                       std::vector<int> agents)
+                                       std::vector<int> agents,
+                                       long long all_terms_up_to)
     : Constraint(std::move(name),
                  internal::CheckedDimension(static_cast<int>(point.size()),
                                             "waypoint point")),
@@ -45,19 +50,105 @@ WaypointConstraint::WaypointConstraint(std::string name, Eigen::VectorXd point,
       radius_(internal::CheckedValue(radius, 0.0, false, "waypoint radius")),
       window_(internal::CheckedWindow(window, "waypoint")),
       agents_(std::move(agents)) {
-  for (int a : agents_) {
-    if (window_.first == window_.last) {
-      const std::array<PositionRef, 1> stencil = {
-          PositionRef{a, window_.first}};
-      AddTerm(stencil, 1);
-      continue;
+  const long long units =
+      static_cast<long long>(agents_.size()) * units_per_agent();
+  broad_phase_ = units > all_terms_up_to;
+  if (broad_phase_) {
+    has_term_.assign(static_cast<size_t>((units + 63) / 64), 0);
+    return;
+  }
+  for (const int a : agents_) {
+    for (int u = 0; u < units_per_agent(); ++u) AddUnitTerm(a, u);
+  }
+}
+
+void WaypointConstraint::AddUnitTerm(int agent, int unit) {
+  const int j = window_.first + unit;
+  if (window_.first == window_.last) {
+    const std::array<PositionRef, 1> stencil = {PositionRef{agent, j}};
+    AddTerm(stencil, 1);
+  } else {
+    const std::array<PositionRef, 2> stencil = {PositionRef{agent, j},
+                                                PositionRef{agent, j + 1}};
+    AddTerm(stencil, 1);
+  }
+}
+
+double WaypointConstraint::UnitDistance(const Trajectory& q, int agent,
+                                        int unit) const {
+  const int dim = dimension();
+  const int j = window_.first + unit;
+  const double* a = q.at(agent, j);
+  const double* b = window_.first == window_.last ? a : q.at(agent, j + 1);
+  // Nearest point of the segment: the clamped projection of the point.
+  double ab2 = 0.0, dot = 0.0;
+  for (int i = 0; i < dim; ++i) {
+    ab2 += (b[i] - a[i]) * (b[i] - a[i]);
+    dot += (point_[i] - a[i]) * (b[i] - a[i]);
+  }
+  const double s = ab2 > 0.0 ? std::clamp(dot / ab2, 0.0, 1.0) : 0.0;
+  double sum = 0.0;
+  for (int i = 0; i < dim; ++i) {
+    const double diff = a[i] + s * (b[i] - a[i]) - point_[i];
+    sum += diff * diff;
+  }
+  return std::sqrt(sum);
+}
+
+// Units within radius + 2 L_a get terms: a unit that moves by less than
+// 2 L_a before the next update cannot reach the point's radius without
+// one.  The nearest unit is added too, so that the projection, which moves
+// only the nearest member, moves the same member as with every term.
+bool WaypointConstraint::UpdateTerms(const Trajectory& q) {
+  if (!broad_phase_) return false;
+  if (q.dimension() != dimension() || q.horizon() < window_.last) {
+    throw std::invalid_argument("waypoint '" + name() +
+                                "': trajectory shape does not match");
+  }
+  const int units = units_per_agent();
+  const int first_segment = std::max(0, window_.first - 1);
+  const int last_segment = std::min(q.horizon() - 1, window_.last);
+  bool added = false;
+  double nearest = std::numeric_limits<double>::infinity();
+  size_t nearest_bit = 0;
+  for (size_t k = 0; k < agents_.size(); ++k) {
+    const int agent = agents_[k];
+    if (agent < 0 || agent >= q.num_agents()) {
+      throw std::invalid_argument("waypoint '" + name() +
+                                  "': trajectory shape does not match");
     }
-    for (int j = window_.first; j < window_.last; ++j) {
-      const std::array<PositionRef, 2> stencil = {PositionRef{a, j},
-                                                  PositionRef{a, j + 1}};
-      AddTerm(stencil, 1);
+    double longest2 = 0.0;
+    for (int j = first_segment; j <= last_segment; ++j) {
+      double step2 = 0.0;
+      for (int i = 0; i < dimension(); ++i) {
+        const double d = q.at(agent, j + 1)[i] - q.at(agent, j)[i];
+        step2 += d * d;
+      }
+      longest2 = std::max(longest2, step2);
+    }
+    const double reach = radius_ + 2.0 * std::sqrt(longest2);
+    for (int u = 0; u < units; ++u) {
+      const size_t bit = k * units + u;
+      const double d = UnitDistance(q, agent, u);
+      if (d < nearest) {
+        nearest = d;
+        nearest_bit = bit;
+      }
+      if (has_term_[bit / 64] >> (bit % 64) & 1ULL || !(d <= reach)) continue;
+      has_term_[bit / 64] |= 1ULL << (bit % 64);
+      AddUnitTerm(agent, u);
+      added = true;
     }
   }
+  const bool nearest_found = nearest < std::numeric_limits<double>::infinity();
+  if (nearest_found &&
+      !(has_term_[nearest_bit / 64] >> (nearest_bit % 64) & 1ULL)) {
+    has_term_[nearest_bit / 64] |= 1ULL << (nearest_bit % 64);
+    AddUnitTerm(agents_[nearest_bit / units],
+                static_cast<int>(nearest_bit % units));
+    added = true;
+  }
+  return added;
 }
 
 void WaypointConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,

@@ -5,6 +5,7 @@ vigil_add_test(constraints_test
   jacobian_test.cc
   projection_test.cc
   separation_broad_phase_test.cc
+  waypoint_broad_phase_test.cc
   zone_broad_phase_test.cc
   zone_depth_test.cc)
 # Replaces global operator new to count allocations: a program of its own.

@@ -1,7 +1,8 @@
 // The number of constraint terms of generated scenarios grows linearly with
-// agents x steps: the zone broad phase adds terms only near each zone, so
-// a team four times larger (with four times the zones, on a map four times
-// the area) has about the same number of zone terms per agent-step.
+// agents x steps: the zone and waypoint broad phases add terms only near
+// each zone or point, so a team four times larger (with four times the
+// zones and waypoints, on a map four times the area) has about the same
+// number of terms per agent-step.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -51,6 +52,14 @@ std::map<std::string, double> TermsPerAgentStep(int agents, int steps) {
       out["zone (every term)"] += zone->num_terms();
       continue;
     }
+    if (const auto* w = dynamic_cast<const WaypointConstraint*>(&constraint)) {
+      WaypointConstraint lazy(w->name(), w->point(), w->radius(), w->window(),
+                              w->agents(), ZoneOptions::kBroadPhase);
+      for (const Trajectory* q : seen) lazy.UpdateTerms(*q);
+      out["waypoint"] += lazy.num_terms();
+      out["waypoint (every term)"] += w->num_terms();
+      continue;
+    }
     for (const Trajectory* q : seen) {
       constraint.UpdateTerms(*q);
     }
@@ -60,7 +69,7 @@ std::map<std::string, double> TermsPerAgentStep(int agents, int steps) {
   return out;
 }
 
-TEST(TermCount, ZoneTermsPerAgentStepStayFlatAsTheTeamGrows) {
+TEST(TermCount, TermsPerAgentStepStayFlatAsTheTeamGrows) {
   const auto small = TermsPerAgentStep(24, 100);
   const auto large = TermsPerAgentStep(96, 100);
   for (const auto& [type, terms] : large) {
@@ -74,6 +83,10 @@ TEST(TermCount, ZoneTermsPerAgentStepStayFlatAsTheTeamGrows) {
   EXPECT_LT(large.at("zone"), 1.0);
   EXPECT_LT(large.at("zone"), 2.0 * small.at("zone"));
   EXPECT_LT(large.at("travel"), 1.0 + 1e-12);  // one per segment
+  // Any-agent waypoints: n x window terms each with every term.
+  EXPECT_GT(large.at("waypoint (every term)"),
+            3.0 * small.at("waypoint (every term)"));
+  EXPECT_LT(large.at("waypoint"), 2.0 * small.at("waypoint"));
 }
 
 }  // namespace
