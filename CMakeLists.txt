@@ -48,7 +48,7 @@ target_link_libraries(vigil
 target_compile_definitions(vigil PRIVATE VIGIL_VERSION="${PROJECT_VERSION}")
 
 foreach(part model objective constraints verify solver io render generate
-             audit)
+             audit secure)
   add_subdirectory(lib/${part})
 endforeach()
 

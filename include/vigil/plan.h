@@ -12,8 +12,10 @@
 #include <string_view>
 #include <vector>
 
+#include "vigil/audit.h"
 #include "vigil/information_objective.h"
 #include "vigil/problem.h"
+#include "vigil/secure_solve.h"
 #include "vigil/solver.h"
 #include "vigil/trajectory.h"
 #include "vigil/verifier.h"
@@ -67,6 +69,12 @@ struct Plan {
   std::vector<std::string> infeasible;   // constraints at fault
   std::map<std::string, double> timing;  // seconds per phase; "total"
 
+  // Security: the audit of the trajectory (when the scenario has an
+  // observation model), and the meetings `solve --secure` added to the
+  // scenario's schedule to pass it (agents as trajectory indices).
+  std::optional<AuditReport> audit;
+  std::vector<SecureMeeting> secure_meetings;
+
   // Solver state for a full warm start (may be empty).
   SolverState state;
   std::vector<PlanStateBlock> state_layout;
@@ -82,6 +90,10 @@ Plan MakePlan(const std::string& scenario_name, double dt,
               const SolverSummary* summary, const SolverState* state);
 
 std::string PlanToJson(const Plan& plan);
+// The plan file's "audit" section alone (agents by name), as `vigil audit
+// --json` prints it.
+std::string AuditToJson(const AuditReport& audit,
+                        const std::vector<std::string>& agent_names);
 // `source` names the text in error messages.  Throws PlanError.
 Plan PlanFromJson(const std::string& text, const std::string& source);
 // Throws PlanError (kMissingFile when absent).

@@ -44,6 +44,48 @@ Json StateJson(const Plan& plan) {
           {"rho", plan.state.rho}};
 }
 
+// A gap end: the step, or null for an open end (-1).
+Json StepOrNull(int step) { return step >= 0 ? Json(step) : Json(nullptr); }
+
+Json AuditJson(const AuditReport& audit,
+               const std::vector<std::string>& names) {
+  Json observed = Json::array();
+  for (size_t a = 0; a < audit.observed_steps.size(); ++a) {
+    observed.push_back(
+        {{"agent", names.at(a)}, {"steps", audit.observed_steps[a]}});
+  }
+  Json breaches = Json::array();
+  for (const AuditBreach& b : audit.breaches) {
+    breaches.push_back({{"agent", names.at(b.agent)},
+                        {"from", StepOrNull(b.step_from)},
+                        {"to", StepOrNull(b.step_to)},
+                        {"zone", b.zone},
+                        {"depth", Number(b.depth)}});
+  }
+  Json never = Json::array();
+  for (int a : audit.never_observed) never.push_back(names.at(a));
+  return {{"verdict", audit.secure ? "secure" : "insecure"},
+          {"observed_steps", std::move(observed)},
+          {"breaches", std::move(breaches)},
+          {"never_observed", std::move(never)}};
+}
+
+Json SecureMeetingsJson(const std::vector<SecureMeeting>& meetings,
+                        const std::vector<std::string>& names) {
+  Json rows = Json::array();
+  for (const SecureMeeting& m : meetings) {
+    rows.push_back({{"name", m.name},
+                    {"agents", {names.at(m.agent_a), names.at(m.agent_b)}},
+                    {"window", {m.window.first, m.window.last}},
+                    {"distance", Number(m.distance)},
+                    {"gap",
+                     {{"from", StepOrNull(m.gap_from)},
+                      {"to", StepOrNull(m.gap_to)},
+                      {"zone", m.zone}}}});
+  }
+  return rows;
+}
+
 bool AllFinite(const std::vector<double>& values) {
   for (double v : values) {
     if (!std::isfinite(v)) return false;
@@ -71,9 +113,18 @@ class Field {
     if (!Has(key)) Field(value_, path, source_).Fail("missing (required)");
     return Field(value_.at(key), path, source_);
   }
+  // Presence of a key, null included (an open gap end is null).
+  bool HasKey(const char* key) const {
+    return value_.is_object() && value_.contains(key);
+  }
+  Field Child(const char* key) const {
+    return Field(value_.at(key), path_.empty() ? key : path_ + "." + key,
+                 source_);
+  }
   Field operator[](size_t i) const {
     return Field(value_.at(i), path_ + "[" + std::to_string(i) + "]", source_);
   }
+  bool IsNull() const { return value_.is_null(); }
   size_t size() const {
     if (!value_.is_array()) Fail("expected a list");
     return value_.size();
@@ -164,6 +215,91 @@ void ReadState(const Field& state, Plan* plan) {
   plan->state.rho = state["rho"].Numbers();
 }
 
+// The index of the agent named by `field` among the plan's agents.
+int AgentByName(const Field& field, const Plan& plan) {
+  const std::string name = field.String();
+  for (size_t a = 0; a < plan.agent_names.size(); ++a) {
+    if (plan.agent_names[a] == name) return static_cast<int>(a);
+  }
+  field.Fail("unknown agent '" + name + "'");
+}
+
+// A step in 0..horizon, or -1 for null (an open gap end) when allowed.
+int ReadStep(const Field& field, const Plan& plan, bool allow_open) {
+  if (allow_open && field.IsNull()) return -1;
+  const int step = field.Integer();
+  if (step < 0 || step > plan.horizon) {
+    field.Fail("expected a step in 0.." + std::to_string(plan.horizon) +
+               ", got " + std::to_string(step));
+  }
+  return step;
+}
+
+// "from"/"to" of a gap: present, a step or null.
+int ReadGapEnd(const Field& gap, const char* key, const Plan& plan) {
+  if (!gap.HasKey(key)) {
+    gap.Fail(std::string(key) + ": missing (required; null for an open end)");
+  }
+  return ReadStep(gap.Child(key), plan, true);
+}
+
+void ReadAudit(const Field& audit, Plan* plan) {
+  AuditReport report;
+  const std::string verdict = audit["verdict"].String();
+  if (verdict != "secure" && verdict != "insecure") {
+    audit["verdict"].Fail("expected secure or insecure, got '" + verdict + "'");
+  }
+  report.secure = verdict == "secure";
+  report.observed_steps.resize(plan->agent_names.size());
+  const Field observed = audit["observed_steps"];
+  for (size_t i = 0; i < observed.size(); ++i) {
+    const int a = AgentByName(observed[i]["agent"], *plan);
+    const Field steps = observed[i]["steps"];
+    for (size_t j = 0; j < steps.size(); ++j) {
+      report.observed_steps[a].push_back(ReadStep(steps[j], *plan, false));
+    }
+  }
+  const Field breaches = audit["breaches"];
+  for (size_t i = 0; i < breaches.size(); ++i) {
+    AuditBreach b;
+    b.agent = AgentByName(breaches[i]["agent"], *plan);
+    b.step_from = ReadGapEnd(breaches[i], "from", *plan);
+    b.step_to = ReadGapEnd(breaches[i], "to", *plan);
+    b.zone = breaches[i]["zone"].String();
+    b.depth = breaches[i]["depth"].Number();
+    report.breaches.push_back(std::move(b));
+  }
+  if (audit.Has("never_observed")) {
+    const Field never = audit["never_observed"];
+    for (size_t i = 0; i < never.size(); ++i) {
+      report.never_observed.push_back(AgentByName(never[i], *plan));
+    }
+  }
+  plan->audit = std::move(report);
+}
+
+void ReadSecureMeetings(const Field& rows, Plan* plan) {
+  for (size_t i = 0; i < rows.size(); ++i) {
+    SecureMeeting m;
+    m.name = rows[i]["name"].String();
+    const Field agents = rows[i]["agents"];
+    if (agents.size() != 2) agents.Fail("expected two agent names");
+    m.agent_a = AgentByName(agents[size_t{0}], *plan);
+    m.agent_b = AgentByName(agents[size_t{1}], *plan);
+    const Field window = rows[i]["window"];
+    if (window.size() != 2) window.Fail("expected [first, last]");
+    m.window = {ReadStep(window[size_t{0}], *plan, false),
+                ReadStep(window[size_t{1}], *plan, false)};
+    if (m.window.first > m.window.last) window.Fail("expected first <= last");
+    m.distance = rows[i]["distance"].FiniteNumber();
+    const Field gap = rows[i]["gap"];
+    m.gap_from = ReadGapEnd(gap, "from", *plan);
+    m.gap_to = ReadGapEnd(gap, "to", *plan);
+    m.zone = gap["zone"].String();
+    plan->secure_meetings.push_back(std::move(m));
+  }
+}
+
 void ReadDetails(const Field& root, Plan* plan) {
   if (root.Has("status")) plan->status = root["status"].String();
   if (root.Has("message")) plan->message = root["message"].String();
@@ -185,6 +321,10 @@ void ReadDetails(const Field& root, Plan* plan) {
     }
   }
   if (root.Has("solver_state")) ReadState(root["solver_state"], plan);
+  if (root.Has("audit")) ReadAudit(root["audit"], plan);
+  if (root.Has("secure_meetings")) {
+    ReadSecureMeetings(root["secure_meetings"], plan);
+  }
 }
 
 }  // namespace
@@ -222,12 +362,22 @@ std::string PlanToJson(const Plan& plan) {
         {{"name", plan.agent_names[a]}, {"positions", std::move(positions)}});
   }
   root["agents"] = std::move(agents);
+  if (plan.audit) root["audit"] = AuditJson(*plan.audit, plan.agent_names);
+  if (!plan.secure_meetings.empty()) {
+    root["secure_meetings"] =
+        SecureMeetingsJson(plan.secure_meetings, plan.agent_names);
+  }
   // A state with non-finite entries cannot resume a solve: leave it out.
   if (!plan.state.empty() && AllFinite(plan.state.z) &&
       AllFinite(plan.state.u) && AllFinite(plan.state.rho)) {
     root["solver_state"] = StateJson(plan);
   }
   return root.dump(1) + "\n";
+}
+
+std::string AuditToJson(const AuditReport& audit,
+                        const std::vector<std::string>& agent_names) {
+  return AuditJson(audit, agent_names).dump(1) + "\n";
 }
 
 Plan PlanFromJson(const std::string& text, const std::string& source) {

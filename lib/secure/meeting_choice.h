@@ -1,0 +1,58 @@
+// Where to add a meeting that splits an agent's unobserved gap: the
+// candidate steps, a reachability test and the choice of the observer.
+#ifndef VIGIL_SECURE_MEETING_CHOICE_H_
+#define VIGIL_SECURE_MEETING_CHOICE_H_
+
+#include <optional>
+
+#include "vigil/constraints.h"
+#include "vigil/problem.h"
+#include "vigil/trajectory.h"
+
+namespace vigil::internal {
+
+// A gap of one agent between observations at `from` and `to` (-1 = open
+// end: before the first or after the last observation; both -1 = never
+// observed).
+struct Gap {
+  int agent = -1;
+  int from = -1, to = -1;
+};
+
+// The steps at which a new observation splits the gap usefully, and the
+// steps a meeting window may cover (strictly inside a closed gap).
+struct GapSteps {
+  StepWindow candidates;  // empty when first > last
+  StepWindow allowed;
+};
+// Closed gap: the middle half of (from, to).  Open at the start: the first
+// half of [0, to); open at the end: the second half of (from, T]; never
+// observed: the middle half of [0, T].
+GapSteps CandidateSteps(const Gap& gap, int horizon);
+
+// Sufficient test that agents a and b can be within `distance` of each
+// other at step t, given their starts, goals and travel bounds only: each
+// moves from its position in q towards the other's along the segment
+// between them, as far as its reachable set at step t (ball of radius v t
+// around the start, intersected with the ball of radius v (T - t) around
+// the goal) allows.
+bool CanMeetAt(const Problem& problem, const Trajectory& q, int a, int b, int t,
+               double distance);
+
+struct MeetingChoice {
+  int observer = -1;
+  int step = 0;
+  StepWindow window;
+  double current_distance = 0.0;  // |q_a(t) - q_b(t)| in q
+};
+// The observer and step that minimise the current distance to the gap's
+// agent over the candidate steps, among those CanMeetAt accepts; ties go to
+// the step nearest the middle of the candidates.  Unset when none.
+std::optional<MeetingChoice> ChooseMeeting(const Problem& problem,
+                                           const Trajectory& q, const Gap& gap,
+                                           double distance,
+                                           int window_half_width);
+
+}  // namespace vigil::internal
+
+#endif  // VIGIL_SECURE_MEETING_CHOICE_H_
