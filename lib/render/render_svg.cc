@@ -3,11 +3,14 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <optional>
+#include <tuple>
 
 #include "render/axis_ticks.h"
 #include "render/colormap.h"
 #include "render/heat_field.h"
+#include "render/reach_ellipse.h"
 #include "render/svg_writer.h"
 #include "render/zone_outline.h"
 #include "vigil/constraints.h"
@@ -29,6 +32,8 @@ constexpr double kLeft = 64, kBottom = 52, kRight = 16;
 constexpr double kBarGap = 22, kBarWidth = 16, kBarLabels = 64;
 constexpr double kLegendWidth = 150;
 const char* const kZoneFill = "#9a9a9a";
+const char* const kProtectedFill = "#d62728";
+const char* const kProtectedInk = "#7a0000";
 const char* const kInk = "#1a1a1a";
 
 Vec2 XY(const double* p) { return {p[0], p[1]}; }
@@ -70,16 +75,29 @@ struct Scene {
   std::vector<const MeetingConstraint*> meetings;
   std::optional<internal::HeatField> heat;
   bool any_free_end = false, any_goal = false;
+  std::vector<std::string> protected_zones;
+  bool any_protected = false, any_forbidden_only = false;
+  const AuditReport* audit = nullptr;
+  bool IsProtected(const std::string& zone) const {
+    return std::find(protected_zones.begin(), protected_zones.end(), zone) !=
+           protected_zones.end();
+  }
 };
 
-Scene Gather(const Problem& problem, const Trajectory& q) {
+Scene Gather(const Problem& problem, const Trajectory& q,
+             const RenderOptions& options) {
   Scene scene;
+  scene.protected_zones = options.protected_zones;
+  if (options.audit) scene.audit = &*options.audit;
   for (int c = 0; c < problem.num_constraints(); ++c) {
     const Constraint* constraint = &problem.constraint(c);
     if (auto* b = dynamic_cast<const BoundsConstraint*>(constraint)) {
       scene.bounds = b;
     } else if (auto* z = dynamic_cast<const ZoneConstraint*>(constraint)) {
       scene.zones.push_back(z);
+      const bool guarded = scene.IsProtected(z->name());
+      scene.any_protected |= guarded;
+      scene.any_forbidden_only |= !guarded;
     } else if (auto* w = dynamic_cast<const WaypointConstraint*>(constraint)) {
       scene.waypoints.push_back(w);
     } else if (auto* m = dynamic_cast<const MeetingConstraint*>(constraint)) {
@@ -342,18 +360,20 @@ void DrawZones(const Scene& scene, const Frame& frame, SvgWriter* svg) {
         internal::ZoneOutline(zone->zone(), frame.low, frame.high);
     if (outline.empty()) continue;
     const std::string points = frame.Points(outline);
-    svg->Element(
-        "polygon",
-        {{"points", points}, {"fill", kZoneFill}, {"fill-opacity", "0.8"}});
+    const bool guarded = scene.IsProtected(zone->name());
+    svg->Element("polygon", {{"points", points},
+                             {"class", guarded ? "protected-zone" : "zone"},
+                             {"fill", guarded ? kProtectedFill : kZoneFill},
+                             {"fill-opacity", guarded ? "0.6" : "0.8"}});
     svg->Element("polygon", {{"points", points},
                              {"fill", "url(#hatch)"},
-                             {"stroke", kInk},
-                             {"stroke-width", "1.5"}});
+                             {"stroke", guarded ? kProtectedInk : kInk},
+                             {"stroke-width", guarded ? "2.5" : "1.5"}});
     Vec2 centre = Vec2::Zero();
     for (const Vec2& p : outline) centre += p;
     centre /= static_cast<double>(outline.size());
-    Label(svg, frame.X(centre.x()), frame.Y(centre.y()) + 4, zone->name(),
-          "middle");
+    Label(svg, frame.X(centre.x()), frame.Y(centre.y()) + 4,
+          guarded ? zone->name() + " (protected)" : zone->name(), "middle");
   }
 }
 
@@ -426,6 +446,70 @@ void DrawMeetings(const Scene& scene, const Trajectory& q, const Frame& frame,
               SvgJoin({m->name(), " @ t=", Format("%g", best * dt), " s (",
                        Format("%.2g", best_distance), " m)"}));
   }
+}
+
+// The reach set of one breaching gap (each gap once, however many zones it
+// reaches), in the agent's colour, with its observed positions marked.
+void DrawReachSet(const Problem& problem, const Trajectory& q,
+                  const AuditBreach& b, const Frame& frame, SvgWriter* svg) {
+  const double v = problem.max_step(b.agent);
+  const int T = problem.horizon();
+  internal::Ellipse2 e;
+  std::vector<int> seen;
+  if (b.step_from >= 0 && b.step_to >= 0) {
+    e = internal::ReachEllipse(q.position(b.agent, b.step_from),
+                               q.position(b.agent, b.step_to),
+                               v * (b.step_to - b.step_from));
+    seen = {b.step_from, b.step_to};
+  } else {
+    const int at = b.step_from >= 0 ? b.step_from : b.step_to;
+    const Eigen::VectorXd p = q.position(b.agent, at);
+    e = internal::ReachEllipse(p, p,
+                               2.0 * v * (b.step_from >= 0 ? T - at : at));
+    seen = {at};
+  }
+  const std::string colour = Hex(internal::AgentColor(b.agent));
+  const double cx = frame.X(e.centre.x()), cy = frame.Y(e.centre.y());
+  const double degrees =
+      -e.angle * 180.0 / std::numbers::pi;  // y points down in SVG
+  svg->Element(
+      "ellipse",
+      {{"class", b.step_from >= 0 && b.step_to >= 0 ? "reach-set"
+                                                    : "reach-set open-gap"},
+       {"cx", SvgNumber(cx)},
+       {"cy", SvgNumber(cy)},
+       {"rx", SvgNumber(e.rx * frame.scale)},
+       {"ry", SvgNumber(e.ry * frame.scale)},
+       {"transform", SvgJoin({"rotate(", SvgNumber(degrees), " ", SvgNumber(cx),
+                              " ", SvgNumber(cy), ")"})},
+       {"fill", colour},
+       {"fill-opacity", "0.12"},
+       {"stroke", colour},
+       {"stroke-width", "1.5"},
+       {"stroke-dasharray", "5 3"}});
+  for (int step : seen) {
+    svg->Element("circle", {{"class", "observed"},
+                            {"cx", SvgNumber(frame.X(q.at(b.agent, step)[0]))},
+                            {"cy", SvgNumber(frame.Y(q.at(b.agent, step)[1]))},
+                            {"r", "4"},
+                            {"fill", "#ffffff"},
+                            {"stroke", colour},
+                            {"stroke-width", "2"}});
+  }
+}
+
+void DrawReachSets(const Problem& problem, const Trajectory& q,
+                   const Scene& scene, const Frame& frame, SvgWriter* svg) {
+  if (scene.audit == nullptr || scene.audit->breaches.empty()) return;
+  svg->Open("g", {{"id", "reach-sets"}, {"clip-path", "url(#plot)"}});
+  std::vector<std::tuple<int, int, int>> drawn;
+  for (const AuditBreach& b : scene.audit->breaches) {
+    const std::tuple<int, int, int> gap{b.agent, b.step_from, b.step_to};
+    if (std::find(drawn.begin(), drawn.end(), gap) != drawn.end()) continue;
+    drawn.push_back(gap);
+    DrawReachSet(problem, q, b, frame, svg);
+  }
+  svg->Close();
 }
 
 void DrawAgents(const Problem& problem, const Trajectory& q, const Frame& frame,
@@ -564,7 +648,7 @@ void DrawLegend(const Problem& problem, const Scene& scene, double x, double y,
                           {"stroke-width", "2.5"}});
     y = DrawLegendRow(svg, x, y, "free end");
   }
-  if (!scene.zones.empty()) {
+  if (scene.any_forbidden_only) {
     for (const char* fill : {kZoneFill, "url(#hatch)"}) {
       svg->Element("rect", {{"x", SvgNumber(x)},
                             {"y", SvgNumber(y - 7)},
@@ -574,6 +658,28 @@ void DrawLegend(const Problem& problem, const Scene& scene, double x, double y,
                             {"stroke", kInk}});
     }
     y = DrawLegendRow(svg, x, y, "forbidden zone");
+  }
+  if (scene.any_protected) {
+    svg->Element("rect", {{"x", SvgNumber(x)},
+                          {"y", SvgNumber(y - 7)},
+                          {"width", "24"},
+                          {"height", "14"},
+                          {"fill", kProtectedFill},
+                          {"fill-opacity", "0.6"},
+                          {"stroke", kProtectedInk},
+                          {"stroke-width", "2"}});
+    y = DrawLegendRow(svg, x, y, "protected zone");
+  }
+  if (scene.audit != nullptr && !scene.audit->breaches.empty()) {
+    svg->Element("ellipse", {{"cx", SvgNumber(x + 12)},
+                             {"cy", SvgNumber(y)},
+                             {"rx", "12"},
+                             {"ry", "6"},
+                             {"fill", kInk},
+                             {"fill-opacity", "0.12"},
+                             {"stroke", kInk},
+                             {"stroke-dasharray", "5 3"}});
+    y = DrawLegendRow(svg, x, y, "reach set (unseen)");
   }
   if (!scene.waypoints.empty()) {
     svg->Element("circle", {{"cx", SvgNumber(x + 12)},
@@ -633,7 +739,7 @@ void Definitions(const Frame& frame, SvgWriter* svg) {
 
 std::string RenderSvg(const Problem& problem, const Trajectory& q,
                       const RenderOptions& options) {
-  const Scene scene = Gather(problem, q);
+  const Scene scene = Gather(problem, q, options);
   Frame frame;
   std::tie(frame.low, frame.high) = Extent(scene, q);
   const Vec2 span = frame.high - frame.low;
@@ -645,7 +751,7 @@ std::string RenderSvg(const Problem& problem, const Trajectory& q,
         std::string(title.empty() ? "" : " ") + "(3-D, projected onto x-y)";
   }
   frame.top = title.empty() ? 20 : 48;
-  const double legend_rows = problem.num_agents() + 7;
+  const double legend_rows = problem.num_agents() + 9;
   const double bar = scene.heat ? kBarGap + kBarWidth + kBarLabels : 0;
   const double legend_x = frame.left + frame.width() + bar + 24;
   const double width = legend_x + kLegendWidth + kRight;
@@ -673,6 +779,7 @@ std::string RenderSvg(const Problem& problem, const Trajectory& q,
   DrawBounds(scene, frame, &svg);
   DrawZones(scene, frame, &svg);
   DrawWaypoints(problem, scene, frame, &svg);
+  DrawReachSets(problem, q, scene, frame, &svg);
   DrawAgents(problem, q, frame, &svg);  // inside the extent: no clipping
   DrawMeetings(scene, q, frame, options.dt, &svg);
   if (options.animate) DrawAnimation(q, frame, options, &svg);
