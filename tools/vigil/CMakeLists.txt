@@ -1,5 +1,6 @@
-# `vigil`: solve, verify and render scenarios from the command line.
+# `vigil`: solve, verify, audit and render scenarios from the command line.
 add_executable(vigil_cli
+  audit_command.cc
   command_guard.cc
   generate_command.cc
   main.cc

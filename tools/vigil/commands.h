@@ -7,6 +7,8 @@
 #include <functional>
 #include <string>
 
+#include "vigil/scenario.h"
+
 namespace vigil::cli {
 
 using Runner = std::function<int()>;
@@ -15,6 +17,7 @@ Runner AddSolveCommand(CLI::App* app);
 Runner AddVerifyCommand(CLI::App* app);
 Runner AddRenderCommand(CLI::App* app);
 Runner AddGenerateCommand(CLI::App* app);
+Runner AddAuditCommand(CLI::App* app);
 
 // Runs `body`; prints "vigil <command>: <message>" to stderr and returns the
 // matching exit code for ScenarioError, PlanError, OutputError and others.
@@ -23,6 +26,10 @@ int Guarded(const std::string& command, const std::function<int()>& body);
 // Fails with OutputError unless the folder of `path` exists and is
 // writable, so a long solve does not end in an unwritable output.
 void CheckWritable(const std::string& path);
+
+// Fails with ScenarioError (exit 65) when the scenario has no observation
+// model; `what` names the command or flag that needs one.
+void RequireObservationModel(const Scenario& scenario, const std::string& what);
 
 }  // namespace vigil::cli
 

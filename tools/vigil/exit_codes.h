@@ -8,6 +8,8 @@ enum ExitCode : int {
   kExitOk = 0,             // solve converged; verify: every constraint holds
   kExitNotConverged = 1,   // solve stopped otherwise (plan still written)
   kExitViolated = 2,       // verify: some constraint is violated
+  kExitInsecure = 3,       // audit, solve --secure: a protected zone is
+                           // reachable unseen (solve: converged, plan written)
   kExitUsage = 64,         // bad command line
   kExitDataError = 65,     // bad scenario or plan content
   kExitNoInput = 66,       // scenario or plan file missing

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   const Runner verify = AddVerifyCommand(&app);
   const Runner render = AddRenderCommand(&app);
   const Runner generate = AddGenerateCommand(&app);
+  const Runner audit = AddAuditCommand(&app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -29,5 +30,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("solve")) return solve();
   if (app.got_subcommand("verify")) return verify();
   if (app.got_subcommand("generate")) return generate();
+  if (app.got_subcommand("audit")) return audit();
   return render();
 }

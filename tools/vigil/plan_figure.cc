@@ -8,7 +8,7 @@ namespace vigil::cli {
 
 void WritePlanFigure(const Scenario& scenario, const Plan& plan,
                      const Trajectory& q, bool animate,
-                     const std::string& path) {
+                     const AuditReport* audit, const std::string& path) {
   RenderOptions options;
   options.title = scenario.name;
   if (!plan.status.empty()) {
@@ -23,6 +23,10 @@ void WritePlanFigure(const Scenario& scenario, const Plan& plan,
   }
   options.dt = scenario.dt;
   options.animate = animate;
+  for (const ProtectedZone& zone : scenario.protected_zones) {
+    options.protected_zones.push_back(zone.name);
+  }
+  if (audit != nullptr) options.audit = *audit;
   WriteFileAtomically(path, RenderSvg(scenario.problem, q, options));
 }
 

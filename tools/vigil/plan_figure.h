@@ -5,16 +5,18 @@
 
 #include <string>
 
+#include "vigil/audit.h"
 #include "vigil/plan.h"
 #include "vigil/scenario.h"
 
 namespace vigil::cli {
 
 // Title: scenario name, status and iterations when known, and the
-// information range.  Written atomically.
+// information range.  Protected zones are marked; with `audit`, the reach
+// sets of its breaches are drawn.  Written atomically.
 void WritePlanFigure(const Scenario& scenario, const Plan& plan,
                      const Trajectory& q, bool animate,
-                     const std::string& path);
+                     const AuditReport* audit, const std::string& path);
 
 }  // namespace vigil::cli
 

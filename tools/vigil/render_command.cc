@@ -1,27 +1,45 @@
 // `vigil render SCENARIO PLAN -o FIGURE.svg`: draw a plan.
 #include <memory>
+#include <optional>
 
 #include "commands.h"
 #include "exit_codes.h"
 #include "plan_figure.h"
 #include "vigil/plan.h"
 #include "vigil/scenario.h"
+#include "vigil/secure_solve.h"
 
 namespace vigil::cli {
 namespace {
 
 struct RenderArgs {
   std::string scenario, plan, output;
-  bool animate = false;
+  bool animate = false, audit = false;
 };
+
+// The meetings `solve --secure` added, so that the figure shows them (the
+// plan's agent indices mapped to the scenario's by name).
+void AddSecureMeetings(const Plan& plan, Problem* problem) {
+  for (const SecureMeeting& m : plan.secure_meetings) {
+    const int a = problem->FindAgent(plan.agent_names.at(m.agent_a));
+    const int b = problem->FindAgent(plan.agent_names.at(m.agent_b));
+    if (a < 0 || b < 0 || problem->FindConstraint(m.name) != nullptr) continue;
+    problem->AddMeeting(m.name, a, b, m.window, m.distance);
+  }
+}
 
 int RunRender(const RenderArgs& args) {
   CheckWritable(args.output);
-  const Scenario scenario = LoadScenario(args.scenario);
+  Scenario scenario = LoadScenario(args.scenario);
   const Plan plan = ReadPlan(args.plan);
+  if (args.audit) RequireObservationModel(scenario, "render --audit");
   const Trajectory q =
       PlanTrajectoryFor(plan, scenario.problem, false, args.plan);
-  WritePlanFigure(scenario, plan, q, args.animate, args.output);
+  AddSecureMeetings(plan, &scenario.problem);
+  const std::optional<AuditReport> audit =
+      args.audit ? AuditScenario(scenario, q) : std::nullopt;
+  WritePlanFigure(scenario, plan, q, args.animate, audit ? &*audit : nullptr,
+                  args.output);
   return kExitOk;
 }
 
@@ -37,6 +55,9 @@ Runner AddRenderCommand(CLI::App* app) {
       ->required();
   render->add_flag("--animate", args->animate,
                    "Animate the agents along their paths (SMIL)");
+  render->add_flag("--audit", args->audit,
+                   "Audit the plan and draw the reach sets of the gaps that "
+                   "reach protected zones (needs an observation model)");
   return [args] { return Guarded("render", [&] { return RunRender(*args); }); };
 }
 

@@ -9,6 +9,7 @@
 #include "stop_signal.h"
 #include "vigil/plan.h"
 #include "vigil/scenario.h"
+#include "vigil/secure_solve.h"
 #include "vigil/solver.h"
 
 namespace vigil::cli {
@@ -17,6 +18,8 @@ namespace {
 struct SolveArgs {
   std::string scenario, output, svg, csv, initial;
   bool verbose = false, straight_line = false, animate = false;
+  bool secure = false;
+  std::optional<int> secure_budget;
   std::optional<int> threads, max_iterations;
   std::optional<double> time_limit;
 };
@@ -58,11 +61,57 @@ Trajectory InitialTrajectory(const SolveArgs& args, Scenario* scenario,
   return q;
 }
 
+// Plain solve; the plan carries the audit when the scenario has an
+// observation model.
+int SolvePlain(const SolveArgs& args, const SolverOptions& options,
+               Scenario* scenario, Trajectory* q, SolverState* state,
+               SolverSummary* summary, Plan* plan) {
+  Solve(options, &scenario->problem, q, summary, state);
+  if (summary->status == SolverStatus::kInvalidInput) return kExitDataError;
+  *plan = MakePlan(scenario->name, scenario->dt, scenario->problem, *q, summary,
+                   state);
+  plan->audit = AuditScenario(*scenario, *q);
+  if (args.verbose) std::cerr << summary->FullReport() << "\n";
+  std::cout << summary->BriefReport() << "\n";
+  if (plan->audit) {
+    std::cout << "audit: " << plan->audit->BriefReport(scenario->problem)
+              << "\n";
+  }
+  return summary->status == SolverStatus::kConverged ? kExitOk
+                                                     : kExitNotConverged;
+}
+
+// --secure: solve, audit, add meetings, solve again (SecureSolve).
+int SolveSecure(const SolveArgs& args, const SolverOptions& options,
+                Scenario* scenario, Trajectory* q, SolverState* state,
+                SolverSummary* summary, Plan* plan) {
+  SecureSolveOptions secure;
+  if (args.secure_budget) secure.budget = *args.secure_budget;
+  SecureSolveSummary result;
+  SecureSolve(options, *scenario->observation, scenario->protected_zones,
+              secure, &scenario->problem, q, &result, state);
+  *summary = result.solver;
+  if (summary->status == SolverStatus::kInvalidInput) return kExitDataError;
+  *plan = MakePlan(scenario->name, scenario->dt, scenario->problem, *q, summary,
+                   state);
+  plan->audit = result.audit;
+  plan->secure_meetings = result.meetings;
+  if (args.verbose) {
+    std::cerr << summary->FullReport() << "\n"
+              << result.audit.FullReport(scenario->problem);
+  }
+  std::cout << result.BriefReport(scenario->problem) << "\n"
+            << result.MeetingsReport(scenario->problem);
+  if (summary->status != SolverStatus::kConverged) return kExitNotConverged;
+  return result.audit.secure ? kExitOk : kExitInsecure;
+}
+
 int RunSolve(const SolveArgs& args) {
   for (const std::string& out : {args.output, args.svg, args.csv}) {
     if (!out.empty()) CheckWritable(out);
   }
   Scenario scenario = LoadScenario(args.scenario);
+  if (args.secure) RequireObservationModel(scenario, "solve --secure");
   SolverOptions options = scenario.solver;
   if (args.max_iterations) options.max_iterations = *args.max_iterations;
   if (args.threads) options.num_threads = *args.threads;
@@ -76,27 +125,28 @@ int RunSolve(const SolveArgs& args) {
     return stop.requested() ? CallbackResult::kStop : CallbackResult::kContinue;
   });
   SolverSummary summary;
-  Solve(options, &scenario.problem, &q, &summary, &state);
-  if (summary.status == SolverStatus::kInvalidInput) {
+  Plan plan;
+  const int code =
+      args.secure
+          ? SolveSecure(args, options, &scenario, &q, &state, &summary, &plan)
+          : SolvePlain(args, options, &scenario, &q, &state, &summary, &plan);
+  if (code == kExitDataError) {
     std::cerr << "vigil solve: " << args.scenario << ": " << summary.message
               << "\n";
-    return kExitDataError;
+    return code;
   }
-  const Plan plan = MakePlan(scenario.name, scenario.dt, scenario.problem, q,
-                             &summary, &state);
   WritePlan(plan, args.output);
   if (!args.csv.empty()) WriteFileAtomically(args.csv, PlanToCsv(plan));
   if (!args.svg.empty()) {
-    WritePlanFigure(scenario, plan, q, args.animate, args.svg);
+    const AuditReport* audit =
+        args.secure && plan.audit ? &*plan.audit : nullptr;
+    WritePlanFigure(scenario, plan, q, args.animate, audit, args.svg);
   }
-  if (args.verbose) std::cerr << summary.FullReport() << "\n";
-  std::cout << summary.BriefReport() << "\n";
   if (stop.requested()) {
     std::cerr << "vigil solve: stopped by signal " << stop.signal()
               << "; plan written to " << args.output << "\n";
   }
-  return summary.status == SolverStatus::kConverged ? kExitOk
-                                                    : kExitNotConverged;
+  return code;
 }
 
 }  // namespace
@@ -107,7 +157,7 @@ Runner AddSolveCommand(CLI::App* app) {
       "solve",
       "Plan the scenario's trajectories and write the plan (exit 0 when "
       "converged, 1 when not: the plan is still written and its status "
-      "says why)");
+      "says why; with --secure, 3 when converged but still insecure)");
   solve->add_option("SCENARIO", args->scenario, "Scenario file (YAML or JSON)")
       ->required();
   solve->add_option("-o,--output", args->output, "Plan file to write (JSON)")
@@ -138,6 +188,15 @@ Runner AddSolveCommand(CLI::App* app) {
                  "Ignore the scenario's initial.plan; start from straight "
                  "lines")
       ->excludes(initial);
+  auto* secure = solve->add_flag(
+      "--secure", args->secure,
+      "Add meetings until no agent can reach a protected zone unseen "
+      "(needs the scenario's observation model; docs/security.md)");
+  solve
+      ->add_option("--secure-budget", args->secure_budget,
+                   "Most meetings --secure may add (default 8)")
+      ->check(CLI::NonNegativeNumber)
+      ->needs(secure);
   return [args] { return Guarded("solve", [&] { return RunSolve(*args); }); };
 }
 

@@ -1,0 +1,10 @@
+# Secure-by-schedule planning: meeting choice, SecureSolve, and the
+# `vigil audit` / `solve --secure` / `render --audit` commands.
+vigil_add_test(security_test meeting_choice_test.cc secure_solve_test.cc)
+if(NOT TARGET vigil_cli)
+  return()
+endif()
+vigil_add_test(security_cli_test security_cli_test.cc)
+target_compile_definitions(security_cli_test PRIVATE
+  VIGIL_CLI="$<TARGET_FILE:vigil_cli>")
+add_dependencies(security_cli_test vigil_cli)

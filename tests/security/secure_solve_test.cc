@@ -1,0 +1,160 @@
+// SecureSolve as a library call: the result passes an independent audit and
+// the verifier, the meetings split the gaps they answer, and the stopping
+// rules (budget, already secure, invalid options).
+#include "vigil/secure_solve.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "vigil/audit.h"
+#include "vigil/verifier.h"
+
+namespace vigil {
+namespace {
+
+constexpr double kObserve = 1.0;
+
+// The shipped patrol scenario's layout: courier and guard 1.6 m apart (out
+// of observation range) past a protected vault.
+Problem Patrol(std::vector<ProtectedZone>* zones) {
+  Problem problem(2, 20, 1.0);
+  problem.AddAgent(
+      {"courier", Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 0), {}});
+  problem.AddAgent(
+      {"guard", Eigen::Vector2d(0, 1.6), Eigen::Vector2d(10, 1.6), {}});
+  const ConvexZone vault =
+      ConvexZone::Box(Eigen::Vector2d(4, -3), Eigen::Vector2d(6, -2));
+  problem.AddZone("vault", vault);
+  *zones = {{"vault", vault}};
+  return problem;
+}
+
+ObservationModel Model() {
+  ObservationModel model;
+  model.distance = kObserve;
+  model.start_checkpoint = model.goal_checkpoint = true;
+  return model;
+}
+
+TEST(SecureSolve, PatrolBecomesSecureAndFeasible) {
+  std::vector<ProtectedZone> zones;
+  Problem problem = Patrol(&zones);
+  const int constraints_before = problem.num_constraints();
+  Trajectory q = problem.StraightLine();
+  // Insecure as planned without meetings.
+  ASSERT_FALSE(AuditPlan(problem, q, Model(), zones).secure);
+  SecureSolveSummary summary;
+  SecureSolve(SolverOptions{}, Model(), zones, SecureSolveOptions{}, &problem,
+              &q, &summary);
+  ASSERT_TRUE(summary.Succeeded()) << summary.message;
+  EXPECT_EQ(summary.message, "secure");
+  EXPECT_TRUE(AuditPlan(problem, q, Model(), zones).secure);
+  EXPECT_TRUE(Verify(problem, q).Feasible(1e-6));
+  ASSERT_FALSE(summary.meetings.empty());
+  EXPECT_LE(static_cast<int>(summary.meetings.size()),
+            SecureSolveOptions{}.budget);
+  EXPECT_EQ(summary.solves, static_cast<int>(summary.meetings.size()) + 1);
+  EXPECT_EQ(problem.num_constraints(),
+            constraints_before + static_cast<int>(summary.meetings.size()));
+  std::set<std::string> names;
+  for (const SecureMeeting& m : summary.meetings) {
+    EXPECT_TRUE(names.insert(m.name).second) << m.name;
+    const auto* added =
+        dynamic_cast<const MeetingConstraint*>(problem.FindConstraint(m.name));
+    ASSERT_NE(added, nullptr) << m.name;
+    EXPECT_EQ(added->window(), m.window);
+    EXPECT_DOUBLE_EQ(m.distance, 0.9 * kObserve);
+    EXPECT_NE(m.agent_a, m.agent_b);
+    EXPECT_EQ(m.zone, "vault");
+    // Strictly inside the gap it splits.
+    if (m.gap_from >= 0) {
+      EXPECT_GT(m.window.first, m.gap_from) << m.name;
+    }
+    if (m.gap_to >= 0) {
+      EXPECT_LT(m.window.last, m.gap_to) << m.name;
+    }
+    // The plan meets it within the distance at some step of the window.
+    double closest = 1e300;
+    for (int j = m.window.first; j <= m.window.last; ++j) {
+      closest = std::min(
+          closest,
+          (q.position(m.agent_a, j) - q.position(m.agent_b, j)).norm());
+    }
+    EXPECT_LE(closest, m.distance + 1e-6) << m.name;
+  }
+  EXPECT_NE(summary.MeetingsReport(problem).find("secure/1: courier and guard"),
+            std::string::npos)
+      << summary.MeetingsReport(problem);
+}
+
+TEST(SecureSolve, ZeroBudgetStopsAfterTheFirstAudit) {
+  std::vector<ProtectedZone> zones;
+  Problem problem = Patrol(&zones);
+  Trajectory q = problem.StraightLine();
+  SecureSolveOptions secure;
+  secure.budget = 0;
+  SecureSolveSummary summary;
+  SecureSolve(SolverOptions{}, Model(), zones, secure, &problem, &q, &summary);
+  EXPECT_FALSE(summary.Succeeded());
+  EXPECT_EQ(summary.solves, 1);
+  EXPECT_TRUE(summary.meetings.empty());
+  EXPECT_FALSE(summary.audit.secure);
+  EXPECT_EQ(summary.message, "budget of 0 meetings spent");
+  EXPECT_NE(summary.BriefReport(problem).find("NOT secure"), std::string::npos);
+}
+
+TEST(SecureSolve, SecureFromTheStartAddsNothing) {
+  std::vector<ProtectedZone> zones;
+  Problem problem = Patrol(&zones);
+  Trajectory q = problem.StraightLine();
+  ObservationModel wide = Model();
+  wide.distance = 2.0;  // the lanes are 1.6 m apart: always observed
+  SecureSolveSummary summary;
+  SecureSolve(SolverOptions{}, wide, zones, SecureSolveOptions{}, &problem, &q,
+              &summary);
+  EXPECT_TRUE(summary.Succeeded());
+  EXPECT_EQ(summary.solves, 1);
+  EXPECT_TRUE(summary.meetings.empty());
+}
+
+TEST(SecureSolve, StopsWhenNoMeetingCanHelp) {
+  // The lanes are 9 m apart and agents make 0.5 m steps: no meeting fits.
+  Problem problem(2, 12, 0.5);
+  problem.AddAgent({"a", Eigen::Vector2d(0, 0), Eigen::Vector2d(5, 0), {}});
+  problem.AddAgent({"b", Eigen::Vector2d(0, 9), Eigen::Vector2d(5, 9), {}});
+  const ConvexZone vault =
+      ConvexZone::Box(Eigen::Vector2d(2, -2), Eigen::Vector2d(3, -1));
+  problem.AddZone("vault", vault);
+  Trajectory q = problem.StraightLine();
+  SecureSolveSummary summary;
+  SecureSolve(SolverOptions{}, Model(), {{"vault", vault}},
+              SecureSolveOptions{}, &problem, &q, &summary);
+  EXPECT_FALSE(summary.Succeeded());
+  EXPECT_EQ(summary.solves, 1);
+  EXPECT_NE(summary.message.find("no meeting can split"), std::string::npos)
+      << summary.message;
+}
+
+TEST(SecureSolve, InvalidOptionsAreRejected) {
+  std::vector<ProtectedZone> zones;
+  Problem problem = Patrol(&zones);
+  Trajectory q = problem.StraightLine();
+  SecureSolveSummary summary;
+  for (auto edit :
+       {+[](SecureSolveOptions* o) { o->budget = -1; },
+        +[](SecureSolveOptions* o) { o->distance_factor = 0; },
+        +[](SecureSolveOptions* o) { o->distance_factor = 1.5; },
+        +[](SecureSolveOptions* o) { o->window_half_width = -2; }}) {
+    SecureSolveOptions secure;
+    edit(&secure);
+    EXPECT_FALSE(secure.Validate().empty());
+    EXPECT_THROW(SecureSolve(SolverOptions{}, Model(), zones, secure, &problem,
+                             &q, &summary),
+                 ProblemError);
+  }
+  EXPECT_TRUE(SecureSolveOptions{}.Validate().empty());
+}
+
+}  // namespace
+}  // namespace vigil
