@@ -15,6 +15,7 @@
 #define VIGIL_AUDIT_H_
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,10 @@ struct AuditReport {
   // Agents with no observation at all while protected zones exist: their
   // whole mission is unseen (reported as insecure, not as a breach).
   std::vector<int> never_observed;
+  // The (gap, protected zone) pair of greatest depth, breach or not: in a
+  // secure plan depth <= 0 and -depth is the path length to spare (how close
+  // the plan comes to insecure).  Unset without gaps or protected zones.
+  std::optional<AuditBreach> closest;
 
   // One line: "secure" or "insecure: N gaps reach protected zones; worst
   // agent a steps t1-t2 reaches zone Z by depth d m" (open gaps read "before

@@ -64,13 +64,14 @@ double DetourLength(const ConvexZone& zone, const Trajectory& q, int agent,
       .length;
 }
 
-// Appends a breach of `agent`'s gap for each zone its reach set meets.
+// Appends a breach of `agent`'s gap for each zone its reach set meets, and
+// updates the closest pair.
 // Closed gap (both steps >= 0): E = {x : |x - p1| + |x - p2| <= budget};
 // open gap (one step -1): the ball of radius budget around the observed
 // position, i.e. the same with p1 = p2 and twice the budget.
 void CheckGap(const Trajectory& q, int agent, int step_from, int step_to,
               double budget, const std::vector<ProtectedZone>& zones,
-              std::vector<AuditBreach>* breaches) {
+              AuditReport* report) {
   const int first = step_from >= 0 ? step_from : step_to;
   const int last = step_to >= 0 ? step_to : step_from;
   const bool open = step_from < 0 || step_to < 0;
@@ -78,10 +79,12 @@ void CheckGap(const Trajectory& q, int agent, int step_from, int step_to,
     const double detour = DetourLength(zone.zone, q, agent, first, last);
     // Open: budget - distance to the zone = budget - detour(p, p) / 2.
     const double depth = open ? budget - 0.5 * detour : budget - detour;
-    // Zones are open sets: touching the boundary (depth 0) is no breach.
-    if (depth > 0.0) {
-      breaches->push_back({agent, step_from, step_to, zone.name, depth});
+    const AuditBreach pair{agent, step_from, step_to, zone.name, depth};
+    if (!report->closest || depth > report->closest->depth) {
+      report->closest = pair;
     }
+    // Zones are open sets: touching the boundary (depth 0) is no breach.
+    if (depth > 0.0) report->breaches.push_back(pair);
   }
 }
 
@@ -96,15 +99,15 @@ void AuditAgent(const Problem& problem, const Trajectory& q, int agent,
   const int horizon = q.horizon();
   if (steps.front() > 0) {
     CheckGap(q, agent, -1, steps.front(), v * steps.front(), zones,
-             &report->breaches);
+             report);
   }
   for (size_t i = 1; i < steps.size(); ++i) {
     CheckGap(q, agent, steps[i - 1], steps[i], v * (steps[i] - steps[i - 1]),
-             zones, &report->breaches);
+             zones, report);
   }
   if (steps.back() < horizon) {
     CheckGap(q, agent, steps.back(), -1, v * (horizon - steps.back()), zones,
-             &report->breaches);
+             report);
   }
 }
 
@@ -126,6 +129,8 @@ AuditReport AuditPlan(const Problem& problem, const Trajectory& q,
               return std::tie(y.depth, x.agent, x.step_from, x.zone) <
                      std::tie(x.depth, y.agent, y.step_from, y.zone);
             });
+  // Among equal depths, the same pair as the sorted list's first.
+  if (!report.breaches.empty()) report.closest = report.breaches.front();
   report.secure = report.breaches.empty() && report.never_observed.empty();
   return report;
 }

@@ -83,7 +83,14 @@ std::string AuditReport::FullReport(const Problem& problem) const {
     for (int step : observed_steps[a]) out << " " << step;
     out << "\n";
   }
-  if (breaches.empty()) return out.str();
+  if (breaches.empty()) {
+    if (closest) {
+      out << "closest: agent " << problem.agent(closest->agent).name << " "
+          << GapSteps(*closest) << " zone " << closest->zone << ", "
+          << Number(-closest->depth) << " m to spare\n";
+    }
+    return out.str();
+  }
   size_t zone_width = 4;
   for (const AuditBreach& b : breaches) {
     zone_width = std::max(zone_width, b.zone.size());

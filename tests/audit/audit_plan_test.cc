@@ -59,6 +59,8 @@ TEST(AuditPlanTest, HandComputedGapBreaches) {
   EXPECT_EQ(report.observed_steps[1], expected_steps);
   ASSERT_EQ(report.breaches.size(), 2u);
   EXPECT_FALSE(report.secure);
+  ASSERT_TRUE(report.closest.has_value());
+  EXPECT_EQ(report.closest->depth, report.breaches[0].depth);
   // Budget 1.5 x 6 = 9; the shortest detour touches the top edge y = -2 at
   // x = 5 by symmetry.
   const AuditBreach& first = report.breaches[0];
@@ -89,6 +91,16 @@ TEST(AuditPlanTest, ZoneOutOfReachIsSecure) {
   EXPECT_TRUE(report.secure);
   EXPECT_TRUE(report.breaches.empty());
   EXPECT_EQ(report.BriefReport(problem), "secure");
+  // The tightest pair: a's gap 2-8 (budget 9), its detour touching the
+  // vault's top edge y = -20 at x = 5.
+  ASSERT_TRUE(report.closest.has_value());
+  EXPECT_EQ(report.closest->agent, 0);
+  EXPECT_EQ(report.closest->step_from, 2);
+  EXPECT_EQ(report.closest->step_to, 8);
+  EXPECT_NEAR(report.closest->depth, 9.0 - 2.0 * std::sqrt(9.0 + 400.0),
+              1e-12);
+  EXPECT_NE(report.FullReport(problem).find("closest: agent a steps 2-8"),
+            std::string::npos);
 }
 
 TEST(AuditPlanTest, TouchingTheBoundaryIsNoBreach) {
