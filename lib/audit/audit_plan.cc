@@ -98,8 +98,7 @@ void AuditAgent(const Problem& problem, const Trajectory& q, int agent,
   const double v = problem.max_step(agent);
   const int horizon = q.horizon();
   if (steps.front() > 0) {
-    CheckGap(q, agent, -1, steps.front(), v * steps.front(), zones,
-             report);
+    CheckGap(q, agent, -1, steps.front(), v * steps.front(), zones, report);
   }
   for (size_t i = 1; i < steps.size(); ++i) {
     CheckGap(q, agent, steps[i - 1], steps[i], v * (steps[i] - steps[i - 1]),

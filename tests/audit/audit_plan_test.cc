@@ -97,8 +97,7 @@ TEST(AuditPlanTest, ZoneOutOfReachIsSecure) {
   EXPECT_EQ(report.closest->agent, 0);
   EXPECT_EQ(report.closest->step_from, 2);
   EXPECT_EQ(report.closest->step_to, 8);
-  EXPECT_NEAR(report.closest->depth, 9.0 - 2.0 * std::sqrt(9.0 + 400.0),
-              1e-12);
+  EXPECT_NEAR(report.closest->depth, 9.0 - 2.0 * std::sqrt(9.0 + 400.0), 1e-12);
   EXPECT_NE(report.FullReport(problem).find("closest: agent a steps 2-8"),
             std::string::npos);
 }

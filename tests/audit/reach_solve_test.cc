@@ -95,9 +95,8 @@ void CheckReachSetsMakeThePlanSecure() {
   Scenario<kDim> plain;
   SolverSummary summary;
   const Trajectory q = plain.Solve(&summary);
-  ASSERT_EQ(summary.status, SolverStatus::kConverged)
-      << summary.message << "\n"
-      << summary.FullReport();
+  ASSERT_EQ(summary.status, SolverStatus::kConverged) << summary.message << "\n"
+                                                      << summary.FullReport();
   ASSERT_TRUE(Verify(plain.problem, q).Feasible(1e-6));
   const AuditReport before =
       AuditPlan(plain.problem, q, plain.observation, plain.zones);
