@@ -56,16 +56,24 @@ struct SolverOptions {
   double time_limit_seconds = std::numeric_limits<double>::infinity();
   // Inner Levenberg-Marquardt iterations per q-step (inexact q-step).
   int max_inner_iterations = 5;
+  // Proximal weight sigma: each q-step adds sigma/2 |x - x_k|^2 (x_k its
+  // starting point), so that early iterates, whose multipliers are still
+  // small, do not jump into zones or other basins.  It vanishes at a fixed
+  // point, so it does not change the solutions; 0 turns it off.
+  double proximal_weight = 0.1;
 
-  // Penalty.  rho_c starts at initial_rho for every constraint block c.
+  // Penalty of the augmented Lagrangian.  rho_c starts at initial_rho for
+  // every constraint c; every 2 iterations it is multiplied by rho_tau
+  // where c's violation did not halve since the last check and divided by
+  // it where c is satisfied (docs/algorithm.md, "Penalty").
   double initial_rho = 0.1;
   bool adaptive_rho = true;
-  double rho_mu = 2.0;   // residual ratio that triggers a change (paper)
+  double rho_mu = 2.0;   // unused since the q-step minimises over z too
   double rho_tau = 1.4;  // factor of each change (paper)
   double min_rho = 1e-6;
   double max_rho = 1e8;
   bool per_constraint_rho = true;  // adapt each constraint's rho on its own
-  int rho_update_interval = 1;     // adapt every this many iterations
+  int rho_update_interval = 1;     // call the rule every this many iterations
 
   // Stopping (see docs/algorithm.md).  Per constraint c with m_c rows:
   //   |r_c| <= primal_tolerance_abs sqrt(m_c) + primal_tolerance_rel

@@ -254,8 +254,7 @@ bool Admm::Presolve() {
 }
 
 Admm::Next Admm::Iterate(int k) {
-  for (int r = 0; r < constraint_rows(); ++r) target_[r] = z_[r] - u_[r];
-  const QStepResult step = q_step_.Run(rho_, target_, &q_);
+  const QStepResult step = q_step_.Run(rho_, u_, &q_);
   summary_.inner_iterations += step.iterations;
   summary_.iterations = k;
   if (step.numerical_failure || !AllFinite(q_.data())) {
@@ -271,7 +270,7 @@ Admm::Next Admm::Iterate(int k) {
                      z_prev_, u_, rho_, options_);
   report_ = Verify(problem_, q_);
   RecordIteration(k);
-  if (CheckConvergence(step.stationary) == Next::kStop) return Next::kStop;
+  if (CheckConvergence(step) == Next::kStop) return Next::kStop;
   if (options_.detect_infeasibility && num_constraints_ > 0 &&
       detector_.Record(*rows_, u_, rho_, residuals_.primal(),
                        residuals_.primal_tolerance()) &&
@@ -297,11 +296,16 @@ Admm::Next Admm::Iterate(int k) {
   return Next::kContinue;
 }
 
-Admm::Next Admm::CheckConvergence(bool stationary) {
-  const bool strict = residuals_.Converged() && stationary;
-  acceptable_count_ = residuals_.Converged(options_.acceptable_residual_factor)
-                          ? acceptable_count_ + 1
-                          : 0;
+Admm::Next Admm::CheckConvergence(const QStepResult& step) {
+  const bool strict = residuals_.Converged() && step.stationary;
+  // The acceptable level loosens every test, stationarity included (as
+  // IPOPT's acceptable_dual_inf_tol): without it a slowly moving iterate
+  // with small residuals looked converged far from any optimum.
+  const double factor = options_.acceptable_residual_factor;
+  acceptable_count_ =
+      residuals_.Converged(factor) && step.initial_gradient_ratio <= factor
+          ? acceptable_count_ + 1
+          : 0;
   const bool acceptable = options_.acceptable_iterations > 0 &&
                           acceptable_count_ >= options_.acceptable_iterations;
   if (!strict && !acceptable) return Next::kContinue;

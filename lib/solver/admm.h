@@ -40,7 +40,7 @@ class Admm {
   void ExpandToStackedRows(std::vector<double>* z,
                            std::vector<double>* u) const;
   Next Iterate(int k);
-  Next CheckConvergence(bool stationary);
+  Next CheckConvergence(const QStepResult& step);
   void RecordIteration(int k);
   bool CallbacksAskToStop(int k);
   void Finish(SolverStatus status, const std::string& message);

@@ -65,14 +65,30 @@ void NormalMatrix::Assemble(const StackedJacobian& jacobian,
                             std::span<const double> term_weights,
                             const double* curvature,
                             const VariableLayout& layout) {
+  Assemble(jacobian, values, term_weights, {}, nullptr, curvature, layout);
+}
+
+void NormalMatrix::Assemble(const StackedJacobian& jacobian,
+                            const StackedValues& values,
+                            std::span<const double> term_weights,
+                            std::span<const unsigned char> rank_one,
+                            const double* rows, const double* curvature,
+                            const VariableLayout& layout) {
   std::fill(base_.begin(), base_.end(), 0.0);
   for (int g = 0; g < jacobian.num_terms(); ++g) {
     const double w = term_weights[g];
     if (w == 0.0) continue;
     const auto& term = jacobian.term(g);
     const int k = term.num_columns;
-    const double* block = values.jacobian.data() + term.block_begin;
     const int* offsets = pair_offsets_.data() + term_pair_begin_[g];
+    if (!rank_one.empty() && rank_one[g] != 0) {
+      const double* r = rows + term.column_begin;
+      for (int j = 0; j < k; ++j) {
+        for (int i = 0; i <= j; ++i) base_[*offsets++] += w * r[i] * r[j];
+      }
+      continue;
+    }
+    const double* block = values.jacobian.data() + term.block_begin;
     for (int j = 0; j < k; ++j) {
       for (int i = 0; i <= j; ++i) {
         double sum = 0.0;
@@ -96,10 +112,18 @@ void NormalMatrix::Assemble(const StackedJacobian& jacobian,
   values_ = base_;
 }
 
-void NormalMatrix::SetDamping(double scaled, double floor, double absolute) {
+void NormalMatrix::AddToDiagonal(double value) {
+  for (const int k : diagonal_) base_[k] += value;
+  values_ = base_;
+}
+
+void NormalMatrix::SetDamping(double scaled, double floor, double absolute,
+                              const double* scale) {
   std::copy(base_.begin(), base_.end(), values_.begin());
-  for (const int k : diagonal_) {
-    values_[k] += scaled * std::max(base_[k], floor) + absolute;
+  for (size_t i = 0; i < diagonal_.size(); ++i) {
+    const int k = diagonal_[i];
+    const double s = scale != nullptr ? scale[i] : 0.0;
+    values_[k] += scaled * std::max({base_[k], s, floor}) + absolute;
   }
 }
 

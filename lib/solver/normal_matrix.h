@@ -33,9 +33,21 @@ class NormalMatrix {
   void Assemble(const StackedJacobian& jacobian, const StackedValues& values,
                 std::span<const double> term_weights, const double* curvature,
                 const VariableLayout& layout);
+  // As above, but a term g with rank_one[g] != 0 adds w_g r_g r_g^T, with
+  // r_g the row of its num_columns values at rows[term.column_begin]
+  // (the Gauss-Newton matrix of a distance along one normal).
+  void Assemble(const StackedJacobian& jacobian, const StackedValues& values,
+                std::span<const double> term_weights,
+                std::span<const unsigned char> rank_one, const double* rows,
+                const double* curvature, const VariableLayout& layout);
 
-  // values = base + diag(scaled * max(base_ii, floor) + absolute).
-  void SetDamping(double scaled, double floor, double absolute);
+  // base += value * I (a proximal term); values follow.
+  void AddToDiagonal(double value);
+
+  // values = base + diag(scaled * max(base_ii, scale_i, floor) + absolute),
+  // scale_i = scale[i] when `scale` is not null (else 0).
+  void SetDamping(double scaled, double floor, double absolute,
+                  const double* scale = nullptr);
 
   // y = base * x (the undamped symmetric matrix).
   void MultiplyBase(const double* x, double* y) const;

@@ -5,16 +5,17 @@
 namespace vigil::internal {
 namespace {
 
-// Scalar rows are judged every this many iterations.
-constexpr int kScalarInterval = 5;
+// Penalties are judged every this many iterations: an inexact q-step or
+// two must pass before a residual can be expected to halve.  Measured:
+// every iteration, paper test 2 ends at max_iterations; every 5, the
+// 30 x 200 scaling test does; every 2, both converge.
+constexpr int kCheckInterval = 2;
 
-// The factor by which rho should change for residuals (r, s).
-double Factor(const SolverOptions& options, double r, double s,
-              double r_tolerance, double s_tolerance) {
-  if (r <= r_tolerance && s <= s_tolerance) return 1.0;
-  if (r > options.rho_mu * s) return options.rho_tau;
-  if (s > options.rho_mu * r) return 1.0 / options.rho_tau;
-  return 1.0;
+// The factor for a residual r (previous check: r_prev) and tolerance.
+double Factor(const SolverOptions& options, double r, double r_prev,
+              double tolerance) {
+  if (r <= tolerance) return 1.0 / options.rho_tau;
+  return r > 0.5 * r_prev ? options.rho_tau : 1.0;
 }
 
 }  // namespace
@@ -23,32 +24,23 @@ bool AdaptPenalty(const SolverOptions& options, const ResidualMeter& residuals,
                   const AdmmConstraints& admm, std::vector<double>* rho,
                   std::vector<double>* u, std::vector<double>* previous_primal,
                   int iteration) {
-  previous_primal->resize(rho->size(), 0.0);
-  if (!options.adaptive_rho) return false;
+  const size_t n = rho->size();
+  // Slot n holds the total's previous value.
+  previous_primal->resize(n + 1, 0.0);
+  if (!options.adaptive_rho || iteration % kCheckInterval != 0) return false;
   const double shared =
-      Factor(options, residuals.primal(), residuals.dual(),
-             residuals.primal_tolerance(), residuals.dual_tolerance());
+      Factor(options, residuals.primal(), (*previous_primal)[n],
+             residuals.primal_tolerance());
+  (*previous_primal)[n] = residuals.primal();
   bool changed = false;
-  for (size_t c = 0; c < rho->size(); ++c) {
+  for (size_t c = 0; c < n; ++c) {
     const ConstraintResidual& rc = residuals.constraints()[c];
-    const int c_index = static_cast<int>(c);
-    double factor = options.per_constraint_rho
-                        ? Factor(options, rc.primal, rc.dual,
-                                 rc.primal_tolerance, rc.dual_tolerance)
-                        : shared;
-    if (admm.scalar(c_index)) {
-      if (iteration % kScalarInterval != 0) continue;
-      const bool violated = rc.primal > rc.primal_tolerance;
-      const bool stalled = violated && rc.primal > 0.5 * (*previous_primal)[c];
-      // Raised while violated and not halving (method of multipliers);
-      // lowered when satisfied at the check, so that a row violated only
-      // now and then does not ratchet rho up without bound (paper test 3:
-      // 3.6e4 after 500 iterations, and the iterate diverged).
-      factor = stalled    ? options.rho_tau
-               : violated ? 1.0
-                          : 1.0 / options.rho_tau;
-      (*previous_primal)[c] = rc.primal;
-    }
+    const double factor =
+        options.per_constraint_rho
+            ? Factor(options, rc.primal, (*previous_primal)[c],
+                     rc.primal_tolerance)
+            : shared;
+    (*previous_primal)[c] = rc.primal;
     const double old_rho = (*rho)[c];
     const double new_rho =
         std::clamp(old_rho * factor, options.min_rho, options.max_rho);
@@ -56,6 +48,7 @@ bool AdaptPenalty(const SolverOptions& options, const ResidualMeter& residuals,
     changed = true;
     (*rho)[c] = new_rho;
     const double scale = old_rho / new_rho;
+    const int c_index = static_cast<int>(c);
     for (int r = admm.row_begin(c_index); r < admm.row_end(c_index); ++r) {
       (*u)[r] *= scale;
     }

@@ -1,5 +1,5 @@
-// Adaptive penalty (Boyd et al. 3.4.1, the paper's constants): raise rho
-// when the primal residual dominates, lower it when the dual one does.
+// Adaptive penalty of the augmented Lagrangian (method of multipliers):
+// raise rho where the violation persists, lower it where it is gone.
 #ifndef VIGIL_SOLVER_PENALTY_H_
 #define VIGIL_SOLVER_PENALTY_H_
 
@@ -12,19 +12,17 @@
 
 namespace vigil::internal {
 
-// Updates rho (one entry per constraint) from the residuals:
-//   |r| > mu |s|  ->  rho *= tau;   |s| > mu |r|  ->  rho /= tau,
-// clamped to [min_rho, max_rho]; a constraint whose residuals both meet
-// their tolerances keeps its rho.  With per_constraint_rho each constraint
-// uses its own residuals, else all share the totals.  The scaled duals u
-// are multiplied by rho_old / rho_new so that rho u is unchanged.
-// A scalar (distance) row has z pinned at 0 while violated, so its dual
-// residual is 0 and the rule above would raise its rho every iteration
-// (x1.4^k); it follows the method-of-multipliers rule instead: every 5
-// iterations, rho *= tau when its residual is above tolerance and did not
-// halve since the last such check (`previous_primal`, updated here), and
-// rho /= tau when the row is satisfied at the check, so that a row violated
-// only now and then does not ratchet its rho up without bound.
+// Every 2 iterations (a "check"), for each constraint c with primal
+// residual r_c = |w_c - z_c| and its tolerance:
+//   r_c above tolerance and r_c > r_c(previous check) / 2  ->  rho *= tau;
+//   r_c within tolerance                                    ->  rho /= tau;
+//   otherwise (violated but halving)                        ->  unchanged,
+// clamped to [min_rho, max_rho].  `previous_primal` holds r_c of the last
+// check (updated here).  With per_constraint_rho = false every constraint
+// takes the decision made on the totals.  The scaled duals u are
+// multiplied by rho_old / rho_new so that rho u is unchanged.  (The q-step
+// minimises over z too, so there is no ADMM dual residual to balance:
+// Boyd's residual-balancing rule does not apply, and rho_mu is unused.)
 // Returns true when some rho changed.
 bool AdaptPenalty(const SolverOptions& options, const ResidualMeter& residuals,
                   const AdmmConstraints& admm, std::vector<double>* rho,

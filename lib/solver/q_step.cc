@@ -11,6 +11,10 @@ constexpr double kMinDamping = 1e-12;
 constexpr double kMaxDamping = 1e12;
 constexpr double kDiagonalFloor = 1e-12;
 constexpr double kMinGainRatio = 1e-3;
+// Each q-step starts with at most this damping: after a stalled q-step
+// (every trial rejected) lambda would otherwise stay at its cap, and all
+// later q-steps would stall too.
+constexpr double kMaxStartDamping = 1.0;
 
 double Dot(std::span<const double> a, std::span<const double> b) {
   double sum = 0.0;
@@ -40,8 +44,16 @@ QStepSolver::QStepSolver(const Problem& problem, const VariableLayout& layout,
       step_(layout.num_variables()),
       h_step_(layout.num_variables()),
       x_(layout.num_variables()),
-      trial_q_(problem.NewTrajectory()) {
+      trial_q_(problem.NewTrajectory()),
+      start_x_(layout.num_variables()),
+      prox_x_(layout.num_variables()) {
   evaluate_options_.num_threads = options.num_threads;
+  proximal_ = options.proximal_weight;
+}
+
+void QStepSolver::MarkCurrent(const Trajectory& q) {
+  current_q_ = q;
+  current_valid_ = true;
 }
 
 void QStepSolver::Bind(const StackedJacobian* jacobian,
@@ -52,60 +64,169 @@ void QStepSolver::Bind(const StackedJacobian* jacobian,
   normal_ = normal;
   cholesky_ = cholesky;
   num_constraints_ = admm->num_constraints();
-  term_weights_.assign(jacobian->num_terms(), 1.0);
+  rank_one_.assign(jacobian->num_terms(), 0);
+  for (int g = 0; g < jacobian->num_terms(); ++g) {
+    rank_one_[g] = jacobian->term(g).function < num_constraints_ ? 1 : 0;
+  }
+  damping_scale_.assign(layout_.num_variables(), 0.0);
+  current_valid_ = false;
 }
 
 void QStepSolver::Evaluate(const Trajectory& q, bool derivatives,
                            std::span<const double> rho,
-                           std::span<const double> target,
+                           std::span<const double> u,
                            PointEvaluation* out) const {
+  EvaluatePoint(q, derivatives, out);
+  EvaluatePenalty(rho, u, derivatives, out);
+  AddProximal(q, derivatives, out);
+}
+
+// sigma/2 |x - x_k|^2, x_k the q-step's start: a proximal term that keeps
+// the outer iterates from jumping (it vanishes at a fixed point).
+void QStepSolver::AddProximal(const Trajectory& q, bool derivatives,
+                              PointEvaluation* out) const {
+  if (proximal_ == 0.0) return;
+  layout_.Gather(q, prox_x_.data());
+  double sq = 0.0;
+  for (size_t i = 0; i < prox_x_.size(); ++i) {
+    const double d = prox_x_[i] - start_x_[i];
+    sq += d * d;
+    if (derivatives) out->gradient[i] += proximal_ * d;
+  }
+  out->penalty += 0.5 * proximal_ * sq;
+}
+
+// The parts of an evaluation that do not depend on rho and u: D, J, w, f
+// and grad f.
+void QStepSolver::EvaluatePoint(const Trajectory& q, bool derivatives,
+                                PointEvaluation* out) const {
   {
     ScopedTimer timer(&times_->jacobian);
     jacobian_->Evaluate(q, derivatives, &out->stacked);
     admm_->Transform(&out->stacked, derivatives, &out->admm_values);
   }
-  const int n = layout_.num_variables();
-  {
-    ScopedTimer timer(&times_->objective);
-    std::fill(trajectory_gradient_.begin(), trajectory_gradient_.end(), 0.0);
-    out->objective = 0.0;
-    for (int i = 0; i < problem_.num_objective_terms(); ++i) {
-      out->objective += problem_.objective_term(i).Evaluate(
-          q, derivatives ? trajectory_gradient_.data() : nullptr,
-          evaluate_options_);
-    }
-    if (derivatives) {
-      out->curvature.assign(trajectory_gradient_.size() * layout_.dimension(),
-                            0.0);
-      for (int i = 0; i < problem_.num_objective_terms(); ++i) {
-        problem_.objective_term(i).AddCurvature(q, out->curvature.data(),
-                                                evaluate_options_);
-      }
-    }
+  ScopedTimer timer(&times_->objective);
+  std::fill(trajectory_gradient_.begin(), trajectory_gradient_.end(), 0.0);
+  out->objective = 0.0;
+  for (int i = 0; i < problem_.num_objective_terms(); ++i) {
+    out->objective += problem_.objective_term(i).Evaluate(
+        q, derivatives ? trajectory_gradient_.data() : nullptr,
+        evaluate_options_);
   }
-  // Penalty residuals e = w - t on the ADMM rows.
+  if (!derivatives) return;
+  out->objective_gradient.assign(layout_.num_variables(), 0.0);
+  layout_.GatherVector(trajectory_gradient_.data(),
+                       out->objective_gradient.data());
+  out->objective_gradient_norm = Norm(out->objective_gradient);
+}
+
+// The objective's curvature blocks at q, into curvature_.
+void QStepSolver::EvaluateCurvature(const Trajectory& q) {
+  ScopedTimer timer(&times_->objective);
+  curvature_.assign(trajectory_gradient_.size() * layout_.dimension(), 0.0);
+  for (int i = 0; i < problem_.num_objective_terms(); ++i) {
+    problem_.objective_term(i).AddCurvature(q, curvature_.data(),
+                                            evaluate_options_);
+  }
+}
+
+// Penalty residuals e = v - P(v), v = w + u, on the ADMM rows, the penalty,
+// and (with derivatives) the gradient of F and the penalty's curvature.
+void QStepSolver::EvaluatePenalty(std::span<const double> rho,
+                                  std::span<const double> u, bool derivatives,
+                                  PointEvaluation* out) const {
   const std::vector<double>& w = out->admm_values;
+  out->shifted.resize(w.size());
   out->residual.resize(w.size());
+  for (size_t r = 0; r < w.size(); ++r) out->shifted[r] = w[r] + u[r];
+  {
+    ScopedTimer timer(&times_->projection);
+    admm_->Project(out->shifted.data(), out->residual.data());
+  }
   out->penalty = 0.0;
   for (int c = 0; c < num_constraints_; ++c) {
     double sum = 0.0;
     for (int r = admm_->row_begin(c); r < admm_->row_end(c); ++r) {
-      out->residual[r] = w[r] - target[r];
+      out->residual[r] = out->shifted[r] - out->residual[r];
       sum += out->residual[r] * out->residual[r];
     }
     out->penalty += 0.5 * rho[c] * sum;
   }
   if (!derivatives) return;
-  out->gradient.assign(n, 0.0);
-  layout_.GatherVector(trajectory_gradient_.data(), out->gradient.data());
-  out->objective_gradient_norm = Norm(out->gradient);
+  const int n = layout_.num_variables();
+  PenaltyCurvature(rho, out);
   out->penalty_gradient.assign(n, 0.0);
   for (int c = 0; c < num_constraints_; ++c) {
     admm_->TransposeMultiplyAdd(out->stacked, c, rho[c], out->residual.data(),
                                 out->penalty_gradient.data());
   }
   out->penalty_gradient_norm = Norm(out->penalty_gradient);
-  for (int i = 0; i < n; ++i) out->gradient[i] += out->penalty_gradient[i];
+  out->gradient.resize(n);
+  for (int i = 0; i < n; ++i) {
+    out->gradient[i] = out->objective_gradient[i] + out->penalty_gradient[i];
+  }
+}
+
+// Per constraint term: weight rho_c and row n^T J when the term's part of
+// v - P(v) is non-zero (the Gauss-Newton matrix of rho/2 dist^2 along the
+// normal, exact for half-spaces and, at the boundary, for balls), else 0.
+// Scalar rows' blocks already hold n^T J in row 0.
+void QStepSolver::PenaltyCurvature(std::span<const double> rho,
+                                   PointEvaluation* out) const {
+  const int num_terms = jacobian_->num_terms();
+  out->term_weights.assign(num_terms, 1.0);
+  out->normal_rows.resize(jacobian_->num_term_columns());
+  for (int g = 0; g < num_terms; ++g) {
+    const auto& term = jacobian_->term(g);
+    const int c = term.function;
+    if (c >= num_constraints_) continue;  // least-squares objective term
+    const int k = term.num_columns;
+    const double* block = out->stacked.jacobian.data() + term.block_begin;
+    double* row = out->normal_rows.data() + term.column_begin;
+    if (admm_->scalar(c)) {
+      const bool active = out->residual[admm_->row_begin(c)] != 0.0;
+      out->term_weights[g] = active ? rho[c] : 0.0;
+      std::copy_n(block, k, row);
+      continue;
+    }
+    const double* e = out->residual.data() + admm_->row_begin(c) +
+                      (term.row_begin - jacobian_->function_row_begin(c));
+    double sq = 0.0;
+    for (int r = 0; r < term.rows; ++r) sq += e[r] * e[r];
+    if (sq == 0.0) {
+      out->term_weights[g] = 0.0;
+      continue;
+    }
+    out->term_weights[g] = rho[c];
+    const double inv = 1.0 / std::sqrt(sq);
+    for (int i = 0; i < k; ++i) {
+      double sum = 0.0;
+      for (int r = 0; r < term.rows; ++r) sum += e[r] * block[r * k + i];
+      row[i] = sum * inv;
+    }
+  }
+}
+
+// The Marquardt scale: the diagonal of the full Gauss-Newton matrix (every
+// constraint term at rho_c, active or not), so that directions only
+// inactive rows see are still damped in metres.
+void QStepSolver::DampingScale(std::span<const double> rho) {
+  std::fill(damping_scale_.begin(), damping_scale_.end(), 0.0);
+  for (int g = 0; g < jacobian_->num_terms(); ++g) {
+    const auto& term = jacobian_->term(g);
+    const double weight =
+        term.function < num_constraints_ ? rho[term.function] : 1.0;
+    const int k = term.num_columns;
+    const double* block = current_.stacked.jacobian.data() + term.block_begin;
+    const auto columns = jacobian_->term_columns(g);
+    for (int i = 0; i < k; ++i) {
+      double sum = 0.0;
+      for (int r = 0; r < term.rows; ++r) {
+        sum += block[r * k + i] * block[r * k + i];
+      }
+      damping_scale_[columns[i]] += weight * sum;
+    }
+  }
 }
 
 double QStepSolver::GradientTolerance() const {
@@ -116,28 +237,36 @@ double QStepSolver::GradientTolerance() const {
 }
 
 QStepResult QStepSolver::Run(std::span<const double> rho,
-                             std::span<const double> target, Trajectory* q) {
+                             std::span<const double> u, Trajectory* q) {
   QStepResult result;
-  for (size_t g = 0; g < term_weights_.size(); ++g) {
-    const int f = jacobian_->term(static_cast<int>(g)).function;
-    term_weights_[g] = f < num_constraints_ ? rho[f] : 1.0;
+  lambda_ = std::min(lambda_, kMaxStartDamping);
+  // The point part of the evaluation is reused when q is where the last
+  // q-step ended (the usual case): only rho and u changed.
+  if (!current_valid_ || current_q_.data() != q->data()) {
+    EvaluatePoint(*q, true, &current_);
   }
-  Evaluate(*q, true, rho, target, &current_);
+  EvaluatePenalty(rho, u, true, &current_);
+  layout_.Gather(*q, start_x_.data());
+  EvaluateCurvature(*q);
+  current_valid_ = false;
   if (!std::isfinite(current_.total()) || !AllFinite(current_.gradient) ||
-      !AllFinite(current_.curvature) || !AllFinite(current_.stacked.jacobian)) {
+      !AllFinite(curvature_) || !AllFinite(current_.stacked.jacobian)) {
     result.numerical_failure = true;
     result.message = "non-finite objective, constraint value or derivative";
     return result;
   }
+  result.initial_gradient_ratio = Norm(current_.gradient) / GradientTolerance();
   for (int it = 0; it < options_.max_inner_iterations; ++it) {
     result.gradient_norm = Norm(current_.gradient);
     if (result.gradient_norm <= GradientTolerance()) {
       result.stationary = true;
-      return result;
+      break;
     }
-    if (!Step(rho, target, q, &result)) return result;
+    if (!Step(rho, u, q, &result)) break;
     ++result.iterations;
   }
+  MarkCurrent(*q);
+  if (result.numerical_failure || result.stationary) return result;
   result.gradient_norm = Norm(current_.gradient);
   result.stationary = result.gradient_norm <= GradientTolerance();
   return result;
@@ -145,15 +274,19 @@ QStepResult QStepSolver::Run(std::span<const double> rho,
 
 // One accepted Levenberg-Marquardt step, raising the damping after rejected
 // trials.  Returns false when no step was accepted (stalled or failed).
-bool QStepSolver::Step(std::span<const double> rho,
-                       std::span<const double> target, Trajectory* q,
-                       QStepResult* result) {
+bool QStepSolver::Step(std::span<const double> rho, std::span<const double> u,
+                       Trajectory* q, QStepResult* result) {
   const int n = layout_.num_variables();
-  normal_->Assemble(*jacobian_, current_.stacked, term_weights_,
-                    current_.curvature.data(), layout_);
+  normal_->Assemble(*jacobian_, current_.stacked, current_.term_weights,
+                    rank_one_, current_.normal_rows.data(), curvature_.data(),
+                    layout_);
+  normal_->AddToDiagonal(proximal_);
+  DampingScale(rho);
   double growth = 2.0;
+  bool all_non_finite = true;
+  int trials = 0;
   for (int attempt = 0; attempt <= options_.max_damping_retries; ++attempt) {
-    normal_->SetDamping(lambda_, kDiagonalFloor, 0.0);
+    normal_->SetDamping(lambda_, kDiagonalFloor, 0.0, damping_scale_.data());
     FactorizationResult status;
     {
       ScopedTimer timer(&times_->factorization);
@@ -182,11 +315,11 @@ bool QStepSolver::Step(std::span<const double> rho,
     for (int i = 0; i < n; ++i) x_[i] += step_[i];
     trial_q_ = *q;
     layout_.Scatter(x_.data(), &trial_q_);
-    Evaluate(trial_q_, true, rho, target, &trial_);
+    Evaluate(trial_q_, true, rho, u, &trial_);
     const double actual = current_.total() - trial_.total();
-    const bool finite =
-        std::isfinite(trial_.total()) && AllFinite(trial_.gradient) &&
-        AllFinite(trial_.curvature) && AllFinite(trial_.stacked.jacobian);
+    const bool finite = std::isfinite(trial_.total()) &&
+                        AllFinite(trial_.gradient) &&
+                        AllFinite(trial_.stacked.jacobian);
     if (finite && predicted > 0.0 && actual > kMinGainRatio * predicted) {
       const double gain = actual / predicted;
       lambda_ = std::max(
@@ -196,13 +329,23 @@ bool QStepSolver::Step(std::span<const double> rho,
       std::swap(*q, trial_q_);
       return true;
     }
-    if (predicted <= 0.0 || actual == 0.0) {
+    all_non_finite &= !finite;
+    ++trials;
+    if (finite && (predicted <= 0.0 || actual == 0.0)) {
       // The model predicts no decrease: the point is stationary to round-off.
       result->stationary = true;
       return false;
     }
     lambda_ = std::min(kMaxDamping, lambda_ * growth);
     growth *= 2.0;
+  }
+  if (trials > 0 && all_non_finite) {
+    // Non-finite however short the step: the functions are broken here
+    // (the current point itself may be reused from an earlier evaluation).
+    result->numerical_failure = true;
+    result->message =
+        "non-finite objective or constraint values at every trial point";
+    return false;
   }
   result->stationary = true;  // no decrease found even with large damping
   return false;

@@ -58,6 +58,8 @@ std::string SolverOptions::Validate() const {
             max_inner_iterations, "must be >= 1");
   c.Require(Positive(initial_rho), "initial_rho", initial_rho,
             "must be finite and > 0");
+  c.Require(NonNegative(proximal_weight), "proximal_weight", proximal_weight,
+            "must be finite and >= 0");
   c.Require(std::isfinite(rho_mu) && rho_mu > 1.0, "rho_mu", rho_mu,
             "must be finite and > 1");
   c.Require(std::isfinite(rho_tau) && rho_tau > 1.0, "rho_tau", rho_tau,

@@ -46,6 +46,10 @@ class StackedJacobian {
   int num_columns() const { return num_columns_; }
   int num_nonzeros() const { return num_nonzeros_; }
   int num_terms() const { return static_cast<int>(terms_.size()); }
+  // Total of the terms' num_columns (term_columns spans index into it).
+  int num_term_columns() const {
+    return static_cast<int>(term_columns_.size());
+  }
   int function_row_begin(int f) const { return function_rows_[f]; }
   int function_row_end(int f) const { return function_rows_[f + 1]; }
   int function_term_begin(int f) const { return function_terms_[f]; }

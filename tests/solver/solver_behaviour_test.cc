@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 #include "paper_scenarios.h"
@@ -234,6 +235,52 @@ TEST(Solve, NonFiniteObjectiveStopsWithTheLastFiniteIterate) {
         << finite_calls << ": " << summary.FullReport();
     for (const double x : q.data()) EXPECT_TRUE(std::isfinite(x));
     EXPECT_TRUE(summary.IsSolutionUsable());
+  }
+}
+
+// |x| <= 100 (never active), whose value turns NaN after `finite_calls`
+// evaluations of any term: a user constraint that breaks mid-solve.
+struct FailingRadius {
+  std::shared_ptr<int> calls;
+  int finite_calls = 0;
+  template <typename T>
+  void operator()(const T* x, T* d) const {
+    const bool fail = ++*calls > finite_calls;
+    d[0] = sqrt(x[0] * x[0] + x[1] * x[1] + T(1e-12));
+    if (fail) d[0] = d[0] * std::numeric_limits<double>::quiet_NaN();
+  }
+  void Project(const double* v, double* z) const {
+    z[0] = std::min(v[0], 100.0);
+  }
+};
+
+TEST(Solve, NonFiniteConstraintStopsWithTheLastFiniteIterate) {
+  // 0: broken from the start; else after some evaluations of its 9 terms.
+  for (const int finite_calls : {0, 9, 27, 45}) {
+    Problem problem(2, 10, 0.5);
+    problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(3, 0)));
+    testing::AddPathEnergy(&problem);
+    auto radius = std::make_unique<AutoDiffConstraint<FailingRadius, 2, 1, 1>>(
+        "radius", "radius",
+        FailingRadius{std::make_shared<int>(0), finite_calls});
+    for (int j = 1; j < problem.horizon(); ++j) {
+      radius->AddTerm({PositionRef{0, j}});
+    }
+    problem.AddConstraint(std::move(radius));
+    // A start off the straight line, so the solve needs iterations.
+    Trajectory q = problem.StraightLine();
+    for (int j = 1; j < problem.horizon(); ++j) q.at(0, j)[1] = 0.3 * (j % 3);
+    SolverOptions options;
+    options.detect_infeasibility = false;
+    SolverSummary summary;
+    Solve(options, &problem, &q, &summary);
+    EXPECT_EQ(summary.status, SolverStatus::kNumericalFailure)
+        << finite_calls << ": " << summary.FullReport();
+    for (const double x : q.data()) EXPECT_TRUE(std::isfinite(x));
+    EXPECT_TRUE(summary.IsSolutionUsable());
+    if (finite_calls > 0) {
+      EXPECT_GT(summary.iterations, 0);
+    }
   }
 }
 
