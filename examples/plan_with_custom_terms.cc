@@ -71,8 +71,9 @@ int main() {
   problem.AddObjectiveTerm(std::move(smooth));
 
   vigil::SolverOptions options;
-  // Measured: this problem needs about 1400 ADMM iterations with the
-  // default options, more than the default limit of 500.
+  // Measured: this problem needs about 740 ADMM iterations with the
+  // default options (strict convergence), more than the default limit of
+  // 500.
   options.max_iterations = 3000;
   if (std::string error = options.Validate(); !error.empty()) {
     std::cerr << error << "\n";

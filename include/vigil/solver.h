@@ -120,7 +120,7 @@ struct SolverOptions {
   // kInfeasible naming those constraints.  The first window is not judged.
   bool detect_infeasibility = true;
   int infeasibility_window = 50;
-  double infeasibility_threshold = 1e-3;
+  double infeasibility_threshold = 1e-2;
 
   // Levenberg-Marquardt (q-step): damping lambda * max(diag(H), 1e-12),
   // raised after a rejected step or a non-positive-definite matrix, at

@@ -3,3 +3,4 @@ vigil_add_test(solver_behaviour_test solver_behaviour_test.cc
                infeasibility_test.cc)
 vigil_add_test(solver_paper_test paper_experiments_test.cc)
 vigil_add_test(solver_scaling_test scaling_test.cc)
+vigil_add_test(solver_quality_test quality_guard_test.cc)
