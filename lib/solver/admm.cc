@@ -229,8 +229,15 @@ void Admm::Run() {
   for (int k = 1; k <= options_.max_iterations; ++k) {
     if (Iterate(k) == Next::kStop) return;
   }
-  Finish(SolverStatus::kMaxIterations,
-         "reached max_iterations = " + std::to_string(options_.max_iterations));
+  // Not converged, but the plan can still be made feasible: the status
+  // stays kMaxIterations, the summary says whether polishing succeeded.
+  std::string message =
+      "reached max_iterations = " + std::to_string(options_.max_iterations);
+  if (options_.polish && report_.worst > options_.feasibility_tolerance &&
+      TryPolish()) {
+    message += "; the last iterate was polished to feasibility";
+  }
+  Finish(SolverStatus::kMaxIterations, message);
 }
 
 // Logs the presolve's findings; ends the solve when a union has no
@@ -325,6 +332,14 @@ Admm::Next Admm::CheckConvergence(const QStepResult& step) {
       summary_.iterations - last_polish_iteration_ < kPolishRetryInterval) {
     return Next::kContinue;
   }
+  if (!TryPolish()) return Next::kContinue;
+  Finish(SolverStatus::kConverged, level + "; polished to feasibility");
+  return Next::kStop;
+}
+
+// Polishes q_ onto the violated and active constraints; q_ changes only
+// when the verifier then accepts it.
+bool Admm::TryPolish() {
   last_polish_iteration_ = summary_.iterations;
   PolishSettings settings;
   settings.tolerance = options_.feasibility_tolerance;
@@ -342,9 +357,7 @@ Admm::Next Admm::CheckConvergence(const QStepResult& step) {
   summary_.polish_max_displacement = polish.max_displacement;
   summary_.polish_objective_change =
       polish.success ? ObjectiveAt(problem_, q_, options_) - before : 0.0;
-  if (!polish.success) return Next::kContinue;
-  Finish(SolverStatus::kConverged, level + "; polished to feasibility");
-  return Next::kStop;
+  return polish.success;
 }
 
 void Admm::RecordIteration(int k) {

@@ -40,6 +40,7 @@ class Admm {
   void ExpandToStackedRows(std::vector<double>* z,
                            std::vector<double>* u) const;
   Next Iterate(int k);
+  bool TryPolish();
   Next CheckConvergence(const QStepResult& step);
   void RecordIteration(int k);
   bool CallbacksAskToStop(int k);
