@@ -414,9 +414,37 @@ void DrawWaypoints(const Problem& problem, const Scene& scene,
   }
 }
 
-// Meetings are marked at the step of closest approach within the window.
+// Label rows (pixels, 11 px font) already taken, so that the labels of
+// nearby meetings stack instead of overprinting each other.
+struct LabelBox {
+  double x0, x1, y;
+};
+
+// The first y at or below `y` (in 14 px rows) where a label spanning
+// [x0, x1] clears every box in `taken`; records it.
+double FreeLabelRow(double x0, double x1, double y,
+                    std::vector<LabelBox>* taken) {
+  for (int row = 0; row < 8; ++row, y += 14) {
+    const bool clear =
+        std::none_of(taken->begin(), taken->end(), [&](const LabelBox& box) {
+          return std::abs(box.y - y) < 13 && x0 < box.x1 && box.x0 < x1;
+        });
+    if (clear) break;
+  }
+  taken->push_back({x0, x1, y});
+  return y;
+}
+
+// Meetings are marked at the step of closest approach within the window;
+// labels go where they overprint neither markers nor other labels.
 void DrawMeetings(const Scene& scene, const Trajectory& q, const Frame& frame,
                   double dt, SvgWriter* svg) {
+  struct Mark {
+    double x, y;
+    std::string text;
+  };
+  std::vector<Mark> marks;
+  std::vector<LabelBox> taken;
   for (const MeetingConstraint* m : scene.meetings) {
     const StepWindow window = m->window();
     int best = window.first;
@@ -442,9 +470,18 @@ void DrawMeetings(const Scene& scene, const Trajectory& q, const Frame& frame,
                   {"fill", "#ffffff"},
                   {"stroke", kInk},
                   {"stroke-width", "1.5"}});
-    SideLabel(svg, frame, x, y - 8, 10,
-              SvgJoin({m->name(), " @ t=", Format("%g", best * dt), " s (",
-                       Format("%.2g", best_distance), " m)"}));
+    // The diamond (y - 7 .. y + 7) blocks label baselines y - 9 .. y + 17.
+    taken.push_back({x - 8, x + 8, y + 4});
+    marks.push_back({x, y,
+                     SvgJoin({m->name(), " @ t=", Format("%g", best * dt),
+                              " s (", Format("%.2g", best_distance), " m)"})});
+  }
+  for (const Mark& mark : marks) {
+    const double width = 6.5 * static_cast<double>(mark.text.size());
+    const bool right = mark.x + 10 + width <= frame.left + frame.width();
+    const double x0 = right ? mark.x + 10 : mark.x - 10 - width;
+    SideLabel(svg, frame, mark.x,
+              FreeLabelRow(x0, x0 + width, mark.y - 8, &taken), 10, mark.text);
   }
 }
 

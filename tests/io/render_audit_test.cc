@@ -187,5 +187,38 @@ TEST(RenderAudit, NothingExtraWithoutAuditOrProtectedZones) {
   EXPECT_EQ(Count(svg, "class=\"zone\""), 2);
 }
 
+// The label baselines (y) of texts that start with `prefix`.
+std::vector<double> LabelRows(const std::string& svg,
+                              const std::string& prefix) {
+  std::vector<double> rows;
+  for (size_t at = svg.find(">" + prefix); at != std::string::npos;
+       at = svg.find(">" + prefix, at + 1)) {
+    const size_t open = svg.rfind("<text", at);
+    const size_t y = svg.find(" y=\"", open);
+    rows.push_back(std::stod(svg.substr(y + 4)));
+  }
+  return rows;
+}
+
+TEST(RenderAudit, LabelsOfNearbyMeetingsDoNotOverprint) {
+  Problem problem = TwoAgents();
+  // Three meetings at the same steps: their markers coincide.
+  for (const char* name : {"m1", "m2", "m3"}) {
+    problem.AddMeeting(name, 0, 1, {4, 6}, 0.5);
+  }
+  const std::string svg = RenderSvg(problem, problem.StraightLine(), {});
+  std::vector<double> rows;
+  for (const char* label : {"m1 @", "m2 @", "m3 @"}) {
+    const std::vector<double> found = LabelRows(svg, label);
+    ASSERT_EQ(found.size(), 1u) << label;
+    rows.push_back(found[0]);
+  }
+  for (size_t i = 0; i < rows.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      EXPECT_GE(std::abs(rows[i] - rows[j]), 13.0) << i << " " << j;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace vigil

@@ -21,6 +21,13 @@ void WritePlanFigure(const Scenario& scenario, const Plan& plan,
                   plan.information->min, plan.information->max);
     options.title += range;
   }
+  if (plan.audit) {
+    options.title += plan.audit->secure ? ", secure" : ", INSECURE";
+    if (!plan.secure_meetings.empty()) {
+      options.title += " (" + std::to_string(plan.secure_meetings.size()) +
+                       " meetings added)";
+    }
+  }
   options.dt = scenario.dt;
   options.animate = animate;
   for (const ProtectedZone& zone : scenario.protected_zones) {

@@ -11,9 +11,10 @@
 
 namespace vigil::cli {
 
-// Title: scenario name, status and iterations when known, and the
-// information range.  Protected zones are marked; with `audit`, the reach
-// sets of its breaches are drawn.  Written atomically.
+// Title: scenario name, status and iterations when known, the
+// information range, and the audit verdict when the plan has one.  Protected
+// zones are marked; with `audit`, the reach sets of its breaches are drawn.
+// Written atomically.
 void WritePlanFigure(const Scenario& scenario, const Plan& plan,
                      const Trajectory& q, bool animate,
                      const AuditReport* audit, const std::string& path);
