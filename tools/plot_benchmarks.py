@@ -66,7 +66,8 @@ def plot_map_growth(runs, out_dir):
     points = []
     for run in runs:
         if run["name"].startswith("BM_ObjectiveMapGrowth/"):
-            points.append((run["map_side_factor"], run["real_time"],
+            # CPU time: the shared machine's wall time depends on its load.
+            points.append((run["map_side_factor"], run["cpu_time"],
                            run["locations"]))
     if not points:
         return
@@ -77,7 +78,7 @@ def plot_map_growth(runs, out_dir):
         ax.annotate("%d locations" % locations, (side, t),
                     textcoords="offset points", xytext=(4, 6), fontsize=8)
     ax.set_xlabel("map side (x the base map)")
-    ax.set_ylabel("value + gradient [ms]")
+    ax.set_ylabel("value + gradient, CPU [ms]")
     ax.set_ylim(bottom=0)
     ax.set_title("30 agents x 300 steps, sensor range 3 m")
     ax.grid(True, alpha=0.3)
