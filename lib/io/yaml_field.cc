@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <vector>
 
@@ -45,6 +46,29 @@ std::string TypeName(const YAML::Node& node) {
   }
 }
 
+// Messages quote the input (keys, values, names): control bytes are
+// escaped so that a message stays one line of printable text whatever the
+// file holds (no raw newline, no terminal escape sequence).
+std::string Printable(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c < 0x20 || c == 0x7f) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof(escaped), "\\x%02x", c);
+      out += escaped;
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string Where(const std::string& file, const YAML::Mark& mark) {
@@ -72,7 +96,7 @@ YamlField YamlField::Child(YAML::Node node, std::string path) const {
 void YamlField::FailAt(const YAML::Mark& mark, const std::string& what) const {
   const std::string field = path_.empty() ? "" : path_ + ": ";
   throw ScenarioError(ScenarioError::Kind::kBadData,
-                      Where(*file_, mark) + field + what);
+                      Printable(Where(*file_, mark) + field + what));
 }
 
 void YamlField::Fail(const std::string& what) const { FailAt(mark_, what); }

@@ -1,2 +1,2 @@
 # Sources of the model part of libvigil.
-target_sources(vigil PRIVATE problem.cc version.cc)
+target_sources(vigil PRIVATE memory_estimate.cc problem.cc version.cc)
