@@ -17,6 +17,7 @@ endfunction()
 
 vigil_add_fuzzer(fuzz_scenario scenario_fuzzer.cc)
 vigil_add_fuzzer(fuzz_plan plan_fuzzer.cc)
+target_link_libraries(fuzz_plan PRIVATE nlohmann_json::nlohmann_json)
 vigil_add_fuzzer(fuzz_solver_options solver_options_fuzzer.cc)
 
 # Writes seed plans (a program, not a fuzzer).

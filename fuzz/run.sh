@@ -13,7 +13,7 @@ build=${VIGIL_FUZZ_BUILD_DIR:-build/fuzz}
 
 cmake --preset fuzz -B "$build" >/dev/null
 cmake --build "$build" -j "$(nproc)" >/dev/null
-cmake --build "$build" --target fuzz_corpus >/dev/null
+cmake --build "$build" -j "$(nproc)" --target fuzz_corpus >/dev/null
 corpus=$build/fuzz/corpus
 mkdir -p "$build"/artifacts
 for target in scenario plan solver_options; do
