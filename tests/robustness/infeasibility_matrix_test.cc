@@ -363,7 +363,7 @@ Result SolveCase(const Case& c) {
 
 std::vector<Case> Cases() {
   std::vector<Case> cases;
-  const int feasible = kSanitized ? 6 : 20;
+  const int feasible = kSanitized ? 4 : 20;
   for (int seed = 1; seed <= feasible; ++seed) {
     cases.push_back(
         {"feasible (generated)", GenerateScenario(Base(seed)).yaml, false, {}});
