@@ -74,7 +74,8 @@ std::optional<MeetingChoice> ChooseMeeting(const Problem& problem,
                                            const Trajectory& q, const Gap& gap,
                                            double distance,
                                            int window_half_width) {
-  const GapSteps steps = CandidateSteps(gap, problem.horizon());
+  GapSteps steps = CandidateSteps(gap, problem.horizon());
+  steps.candidates = Clamp(steps.candidates, steps.allowed);
   if (steps.candidates.first > steps.candidates.last) return std::nullopt;
   const double middle = 0.5 * (steps.candidates.first + steps.candidates.last);
   std::optional<MeetingChoice> best;

@@ -158,6 +158,16 @@ TEST(ChooseMeeting, WindowStaysInsideTheGap) {
   EXPECT_EQ(choice->window, (StepWindow{5, 5}));
 }
 
+TEST(ChooseMeeting, NoneForGapsWithoutInnerSteps) {
+  Problem problem(2, 12, 1.0);
+  problem.AddAgent({"a", Eigen::Vector2d(0, 0), Eigen::Vector2d(6, 0), {}});
+  problem.AddAgent({"b", Eigen::Vector2d(0, 1), Eigen::Vector2d(6, 1), {}});
+  const Trajectory q = problem.StraightLine();
+  EXPECT_FALSE(ChooseMeeting(problem, q, Gap{0, 4, 5}, 0.9, 1).has_value());
+  EXPECT_FALSE(ChooseMeeting(problem, q, Gap{0, -1, 0}, 0.9, 1).has_value());
+  EXPECT_FALSE(ChooseMeeting(problem, q, Gap{0, 12, -1}, 0.9, 1).has_value());
+}
+
 TEST(ChooseMeeting, NoneWhenNobodyCanGetClose) {
   Problem problem(2, 12, 0.5);
   problem.AddAgent({"a", Eigen::Vector2d(0, 0), Eigen::Vector2d(6, 0), {}});
