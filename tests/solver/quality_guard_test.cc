@@ -29,8 +29,8 @@ TEST(QualityGuard, Generated3x40WithinReachOfIpopt) {
   Trajectory q = scenario.problem.StraightLine();
   SolverSummary summary;
   Solve(scenario.solver, &scenario.problem, &q, &summary);
-  std::cout << summary.BriefReport() << "\n  IPOPT (bench/ipopt): "
-            << kIpoptObjective3x40 << "\n";
+  std::cout << summary.BriefReport()
+            << "\n  IPOPT (bench/ipopt): " << kIpoptObjective3x40 << "\n";
   ASSERT_EQ(summary.status, SolverStatus::kConverged) << summary.FullReport();
   EXPECT_LE(Verify(scenario.problem, q).worst, 1e-6);
   // The straight line costs 3.918.  The bound is loose (this solver reaches

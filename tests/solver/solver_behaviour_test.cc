@@ -284,6 +284,24 @@ TEST(Solve, NonFiniteConstraintStopsWithTheLastFiniteIterate) {
   }
 }
 
+// Separation appends terms as agents come near (UpdateTerms): the meeting
+// pulls two agents whose straight lines are 2 m apart within 0.3 m, so the
+// structure is rebuilt and analysed again mid-solve.
+TEST(Solve, ReanalysesWhenConstraintsAppendTerms) {
+  Problem problem(2, 10, 0.6);
+  problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(4, 0)));
+  problem.AddAgent(MakeAgent("b", {0, 2}, Eigen::Vector2d(4, 2)));
+  problem.AddMeeting("meet", 0, 1, StepWindow{4, 6}, 0.3);
+  problem.AddSeparation("apart", 0.2);
+  testing::AddPathEnergy(&problem);
+  Trajectory q = problem.StraightLine();
+  SolverSummary summary;
+  Solve(SolverOptions(), &problem, &q, &summary);
+  EXPECT_EQ(summary.status, SolverStatus::kConverged) << summary.FullReport();
+  EXPECT_GT(summary.num_analyses, 1);
+  EXPECT_LE(Verify(problem, q).worst, 1e-6);
+}
+
 TEST(ToString, NamesEveryStatus) {
   EXPECT_STREQ(ToString(SolverStatus::kConverged), "CONVERGED");
   EXPECT_STREQ(ToString(SolverStatus::kInfeasible), "INFEASIBLE");
