@@ -384,7 +384,7 @@ Plan PlanFromJson(const std::string& text, const std::string& source) {
   Json json;
   try {
     json = Json::parse(text);
-  } catch (const Json::parse_error& error) {
+  } catch (const Json::exception& error) {  // syntax, number overflow
     throw PlanError(PlanError::Kind::kBadData,
                     source + ": JSON syntax error: " + error.what());
   }

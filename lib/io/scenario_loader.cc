@@ -471,9 +471,10 @@ Scenario ParseScenario(const std::string& text,
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& error) {
-    throw ScenarioError(ScenarioError::Kind::kBadData,
-                        internal::Where(source.string(), error.mark) +
-                            "YAML syntax error: " + error.msg);
+    // Through YamlField so that the quoted input is escaped to one line.
+    const std::string file = source.string();
+    internal::YamlField(YAML::Node(), "", &file, error.mark)
+        .Fail("YAML syntax error: " + error.msg);
   }
   if (!root.IsDefined() || root.IsNull()) {
     throw ScenarioError(ScenarioError::Kind::kBadData,
