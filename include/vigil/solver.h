@@ -31,6 +31,7 @@ enum class SolverStatus {
   kUserStop,          // a callback (or a signal handler) asked to stop
   kNumericalFailure,  // non-finite values; the last finite iterate is kept
   kInvalidInput,      // options or problem failed validation
+  kMemoryLimit,       // EstimateMemory() exceeds max_memory_bytes; nothing done
 };
 const char* ToString(SolverStatus status);
 
@@ -127,6 +128,13 @@ struct SolverOptions {
   // most max_damping_retries times per step.
   double initial_damping = 1e-4;
   int max_damping_retries = 10;
+
+  // Memory limit: when > 0, Solve() first estimates its working set
+  // (EstimateMemory in vigil/memory_estimate.h) and, when the estimate is
+  // larger, allocates nothing and ends kMemoryLimit with the estimate in
+  // the message.  Terms that constraints append during the solve (broad
+  // phases) are not foreseen.  0 = no limit.
+  double max_memory_bytes = 0.0;
 
   // Threads for objective evaluation and Jacobian assembly.  Results are
   // bit-identical for any value.

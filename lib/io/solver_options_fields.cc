@@ -22,6 +22,7 @@ const std::vector<Field>& Fields() {
       {"max_iterations", &SolverOptions::max_iterations},
       {"time_limit_seconds", &SolverOptions::time_limit_seconds},
       {"max_inner_iterations", &SolverOptions::max_inner_iterations},
+      {"proximal_weight", &SolverOptions::proximal_weight},
       {"initial_rho", &SolverOptions::initial_rho},
       {"adaptive_rho", &SolverOptions::adaptive_rho},
       {"rho_mu", &SolverOptions::rho_mu},
@@ -47,6 +48,7 @@ const std::vector<Field>& Fields() {
       {"infeasibility_threshold", &SolverOptions::infeasibility_threshold},
       {"initial_damping", &SolverOptions::initial_damping},
       {"max_damping_retries", &SolverOptions::max_damping_retries},
+      {"max_memory_bytes", &SolverOptions::max_memory_bytes},
       {"num_threads", &SolverOptions::num_threads},
   };
   return fields;

@@ -8,6 +8,7 @@
 
 #include "solver/penalty.h"
 #include "solver/polish.h"
+#include "vigil/memory_estimate.h"
 
 namespace vigil::internal {
 namespace {
@@ -439,6 +440,14 @@ void Admm::Finish(SolverStatus status, const std::string& message) {
     for (const int c : detector_.at_fault()) {
       summary_.infeasible_constraints.push_back(problem_.constraint(c).name());
     }
+    if (layout_.num_variables() == 0) {
+      // Nothing was optimised: the culprits are what the fixed plan violates.
+      for (const ConstraintViolation& v : report.constraints) {
+        if (v.violation > options_.feasibility_tolerance) {
+          summary_.infeasible_constraints.push_back(v.name);
+        }
+      }
+    }
   }
   summary_.objective_seconds = times_.objective;
   summary_.jacobian_seconds = times_.jacobian;
@@ -461,6 +470,20 @@ namespace vigil {
 
 void Solve(const SolverOptions& options, Problem* problem,
            Trajectory* trajectory, SolverSummary* summary, SolverState* state) {
+  if (options.max_memory_bytes > 0.0 && options.Validate().empty()) {
+    // Refuse before the solver's working set exists.
+    const MemoryEstimate need = EstimateMemory(*problem, options);
+    if (static_cast<double>(need.total) > options.max_memory_bytes) {
+      *summary = SolverSummary();
+      summary->status = SolverStatus::kMemoryLimit;
+      std::string& message = summary->message;
+      message.append("the solve needs ").append(need.Describe());
+      message.append(", more than max_memory_bytes = ");
+      message.append(
+          std::to_string(static_cast<long long>(options.max_memory_bytes)));
+      return;
+    }
+  }
   internal::Admm admm(options, problem, trajectory, summary, state);
   admm.Run();
 }

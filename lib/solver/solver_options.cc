@@ -44,6 +44,8 @@ const char* ToString(SolverStatus status) {
       return "NUMERICAL_FAILURE";
     case SolverStatus::kInvalidInput:
       return "INVALID_INPUT";
+    case SolverStatus::kMemoryLimit:
+      return "MEMORY_LIMIT";
   }
   return "UNKNOWN";
 }
@@ -105,6 +107,8 @@ std::string SolverOptions::Validate() const {
             "must be finite and > 0");
   c.Require(max_damping_retries >= 0, "max_damping_retries",
             max_damping_retries, "must be >= 0");
+  c.Require(NonNegative(max_memory_bytes), "max_memory_bytes", max_memory_bytes,
+            "must be finite and >= 0 (0 = no limit)");
   c.Require(num_threads >= 1, "num_threads", num_threads, "must be >= 1");
   for (size_t i = 0; i < callbacks.size(); ++i) {
     c.Require(static_cast<bool>(callbacks[i]), "callbacks[i]", i,

@@ -16,7 +16,8 @@ std::string Format(const char* format, auto... args) {
 }  // namespace
 
 bool SolverSummary::IsSolutionUsable() const {
-  return status != SolverStatus::kInvalidInput;
+  return status != SolverStatus::kInvalidInput &&
+         status != SolverStatus::kMemoryLimit;
 }
 
 std::string SolverSummary::BriefReport() const {

@@ -191,6 +191,23 @@ TEST_F(Cli, NotConvergedStillWritesThePlan) {
   EXPECT_TRUE(plan.contains("information"));
 }
 
+TEST_F(Cli, MaxMemoryRefusesWithoutWriting) {
+  const auto scenario = Write("long.yaml", kLong);
+  EXPECT_EQ(Run({"solve", scenario.string(), "-o", Path("p.json").string(),
+                 "--max-memory", "2kib"}),
+            69);
+  EXPECT_FALSE(fs::exists(Path("p.json")));
+  EXPECT_NE(err_.find("max_memory_bytes = 2048"), std::string::npos) << err_;
+  EXPECT_EQ(Run({"solve", scenario.string(), "-o", Path("p.json").string(),
+                 "--max-memory", "lots"}),
+            64);
+  EXPECT_EQ(Run({"solve", scenario.string(), "-o", Path("p.json").string(),
+                 "--max-memory", "4GiB", "--max-iterations", "2"}),
+            1)
+      << err_;
+  EXPECT_TRUE(fs::exists(Path("p.json")));
+}
+
 TEST_F(Cli, InfeasibleExitsOneAndVerifyFails) {
   const auto scenario = Write("apart.yaml", kInfeasible);
   EXPECT_EQ(Run({"solve", scenario.string(), "-o", Path("p.json").string()}), 1)
@@ -341,9 +358,9 @@ TEST_F(Cli, GenerateWritesAReproducibleLoadableScenario) {
   EXPECT_NE(Read(a).find("format: vigil-scenario/1"), std::string::npos);
   // The generated file is accepted by the other commands: verify its
   // straight-line solve output exists after a short solve.
-  EXPECT_NE(Run({"solve", a, "-o", Path("p.json").string(),
-                 "--max-iterations", "2"}),
-            65)
+  EXPECT_NE(
+      Run({"solve", a, "-o", Path("p.json").string(), "--max-iterations", "2"}),
+      65)
       << err_;
   EXPECT_TRUE(fs::exists(Path("p.json")));
   EXPECT_EQ(Run({"generate", "--agents", "0", "--steps", "30", "-o",

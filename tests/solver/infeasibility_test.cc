@@ -198,5 +198,41 @@ TEST(Infeasibility, DetectionCanBeSwitchedOff) {
   EXPECT_TRUE(summary.infeasible_constraints.empty());
 }
 
+// Every position fixed (T = 1, start and goal given) and 2 m apart with a
+// 1 m travel bound: nothing to optimise, but the culprit is still named.
+TEST(Infeasibility, FixedTrajectoryNamesTheViolatedConstraint) {
+  Problem problem(2, 1, 1.0);
+  problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(2, 0)));
+  Trajectory q;
+  const SolverSummary summary = SolveFromStraightLine(&problem, &q);
+  EXPECT_EQ(summary.status, SolverStatus::kInfeasible);
+  EXPECT_TRUE(Lists(summary, "travel/a")) << summary.FullReport();
+}
+
+// The memory limit refuses before iterating, naming the estimate; a limit
+// above the estimate changes nothing.
+TEST(MemoryLimit, RefusesAboveTheLimitAndSolvesBelowIt) {
+  Problem problem = WaypointProblem(2.0);
+  SolverOptions options;
+  options.max_memory_bytes = 1000;  // far below any working set
+  Trajectory q = problem.StraightLine();
+  const Trajectory start = q;
+  SolverSummary summary;
+  Solve(options, &problem, &q, &summary);
+  EXPECT_EQ(summary.status, SolverStatus::kMemoryLimit);
+  EXPECT_FALSE(summary.IsSolutionUsable());
+  EXPECT_EQ(summary.iterations, 0);
+  EXPECT_NE(summary.message.find("max_memory_bytes = 1000"), std::string::npos)
+      << summary.message;
+  EXPECT_EQ(q.data(), start.data());
+
+  options.max_memory_bytes = 1e9;
+  Solve(options, &problem, &q, &summary);
+  EXPECT_EQ(summary.status, SolverStatus::kConverged) << summary.message;
+
+  options.max_memory_bytes = -1;
+  EXPECT_NE(options.Validate().find("max_memory_bytes"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace vigil

@@ -13,6 +13,8 @@ enum ExitCode : int {
   kExitUsage = 64,         // bad command line
   kExitDataError = 65,     // bad scenario or plan content
   kExitNoInput = 66,       // scenario or plan file missing
+  kExitMemoryLimit = 69,   // solve: needs more than --max-memory (nothing
+                           // written)
   kExitSoftware = 70,      // unexpected internal error
   kExitCannotCreate = 73,  // an output file cannot be written
 };

@@ -1,4 +1,5 @@
 // `vigil solve SCENARIO -o PLAN`: plan trajectories and write the results.
+#include <cstdint>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -22,6 +23,7 @@ struct SolveArgs {
   std::optional<int> secure_budget;
   std::optional<int> threads, max_iterations;
   std::optional<double> time_limit;
+  std::optional<std::uint64_t> max_memory;
 };
 
 // The start: --initial, else the scenario's initial.plan, else straight
@@ -68,6 +70,7 @@ int SolvePlain(const SolveArgs& args, const SolverOptions& options,
                SolverSummary* summary, Plan* plan) {
   Solve(options, &scenario->problem, q, summary, state);
   if (summary->status == SolverStatus::kInvalidInput) return kExitDataError;
+  if (summary->status == SolverStatus::kMemoryLimit) return kExitMemoryLimit;
   *plan = MakePlan(scenario->name, scenario->dt, scenario->problem, *q, summary,
                    state);
   plan->audit = AuditScenario(*scenario, *q);
@@ -92,6 +95,7 @@ int SolveSecure(const SolveArgs& args, const SolverOptions& options,
               secure, &scenario->problem, q, &result, state);
   *summary = result.solver;
   if (summary->status == SolverStatus::kInvalidInput) return kExitDataError;
+  if (summary->status == SolverStatus::kMemoryLimit) return kExitMemoryLimit;
   *plan = MakePlan(scenario->name, scenario->dt, scenario->problem, *q, summary,
                    state);
   plan->audit = result.audit;
@@ -116,6 +120,9 @@ int RunSolve(const SolveArgs& args) {
   if (args.max_iterations) options.max_iterations = *args.max_iterations;
   if (args.threads) options.num_threads = *args.threads;
   if (args.time_limit) options.time_limit_seconds = *args.time_limit;
+  if (args.max_memory) {
+    options.max_memory_bytes = static_cast<double>(*args.max_memory);
+  }
   if (args.verbose) options.log = &std::cerr;
 
   SolverState state;
@@ -130,7 +137,7 @@ int RunSolve(const SolveArgs& args) {
       args.secure
           ? SolveSecure(args, options, &scenario, &q, &state, &summary, &plan)
           : SolvePlain(args, options, &scenario, &q, &state, &summary, &plan);
-  if (code == kExitDataError) {
+  if (code == kExitDataError || code == kExitMemoryLimit) {
     std::cerr << "vigil solve: " << args.scenario << ": " << summary.message
               << "\n";
     return code;
@@ -180,6 +187,11 @@ Runner AddSolveCommand(CLI::App* app) {
       ->add_option("--time-limit", args->time_limit,
                    "Stop after this many seconds (status time_limit)")
       ->check(CLI::PositiveNumber);
+  solve
+      ->add_option("--max-memory", args->max_memory,
+                   "Refuse (exit 69, nothing written) when the solve is "
+                   "estimated to need more memory, e.g. 8GiB or 500MB")
+      ->transform(CLI::AsSizeValue(true));
   auto* initial = solve->add_option(
       "--initial", args->initial,
       "Start from this plan instead of the scenario's initial.plan");
