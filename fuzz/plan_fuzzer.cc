@@ -5,7 +5,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "vigil/plan.h"
@@ -21,11 +20,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data,
     if (message.empty() || message.find('\n') != std::string::npos) {
       std::abort();  // messages are one non-empty line
     }
-    return 0;
-  } catch (const nlohmann::json::exception&) {
-    // Known (finding R1): number overflow (1e999) escapes as
-    // nlohmann::json::out_of_range; remove this branch when PlanFromJson
-    // turns it into a PlanError.
     return 0;
   }
   const std::string once = vigil::PlanToJson(plan);

@@ -28,11 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data,
     if (!scenario.solver.Validate().empty()) std::abort();
   } catch (const vigil::ScenarioError& error) {
     const std::string message = error.what();
-    // Known (finding R4): yaml-cpp's syntax messages may quote a raw
-    // newline of the input; every other message must be one line.
-    const bool known = message.find("YAML syntax error") != std::string::npos;
-    if (message.empty() ||
-        (!known && message.find('\n') != std::string::npos)) {
+    if (message.empty() || message.find('\n') != std::string::npos) {
       std::abort();  // messages are one non-empty line
     }
   }

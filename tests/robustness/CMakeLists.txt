@@ -5,7 +5,7 @@ vigil_add_test(fuzz_regressions_test fuzz_regressions_test.cc)
 target_compile_definitions(fuzz_regressions_test PRIVATE
   VIGIL_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/fuzz/regressions")
 
-vigil_add_test(edge_cases_test edge_cases_test.cc)
+vigil_add_test(edge_cases_test edge_cases_test.cc plan_number_overflow_test.cc)
 vigil_add_test(non_finite_input_test non_finite_input_test.cc)
 
 vigil_add_test(determinism_test determinism_test.cc)

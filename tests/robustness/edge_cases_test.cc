@@ -3,6 +3,7 @@
 // is rejected with a message naming the field or the constraint.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -95,9 +96,8 @@ bounds: {min: [0, 0], max: [2, 2]}
 }
 
 TEST(EdgeCases, HorizonOneWithAnUnreachableGoalIsInfeasible) {
-  // 2 m in one step of at most 1 m: nothing to optimise, travel violated.
-  // Naming travel/a as the culprit is pending (finding R2):
-  // tests/robustness/pending/fixed_trajectory_culprit_test.cc.
+  // 2 m in one step of at most 1 m: nothing to optimise, travel violated,
+  // and still the culprit is named (finding R2).
   const Outcome out = SolveText(std::string(kHeader) + R"(horizon: 1
 max_step: 1.0
 agents: [{name: a, start: [0, 0], goal: [2, 0]}]
@@ -106,6 +106,9 @@ agents: [{name: a, start: [0, 0], goal: [2, 0]}]
   EXPECT_NE(out.summary.message.find("no free positions"), std::string::npos)
       << out.summary.message;
   EXPECT_GT(out.report.worst, 0.9);
+  const auto& culprits = out.summary.infeasible_constraints;
+  EXPECT_NE(std::find(culprits.begin(), culprits.end(), "travel/a"),
+            culprits.end());
 }
 
 TEST(EdgeCases, StartEqualToGoal) {

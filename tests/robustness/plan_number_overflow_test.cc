@@ -1,9 +1,6 @@
-// Reproducer for finding R1 (/work/notes/findings.md): a number literal
-// that overflows a double (1e999) must be rejected by PlanFromJson as a
-// PlanError naming the file, not escape as nlohmann::json::out_of_range.
-// Kept out of the build until lib/io/plan_json.cc catches it; then add
-// `vigil_add_test(plan_number_overflow_test
-// pending/plan_number_overflow_test.cc)` to tests/robustness/CMakeLists.txt.
+// Finding R1 (docs/robustness.md): a number literal that overflows a
+// double (1e999) is rejected by PlanFromJson as a PlanError naming the file,
+// not let out as nlohmann::json::out_of_range.
 #include <gtest/gtest.h>
 
 #include <string>
