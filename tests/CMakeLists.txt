@@ -16,6 +16,10 @@ function(vigil_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# Source to add to a test program that counts heap allocations
+# (support/heap_counter.h).
+set(VIGIL_HEAP_COUNTER ${CMAKE_CURRENT_SOURCE_DIR}/support/heap_counter.cc)
+
 add_library(vigil_test_support INTERFACE)
 target_include_directories(vigil_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vigil_test_support INTERFACE nlohmann_json::nlohmann_json)

@@ -1,6 +1,6 @@
 // The reach-set constraint's EvaluateTerm and Project allocate nothing (the
-// solver calls them in its inner loops).  Global operator new is replaced in
-// this test program to count heap allocations while a flag is set.
+// solver calls them in its inner loops).  Heap allocations are counted by
+// tests/support/heap_counter.cc.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -10,25 +10,11 @@
 #include <vector>
 
 #include "audit/random_zones.h"
+#include "support/heap_counter.h"
 #include "vigil/reach_set_constraint.h"
 
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (counting) ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-// GCC flags free() on memory from our own operator new as mismatched: it is
-// not, since that operator new calls malloc.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+using vigil::test_support::allocations;
+using vigil::test_support::counting;
 
 namespace vigil {
 namespace {

@@ -9,4 +9,5 @@ vigil_add_test(constraints_test
   zone_broad_phase_test.cc
   zone_depth_test.cc)
 # Replaces global operator new to count allocations: a program of its own.
-vigil_add_test(constraints_allocation_test allocation_test.cc)
+vigil_add_test(constraints_allocation_test allocation_test.cc
+               ${VIGIL_HEAP_COUNTER})

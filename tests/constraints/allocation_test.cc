@@ -1,6 +1,6 @@
 // EvaluateTerm and Project allocate nothing, and EvaluateTerm may run on
-// several threads at once.  Global operator new is replaced in this test
-// program to count heap allocations while a flag is set.
+// several threads at once.  Heap allocations are counted by
+// tests/support/heap_counter.cc.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -12,26 +12,12 @@
 #include <vector>
 
 #include "constraint_test_util.h"
+#include "support/heap_counter.h"
 #include "vigil/constraints.h"
 #include "vigil/trajectory.h"
 
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (counting) ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-// GCC flags free() on memory from our own operator new as mismatched: it is
-// not, since that operator new calls malloc.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+using vigil::test_support::allocations;
+using vigil::test_support::counting;
 
 namespace vigil {
 namespace {

@@ -1,8 +1,8 @@
 // The information objective reuses its buffers: after the first evaluations
 // of a problem, Evaluate / AddCurvature / Statistics allocate nothing, a
 // reused workspace gives the same bits as a fresh objective, and concurrent
-// callers (each borrowing a workspace) agree with serial ones.  Global
-// operator new is replaced in this program to count heap allocations.
+// callers (each borrowing a workspace) agree with serial ones.  Heap
+// allocations are counted by tests/support/heap_counter.cc.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -12,26 +12,12 @@
 #include <random>
 #include <thread>
 
+#include "support/heap_counter.h"
 #include "vigil/information_objective.h"
 #include "vigil/trajectory.h"
 
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (counting) ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-// GCC flags free() on memory from our own operator new as mismatched: it is
-// not, since that operator new calls malloc.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+using vigil::test_support::allocations;
+using vigil::test_support::counting;
 
 namespace vigil {
 namespace {
