@@ -67,6 +67,33 @@ ReachSetConstraint& AddReachSetConstraint(
     Problem* problem, const std::string& name, int agent, int step_from,
     int step_to, const std::vector<ProtectedZone>& zones, double margin = 0.0);
 
+// Scheduled observations: the steps at which `problem`'s constraints
+// guarantee that each agent is observed in every plan the solver accepts,
+// whatever the plan: 0 and T when they are checkpoints, and the step t of
+// every meeting with a one-step window [t, t] whose distance plus
+// `tolerance` (the solver's feasibility tolerance) is at most
+// observation.distance (for both of its agents).  A meeting with a wider
+// window does not count: which of its steps observes is the solver's
+// choice.  Leaving out an observation only merges gaps, and the reach set
+// of a merged gap contains those of its parts (triangle inequality), so
+// keeping the merged gaps clear is conservative.  Per agent, ascending,
+// without repeats.
+std::vector<std::vector<int>> ScheduledObservations(
+    const Problem& problem, const ObservationModel& observation,
+    double tolerance);
+
+// Adds a ReachSetConstraint named "<prefix>/<agent name>/<t1>-<t2>" for
+// every gap (t1, t2) between consecutive scheduled observations of every
+// agent that has no constraint of that name yet, against `zones`; returns
+// the constraints added (in agent, then step order).  Gaps before the first
+// or after the last scheduled observation (start or goal not a checkpoint)
+// are open and not covered.  Throws ProblemError for an invalid margin or
+// zone dimension.
+std::vector<ReachSetConstraint*> AddScheduledReachSets(
+    Problem* problem, const ObservationModel& observation,
+    const std::vector<ProtectedZone>& zones, double margin, double tolerance,
+    const std::string& prefix);
+
 }  // namespace vigil
 
 #endif  // VIGIL_REACH_SET_CONSTRAINT_H_

@@ -6,4 +6,5 @@ target_sources(vigil PRIVATE
   detour_kernel.cc
   observation_schedule.cc
   reach_set_constraint.cc
+  scheduled_reach_sets.cc
   shortest_detour.cc)

@@ -1,4 +1,5 @@
 // LoadScenario: scenario file -> checked Problem, options and start.
+#include <algorithm>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -6,6 +7,7 @@
 #include "io/solver_options_fields.h"
 #include "io/yaml_field.h"
 #include "vigil/information_objective.h"
+#include "vigil/reach_set_constraint.h"
 #include "vigil/scenario.h"
 
 namespace vigil {
@@ -65,6 +67,11 @@ class Loader {
   void ReadMap(Problem* problem);
   std::optional<ObservationModel> ReadObservation() const;
   void CheckProtected(const std::optional<ObservationModel>& observation) const;
+  void ReadReachSets(const ObservationModel& observation, double tolerance,
+                     Problem* problem) const;
+  std::vector<ProtectedZone> ReadReachZones(const YamlField& parent) const;
+  void ReadReachEntry(const YamlField& entry, const ObservationModel& model,
+                      double tolerance, Problem* problem) const;
   int AgentIndex(const Problem& problem, const YamlField& field) const;
   std::optional<std::filesystem::path> ReadInitial() const;
   SolverOptions ReadSolver() const;
@@ -381,7 +388,7 @@ void Loader::ReadMap(Problem* problem) {
 std::optional<ObservationModel> Loader::ReadObservation() const {
   const YamlField observation = root_["observation"];
   if (!observation.exists()) return std::nullopt;
-  observation.CheckKeys({"distance", "checkpoints"});
+  observation.CheckKeys({"distance", "checkpoints", "enforce", "reach"});
   ObservationModel model;
   const YamlField distance = observation.Required("distance");
   model.distance = distance.PositiveNumber();
@@ -413,6 +420,127 @@ void Loader::CheckProtected(
   protected_fields_.front().Fail(
       "protected zones need an observation model (top-level observation: "
       "{distance: D})");
+}
+
+// Margin of a reach-set constraint: > 0, so that the solver's tolerance
+// cannot leave the audit a breach of 1e-6 m.
+constexpr double kDefaultReachMargin = 0.05;
+
+double ReachMargin(const YamlField& parent) {
+  return parent.Has("margin") ? parent["margin"].PositiveNumber()
+                              : kDefaultReachMargin;
+}
+
+// `zones: [names]` of protected zones; all of them when absent.
+std::vector<ProtectedZone> Loader::ReadReachZones(
+    const YamlField& parent) const {
+  if (!parent.Has("zones")) return protected_zones_;
+  const YamlField zones = parent["zones"];
+  if (zones.size() == 0) zones.Fail("expected at least one protected zone");
+  std::vector<ProtectedZone> chosen;
+  for (int i = 0; i < zones.size(); ++i) {
+    const std::string name = zones[i].String();
+    const auto it =
+        std::find_if(protected_zones_.begin(), protected_zones_.end(),
+                     [&](const ProtectedZone& z) { return z.name == name; });
+    if (it == protected_zones_.end()) {
+      std::string known;
+      for (const ProtectedZone& z : protected_zones_) {
+        known += (known.empty() ? "" : ", ") + z.name;
+      }
+      zones[i].Fail("'" + name +
+                    "' is not a protected zone (protected: " + known + ")");
+    }
+    for (const ProtectedZone& z : chosen) {
+      if (z.name == name) zones[i].Fail("'" + name + "' is given twice");
+    }
+    chosen.push_back(*it);
+  }
+  return chosen;
+}
+
+std::string StepList(const std::vector<int>& steps) {
+  std::string list;
+  for (int t : steps) list += (list.empty() ? "" : ", ") + std::to_string(t);
+  return list.empty() ? "none" : list;
+}
+
+// observation.reach[i]: {name, agent, from, to, margin, zones}, from and to
+// scheduled observations of the agent.
+void Loader::ReadReachEntry(const YamlField& entry,
+                            const ObservationModel& model, double tolerance,
+                            Problem* problem) const {
+  entry.CheckKeys({"name", "agent", "from", "to", "margin", "zones"});
+  const int agent = AgentIndex(*problem, entry.Required("agent"));
+  const std::vector<int> scheduled =
+      ScheduledObservations(*problem, model, tolerance)[agent];
+  int steps[2];
+  const char* keys[2] = {"from", "to"};
+  for (int k = 0; k < 2; ++k) {
+    const YamlField field = entry.Required(keys[k]);
+    steps[k] = field.Integer();
+    if (steps[k] < 0 || steps[k] > horizon_) {
+      field.Fail("expected a step in 0.." + std::to_string(horizon_));
+    }
+    if (!std::binary_search(scheduled.begin(), scheduled.end(), steps[k])) {
+      field.Fail("step " + std::to_string(steps[k]) +
+                 " is not a scheduled observation of '" +
+                 problem->agent(agent).name +
+                 "' (scheduled: " + StepList(scheduled) +
+                 "; checkpoints and one-step meetings within the observation "
+                 "distance)");
+    }
+  }
+  if (steps[0] >= steps[1]) {
+    entry["to"].Fail("expected a step after from (" + std::to_string(steps[0]) +
+                     ")");
+  }
+  const std::string name = entry.Has("name")
+                               ? entry["name"].String()
+                               : "reach/" + problem->agent(agent).name + "/" +
+                                     std::to_string(steps[0]) + "-" +
+                                     std::to_string(steps[1]);
+  const double margin = ReachMargin(entry);
+  const std::vector<ProtectedZone> zones = ReadReachZones(entry);
+  const YamlField where = entry.Has("name") ? entry["name"] : entry;
+  AtField(where, [&] {
+    return &AddReachSetConstraint(problem, name, agent, steps[0], steps[1],
+                                  zones, margin);
+  });
+}
+
+// observation.enforce and observation.reach: reach-set constraints that
+// keep the gaps between scheduled observations clear of protected zones.
+void Loader::ReadReachSets(const ObservationModel& model, double tolerance,
+                           Problem* problem) const {
+  const YamlField observation = root_["observation"];
+  for (const char* key : {"enforce", "reach"}) {
+    if (observation.Has(key) && protected_zones_.empty()) {
+      observation[key].Fail(
+          "no obstacle is protected: there is nothing to keep clear");
+    }
+  }
+  if (observation.Has("enforce")) {
+    const YamlField enforce = observation["enforce"];
+    enforce.CheckKeys({"margin", "zones"});
+    if (!model.start_checkpoint || !model.goal_checkpoint) {
+      enforce.Fail(
+          "needs checkpoints [start, goal]: without them the gaps before the "
+          "first and after the last observation are open and cannot be kept "
+          "clear (constrain chosen gaps with observation.reach)");
+    }
+    const double margin = ReachMargin(enforce);
+    const std::vector<ProtectedZone> zones = ReadReachZones(enforce);
+    AtField(enforce, [&] {
+      return AddScheduledReachSets(problem, model, zones, margin, tolerance,
+                                   "enforce");
+    });
+  }
+  if (!observation.Has("reach")) return;
+  const YamlField reach = observation["reach"];
+  for (int i = 0; i < reach.size(); ++i) {
+    ReadReachEntry(reach[i], model, tolerance, problem);
+  }
 }
 
 std::optional<std::filesystem::path> Loader::ReadInitial() const {
@@ -452,6 +580,9 @@ Scenario Loader::Load() {
   SolverOptions solver = ReadSolver();
   std::optional<ObservationModel> observation = ReadObservation();
   CheckProtected(observation);
+  if (observation) {
+    ReadReachSets(*observation, solver.feasibility_tolerance, &problem);
+  }
   return Scenario{std::move(name),
                   std::move(description),
                   source_,
