@@ -29,14 +29,41 @@ namespace vigil {
 std::optional<AuditReport> AuditScenario(const Scenario& scenario,
                                          const Trajectory& q);
 
+// How SecureSolve closes insecure gaps (docs/security.md).
+enum class SecureMethod {
+  // Add meetings with windows of 2 window_half_width + 1 steps.
+  kMeetings,
+  // Add a ReachSetConstraint for every gap between scheduled observations
+  // (ScheduledObservations: checkpoints, one-step meetings) and solve once;
+  // no meetings.  Secure by construction when that solve converges (with
+  // both checkpoints), infeasible when a gap cannot be kept clear.
+  kReach,
+  // Add one-step meetings (scheduled observations); before each new
+  // meeting, every gap between scheduled observations that the current
+  // plan keeps clear (by reach_margin) gets a ReachSetConstraint, so later
+  // solves cannot make it insecure again.
+  kBoth,
+};
+const char* ToString(SecureMethod method);  // "meetings", "reach", "both"
+// The method named by ToString; unset for another name.
+std::optional<SecureMethod> ParseSecureMethod(const std::string& name);
+
 struct SecureSolveOptions {
+  SecureMethod method = SecureMethod::kBoth;
   // Meetings it may add in total (each one costs a solve).
   int budget = 8;
   // Meeting distance = distance_factor * ObservationModel::distance: the
   // slack keeps the solver's tolerance from undoing the observation.
   double distance_factor = 0.9;
-  // Meeting window: the chosen step +- window_half_width, inside the gap.
+  // Meeting window: the chosen step +- window_half_width, inside the gap
+  // (kMeetings; kBoth always uses one-step windows).
   int window_half_width = 1;
+  // Margin of the reach-set constraints (kReach, kBoth), > 0.
+  double reach_margin = 0.05;
+  // Re-solves resume from the previous solve's ADMM state: its rows keep
+  // their z, u and rho, the appended constraints' rows start fresh.  False:
+  // every re-solve starts ADMM afresh from the current positions.
+  bool carry_duals = true;
   // Empty when valid; else "field = value: rule".
   std::string Validate() const;
 };
@@ -58,7 +85,11 @@ struct SecureSolveSummary {
   SolverSummary solver;                 // of the last solve
   AuditReport audit;                    // of the returned trajectory
   std::vector<SecureMeeting> meetings;  // in the order added
+  // Names of the ReachSetConstraints it added (kReach, kBoth), in order.
+  std::vector<std::string> reach_constraints;
   int solves = 0;
+  // ADMM iterations of each solve, in order (solves entries).
+  std::vector<int> solve_iterations;
   // Why it stopped: "secure", "budget spent", "no meeting can split ...",
   // "solve did not converge ...".
   std::string message;
@@ -74,15 +105,16 @@ struct SecureSolveSummary {
 // Solves `problem` from *q (warm start from `state` when not null and not
 // empty), audits the result and, while it is insecure and the budget
 // allows, adds to `problem` a meeting for the worst breach that can be
-// split and solves again from the current plan (positions; the ADMM state
-// starts afresh, as the new meeting changes its layout).  A meeting for agent
-// a's gap (t1, t2) pairs a with the agent b that is nearest to it in the
+// split (and, with kBoth, reach-set constraints for the gaps the plan keeps
+// clear) and solves again from the current plan, resuming the ADMM state
+// when carry_duals (the new constraints' rows start fresh).  A meeting for
+// agent a's gap (t1, t2) pairs a with the agent b that is nearest to it in the
 // current plan at some step t of the middle half of the gap, among the
 // steps where both can get within the meeting distance of each other given
-// their travel bounds, starts and goals (obstacles and other constraints
-// are left to the solver); its window is t +- window_half_width inside the
-// gap.  Open gaps (before the first or after the last observation) are
-// split near their open end.  Stops at once when a solve does not converge
+// their travel bounds, starts, goals and forbidden zones (other
+// constraints are left to the solver); its window is t +- window_half_width
+// inside the gap.  Open gaps (before the first or after the last observation)
+// are split near their open end.  Stops at once when a solve does not converge
 // (summary->solver says why).  Throws ProblemError for invalid options or
 // observation model.
 void SecureSolve(const SolverOptions& options,

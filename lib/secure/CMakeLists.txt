@@ -4,4 +4,5 @@ target_sources(vigil PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/audit_scenario.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/meeting_choice.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/secure_solve.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/secure_solve_summary.cc)
+  ${CMAKE_CURRENT_SOURCE_DIR}/secure_solve_summary.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/solver_state_extension.cc)

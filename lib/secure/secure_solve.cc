@@ -1,18 +1,24 @@
-// SecureSolve: solve, audit, add a meeting for the worst splittable gap,
-// solve again from the current plan (see vigil/secure_solve.h).
+// SecureSolve: solve, audit, add a meeting for the worst splittable gap
+// (and with kBoth reach-set constraints for the gaps kept clear), solve
+// again from the current plan (see vigil/secure_solve.h).
 #include "vigil/secure_solve.h"
 
+#include <cmath>
 #include <set>
 #include <sstream>
 #include <tuple>
 #include <vector>
 
 #include "secure/meeting_choice.h"
+#include "secure/solver_state_extension.h"
+#include "vigil/reach_set_constraint.h"
 
 namespace vigil {
 namespace {
 
 using internal::Gap;
+
+constexpr const char* kReachPrefix = "secure/reach";
 
 // The insecure gaps, worst first: every breach's gap once, then the
 // agents never observed (the whole mission is their gap).
@@ -39,13 +45,12 @@ std::string UniqueName(const Problem& problem, int* counter) {
 
 // Adds the meeting for the first gap (worst first) that one can split.
 std::optional<SecureMeeting> AddMeeting(const AuditReport& audit,
-                                        double distance,
-                                        const SecureSolveOptions& secure,
+                                        double distance, int half_width,
                                         const Trajectory& q, Problem* problem,
                                         int* counter) {
   for (const auto& [gap, zone] : InsecureGaps(audit)) {
-    const auto choice = internal::ChooseMeeting(*problem, q, gap, distance,
-                                                secure.window_half_width);
+    const auto choice =
+        internal::ChooseMeeting(*problem, q, gap, distance, half_width);
     if (!choice) continue;
     SecureMeeting m{UniqueName(*problem, counter),
                     gap.agent,
@@ -61,7 +66,79 @@ std::optional<SecureMeeting> AddMeeting(const AuditReport& audit,
   return std::nullopt;
 }
 
+// True when `problem` has a reach-set constraint on agent's gap (from, to).
+bool HasReachSet(const Problem& problem, int agent, int from, int to) {
+  for (int c = 0; c < problem.num_constraints(); ++c) {
+    const auto* r =
+        dynamic_cast<const ReachSetConstraint*>(&problem.constraint(c));
+    if (r != nullptr && r->agent() == agent && r->step_from() == from &&
+        r->step_to() == to) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The plan keeps the gap's reach set off every zone grown by `margin`.
+bool GapIsClear(const Problem& problem, const Trajectory& q, int agent,
+                int from, int to, const std::vector<ProtectedZone>& zones,
+                double margin) {
+  const double budget = problem.max_step(agent) * (to - from);
+  for (const ProtectedZone& zone : zones) {
+    const double detour =
+        ShortestDetourThrough(zone.zone.Inflated(margin),
+                              q.position(agent, from), q.position(agent, to))
+            .length;
+    if (!(detour >= budget)) return false;
+  }
+  return true;
+}
+
+// Adds a reach-set constraint for every gap between scheduled observations
+// that has none yet and, when `only_clear`, that q already keeps clear.
+void AddReachSets(const ObservationModel& observation,
+                  const std::vector<ProtectedZone>& zones, double margin,
+                  double tolerance, bool only_clear, const Trajectory& q,
+                  Problem* problem, std::vector<std::string>* added) {
+  const auto steps = ScheduledObservations(*problem, observation, tolerance);
+  for (int a = 0; a < problem->num_agents(); ++a) {
+    for (size_t i = 1; i < steps[a].size(); ++i) {
+      const int from = steps[a][i - 1], to = steps[a][i];
+      if (HasReachSet(*problem, a, from, to) ||
+          (only_clear &&
+           !GapIsClear(*problem, q, a, from, to, zones, margin))) {
+        continue;
+      }
+      std::string name = std::string(kReachPrefix) + "/" +
+                         problem->agent(a).name + "/" + std::to_string(from) +
+                         "-" + std::to_string(to);
+      AddReachSetConstraint(problem, name, a, from, to, zones, margin);
+      added->push_back(std::move(name));
+    }
+  }
+}
+
 }  // namespace
+
+const char* ToString(SecureMethod method) {
+  switch (method) {
+    case SecureMethod::kMeetings:
+      return "meetings";
+    case SecureMethod::kReach:
+      return "reach";
+    case SecureMethod::kBoth:
+      return "both";
+  }
+  return "?";
+}
+
+std::optional<SecureMethod> ParseSecureMethod(const std::string& name) {
+  for (SecureMethod m :
+       {SecureMethod::kMeetings, SecureMethod::kReach, SecureMethod::kBoth}) {
+    if (name == ToString(m)) return m;
+  }
+  return std::nullopt;
+}
 
 std::string SecureSolveOptions::Validate() const {
   std::ostringstream out;
@@ -71,6 +148,8 @@ std::string SecureSolveOptions::Validate() const {
     out << "distance_factor = " << distance_factor << ": must be in (0, 1]";
   } else if (window_half_width < 0) {
     out << "window_half_width = " << window_half_width << ": must be >= 0";
+  } else if (!(reach_margin > 0.0 && reach_margin < INFINITY)) {
+    out << "reach_margin = " << reach_margin << ": must be finite and > 0";
   }
   return out.str();
 }
@@ -87,10 +166,19 @@ void SecureSolve(const SolverOptions& options,
   SolverState local;
   SolverState* current = state != nullptr ? state : &local;
   const double distance = secure.distance_factor * observation.distance;
+  const double tolerance = options.feasibility_tolerance;
+  const int half_width =
+      secure.method == SecureMethod::kBoth ? 0 : secure.window_half_width;
+  if (secure.method == SecureMethod::kReach) {
+    AddReachSets(observation, zones, secure.reach_margin, tolerance, false, *q,
+                 problem, &summary->reach_constraints);
+    *current = SolverState{};  // the layout changed before any solve
+  }
   int counter = 0;
   for (;;) {
     Solve(options, problem, q, &summary->solver, current);
     ++summary->solves;
+    summary->solve_iterations.push_back(summary->solver.iterations);
     if (!summary->solver.IsSolutionUsable()) {
       summary->message = "solve failed: " + summary->solver.message;
       return;
@@ -105,13 +193,24 @@ void SecureSolve(const SolverOptions& options,
       summary->message = "secure";
       return;
     }
+    if (secure.method == SecureMethod::kReach) {
+      summary->message =
+          "the reach-set constraints leave gaps the audit finds insecure "
+          "(open gaps without checkpoints, or never observed agents)";
+      return;
+    }
     if (static_cast<int>(summary->meetings.size()) >= secure.budget) {
       summary->message =
           "budget of " + std::to_string(secure.budget) + " meetings spent";
       return;
     }
+    const int constraints_before = problem->num_constraints();
+    if (secure.method == SecureMethod::kBoth) {
+      AddReachSets(observation, zones, secure.reach_margin, tolerance, true, *q,
+                   problem, &summary->reach_constraints);
+    }
     const auto added =
-        AddMeeting(summary->audit, distance, secure, *q, problem, &counter);
+        AddMeeting(summary->audit, distance, half_width, *q, problem, &counter);
     if (!added) {
       summary->message =
           "no meeting can split the remaining insecure gaps (too short, or "
@@ -119,10 +218,13 @@ void SecureSolve(const SolverOptions& options,
       return;
     }
     summary->meetings.push_back(*added);
-    // The next solve starts from the current plan.  The ADMM state is
-    // dropped: its layout is the solver's own and does not say how the new
-    // meeting's block would enter it.
-    *current = SolverState{};
+    // The next solve starts from the current plan; the rows of the
+    // constraints it already had keep their duals.
+    if (!secure.carry_duals ||
+        !internal::ExtendSolverState(*problem, constraints_before, *q,
+                                     options.initial_rho, current)) {
+      *current = SolverState{};
+    }
   }
 }
 

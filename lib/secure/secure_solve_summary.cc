@@ -21,8 +21,13 @@ std::string SecureSolveSummary::BriefReport(const Problem& problem) const {
   std::ostringstream out;
   out << (Succeeded() ? "secure" : "NOT secure (" + message + ")") << " after "
       << meetings.size() << " added meeting"
-      << (meetings.size() == 1 ? "" : "s") << " (" << solves << " solve"
-      << (solves == 1 ? "" : "s") << "); audit: " << audit.BriefReport(problem)
+      << (meetings.size() == 1 ? "" : "s");
+  if (!reach_constraints.empty()) {
+    out << " and " << reach_constraints.size() << " reach-set constraint"
+        << (reach_constraints.size() == 1 ? "" : "s");
+  }
+  out << " (" << solves << " solve" << (solves == 1 ? "" : "s")
+      << "); audit: " << audit.BriefReport(problem)
       << "; last solve: " << solver.BriefReport();
   return out.str();
 }

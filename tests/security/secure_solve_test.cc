@@ -5,9 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <set>
+#include <sstream>
 
 #include "vigil/audit.h"
+#include "vigil/scenario.h"
 #include "vigil/verifier.h"
 
 namespace vigil {
@@ -37,16 +40,19 @@ ObservationModel Model() {
   return model;
 }
 
-TEST(SecureSolve, PatrolBecomesSecureAndFeasible) {
+class PatrolMethod : public ::testing::TestWithParam<SecureMethod> {};
+
+TEST_P(PatrolMethod, BecomesSecureAndFeasible) {
   std::vector<ProtectedZone> zones;
   Problem problem = Patrol(&zones);
   const int constraints_before = problem.num_constraints();
   Trajectory q = problem.StraightLine();
   // Insecure as planned without meetings.
   ASSERT_FALSE(AuditPlan(problem, q, Model(), zones).secure);
+  SecureSolveOptions options;
+  options.method = GetParam();
   SecureSolveSummary summary;
-  SecureSolve(SolverOptions{}, Model(), zones, SecureSolveOptions{}, &problem,
-              &q, &summary);
+  SecureSolve(SolverOptions{}, Model(), zones, options, &problem, &q, &summary);
   ASSERT_TRUE(summary.Succeeded()) << summary.message;
   EXPECT_EQ(summary.message, "secure");
   EXPECT_TRUE(AuditPlan(problem, q, Model(), zones).secure);
@@ -55,8 +61,25 @@ TEST(SecureSolve, PatrolBecomesSecureAndFeasible) {
   EXPECT_LE(static_cast<int>(summary.meetings.size()),
             SecureSolveOptions{}.budget);
   EXPECT_EQ(summary.solves, static_cast<int>(summary.meetings.size()) + 1);
-  EXPECT_EQ(problem.num_constraints(),
-            constraints_before + static_cast<int>(summary.meetings.size()));
+  EXPECT_EQ(
+      problem.num_constraints(),
+      constraints_before + static_cast<int>(summary.meetings.size() +
+                                            summary.reach_constraints.size()));
+  // kBoth: one-step windows, and every reach set it added holds.
+  if (GetParam() == SecureMethod::kBoth) {
+    EXPECT_FALSE(summary.reach_constraints.empty());
+    for (const SecureMeeting& m : summary.meetings) {
+      EXPECT_EQ(m.window.first, m.window.last) << m.name;
+    }
+    const VerificationReport report = Verify(problem, q);
+    for (const std::string& name : summary.reach_constraints) {
+      ASSERT_NE(problem.FindConstraint(name), nullptr) << name;
+      EXPECT_EQ(problem.FindConstraint(name)->type(), "reach");
+    }
+    EXPECT_TRUE(report.Feasible(1e-6));
+  } else {
+    EXPECT_TRUE(summary.reach_constraints.empty());
+  }
   std::set<std::string> names;
   for (const SecureMeeting& m : summary.meetings) {
     EXPECT_TRUE(names.insert(m.name).second) << m.name;
@@ -86,6 +109,135 @@ TEST(SecureSolve, PatrolBecomesSecureAndFeasible) {
   EXPECT_NE(summary.MeetingsReport(problem).find("secure/1: courier and guard"),
             std::string::npos)
       << summary.MeetingsReport(problem);
+}
+
+INSTANTIATE_TEST_SUITE_P(SecureSolve, PatrolMethod,
+                         ::testing::Values(SecureMethod::kMeetings,
+                                           SecureMethod::kBoth),
+                         [](const auto& info) {
+                           return std::string(ToString(info.param));
+                         });
+
+// kReach alone cannot secure patrol: its only scheduled gap is the whole
+// mission between fixed start and goal.  The solve reports it (no meeting
+// is added), and the reach sets it added name the gaps.
+TEST(SecureSolve, ReachAloneReportsAnImpossibleGap) {
+  std::vector<ProtectedZone> zones;
+  Problem problem = Patrol(&zones);
+  Trajectory q = problem.StraightLine();
+  SecureSolveOptions options;
+  options.method = SecureMethod::kReach;
+  SecureSolveSummary summary;
+  SecureSolve(SolverOptions{}, Model(), zones, options, &problem, &q, &summary);
+  EXPECT_FALSE(summary.Succeeded());
+  EXPECT_EQ(summary.solves, 1);
+  EXPECT_TRUE(summary.meetings.empty());
+  const std::vector<std::string> expected = {"secure/reach/courier/0-20",
+                                             "secure/reach/guard/0-20"};
+  EXPECT_EQ(summary.reach_constraints, expected);
+}
+
+// kReach with one-step meetings that split the mission: secure by
+// construction in one solve.
+TEST(SecureSolve, ReachWithScheduledMeetingsIsSecureInOneSolve) {
+  std::vector<ProtectedZone> zones;
+  Problem problem = Patrol(&zones);
+  problem.AddMeeting("m6", 0, 1, {6, 6}, 0.8);
+  problem.AddMeeting("m14", 0, 1, {14, 14}, 0.8);
+  Trajectory q = problem.StraightLine();
+  SecureSolveOptions options;
+  options.method = SecureMethod::kReach;
+  SecureSolveSummary summary;
+  SecureSolve(SolverOptions{}, Model(), zones, options, &problem, &q, &summary);
+  ASSERT_TRUE(summary.Succeeded()) << summary.message;
+  EXPECT_EQ(summary.solves, 1);
+  EXPECT_EQ(summary.reach_constraints.size(), 6u);
+  EXPECT_TRUE(AuditPlan(problem, q, Model(), zones).secure);
+  EXPECT_TRUE(Verify(problem, q).Feasible(1e-6));
+}
+
+TEST(SecureSolve, MethodNames) {
+  for (SecureMethod m :
+       {SecureMethod::kMeetings, SecureMethod::kReach, SecureMethod::kBoth}) {
+    EXPECT_EQ(ParseSecureMethod(ToString(m)), m);
+  }
+  EXPECT_FALSE(ParseSecureMethod("Both").has_value());
+}
+
+std::string Iterations(const std::vector<int>& iterations) {
+  std::ostringstream text;
+  for (size_t i = 0; i < iterations.size(); ++i) {
+    text << (i ? " " : "") << iterations[i];
+  }
+  return text.str();
+}
+
+// Runs SecureSolve on a shipped scenario; prints the iterations of each
+// solve (docs/security.md quotes them).
+Scenario Shipped(const std::string& file) {
+  return LoadScenario(std::string(VIGIL_SOURCE_DIR) + "/scenarios/security/" +
+                      file);
+}
+
+SecureSolveSummary SecureSolveScenario(const std::string& file,
+                                       SecureMethod method, bool carry,
+                                       Scenario* s, Trajectory* q) {
+  SecureSolveOptions secure;
+  secure.method = method;
+  secure.carry_duals = carry;
+  SecureSolveSummary summary;
+  SecureSolve(s->solver, *s->observation, s->protected_zones, secure,
+              &s->problem, q, &summary);
+  int resolves = 0;
+  for (size_t i = 1; i < summary.solve_iterations.size(); ++i) {
+    resolves += summary.solve_iterations[i];
+  }
+  std::printf(
+      "%s, %s, duals %s: %s; %zu meetings, %zu reach sets, iterations %s "
+      "(re-solves %d)\n",
+      file.c_str(), ToString(method), carry ? "carried" : "reset",
+      summary.message.c_str(), summary.meetings.size(),
+      summary.reach_constraints.size(),
+      Iterations(summary.solve_iterations).c_str(), resolves);
+  return summary;
+}
+
+// With and without carrying the duals over: the re-solves of the carried
+// runs resume the solver's state (warm_start "used"), the others start
+// afresh; both end secure, and the independent audit and the verifier
+// agree.
+TEST(SecureSolve, DualCarryOverOnShippedScenarios) {
+  for (const char* file : {"patrol.yaml", "survey.yaml"}) {
+    for (bool carry : {false, true}) {
+      SCOPED_TRACE(std::string(file) + (carry ? " carry" : ""));
+      Scenario s = Shipped(file);
+      Trajectory q = s.problem.StraightLine();
+      const SecureSolveSummary summary =
+          SecureSolveScenario(file, SecureMethod::kBoth, carry, &s, &q);
+      ASSERT_TRUE(summary.Succeeded()) << summary.message;
+      EXPECT_TRUE(
+          AuditPlan(s.problem, q, *s.observation, s.protected_zones).secure);
+      EXPECT_TRUE(Verify(s.problem, q).Feasible(1e-6));
+      ASSERT_GT(summary.solves, 1);
+      EXPECT_EQ(summary.solver.warm_start, carry ? "used" : "");
+      EXPECT_EQ(static_cast<int>(summary.solve_iterations.size()),
+                summary.solves);
+    }
+  }
+}
+
+// On survey the re-solves move the paths: meetings alone spend the budget
+// (printed for docs/security.md, not asserted: that is the solver's
+// behaviour), while both (above) locks secure gaps and succeeds.
+TEST(SecureSolve, MeetingsOnlyOnSurveyForComparison) {
+  for (bool carry : {false, true}) {
+    Scenario s = Shipped("survey.yaml");
+    Trajectory q = s.problem.StraightLine();
+    const SecureSolveSummary summary = SecureSolveScenario(
+        "survey.yaml", SecureMethod::kMeetings, carry, &s, &q);
+    EXPECT_GE(summary.solves, 1);
+    EXPECT_TRUE(Verify(s.problem, q).Feasible(1e-6) || !summary.Succeeded());
+  }
 }
 
 TEST(SecureSolve, ZeroBudgetStopsAfterTheFirstAudit) {
@@ -145,7 +297,9 @@ TEST(SecureSolve, InvalidOptionsAreRejected) {
        {+[](SecureSolveOptions* o) { o->budget = -1; },
         +[](SecureSolveOptions* o) { o->distance_factor = 0; },
         +[](SecureSolveOptions* o) { o->distance_factor = 1.5; },
-        +[](SecureSolveOptions* o) { o->window_half_width = -2; }}) {
+        +[](SecureSolveOptions* o) { o->window_half_width = -2; },
+        +[](SecureSolveOptions* o) { o->reach_margin = 0; },
+        +[](SecureSolveOptions* o) { o->reach_margin = INFINITY; }}) {
     SecureSolveOptions secure;
     edit(&secure);
     EXPECT_FALSE(secure.Validate().empty());

@@ -175,5 +175,63 @@ TEST_F(SecurityCli, BadInputGetsTheUsualErrors) {
             64);
 }
 
+TEST_F(SecurityCli, SecureMethodOption) {
+  // Default (both): one-step meetings, and the reach sets it locked are
+  // constraints of the solved problem.
+  ASSERT_EQ(Run({"solve", kPatrol, "-o", Path("b.json"), "--secure"}), 0)
+      << out_ << err_;
+  EXPECT_NE(out_.find("reach-set constraint"), std::string::npos) << out_;
+  auto plan = nlohmann::json::parse(Read(Path("b.json")));
+  EXPECT_EQ(plan["audit"]["verdict"], "secure");
+  for (const auto& m : plan["secure_meetings"]) {
+    EXPECT_EQ(m["window"][0], m["window"][1]) << m;
+  }
+  bool reach_listed = false;
+  for (const auto& row : plan["violations"]["constraints"]) {
+    reach_listed |=
+        row["name"].get<std::string>().rfind("secure/reach/", 0) == 0;
+  }
+  EXPECT_TRUE(reach_listed);
+  EXPECT_EQ(Run({"verify", kPatrol, Path("b.json")}), 0) << out_ << err_;
+
+  // meetings: 3-step windows, no reach sets.
+  ASSERT_EQ(Run({"solve", kPatrol, "-o", Path("m.json"), "--secure",
+                 "--secure-method", "meetings"}),
+            0)
+      << out_ << err_;
+  EXPECT_EQ(out_.find("reach-set constraint"), std::string::npos) << out_;
+  plan = nlohmann::json::parse(Read(Path("m.json")));
+  ASSERT_FALSE(plan["secure_meetings"].empty());
+  EXPECT_EQ(plan["secure_meetings"][0]["window"][1].get<int>() -
+                plan["secure_meetings"][0]["window"][0].get<int>(),
+            2);
+
+  // reach: patrol's only scheduled gap is the whole mission: the solve
+  // cannot keep it clear, exit 1 with the plan written.
+  EXPECT_EQ(Run({"solve", kPatrol, "-o", Path("r.json"), "--secure",
+                 "--secure-method", "reach"}),
+            1)
+      << out_ << err_;
+  EXPECT_NE(out_.find("NOT secure (solve did not converge"), std::string::npos)
+      << out_;
+  EXPECT_TRUE(fs::exists(Path("r.json")));
+
+  EXPECT_EQ(Run({"solve", kPatrol, "-o", Path("x.json"), "--secure",
+                 "--secure-method", "bogus"}),
+            64);
+  EXPECT_EQ(
+      Run({"solve", kPatrol, "-o", Path("x.json"), "--secure-method", "both"}),
+      64);  // needs --secure
+}
+
+TEST_F(SecurityCli, EscortIsSecureFromTheScenarioAlone) {
+  const std::string escort =
+      std::string(VIGIL_SOURCE_DIR) + "/scenarios/security/escort.yaml";
+  ASSERT_EQ(Run({"solve", escort, "-o", Path("e.json")}), 0) << out_ << err_;
+  EXPECT_NE(out_.find("audit: secure"), std::string::npos) << out_;
+  EXPECT_EQ(Run({"audit", escort, Path("e.json")}), 0) << out_ << err_;
+  EXPECT_EQ(Run({"verify", escort, Path("e.json")}), 0) << out_ << err_;
+}
+
 }  // namespace
 }  // namespace vigil

@@ -21,6 +21,7 @@ struct SolveArgs {
   bool verbose = false, straight_line = false, animate = false;
   bool secure = false;
   std::optional<int> secure_budget;
+  std::string secure_method = "both";
   std::optional<int> threads, max_iterations;
   std::optional<double> time_limit;
   std::optional<std::uint64_t> max_memory;
@@ -90,6 +91,7 @@ int SolveSecure(const SolveArgs& args, const SolverOptions& options,
                 SolverSummary* summary, Plan* plan) {
   SecureSolveOptions secure;
   if (args.secure_budget) secure.budget = *args.secure_budget;
+  secure.method = *ParseSecureMethod(args.secure_method);  // CLI11 checked it
   SecureSolveSummary result;
   SecureSolve(options, *scenario->observation, scenario->protected_zones,
               secure, &scenario->problem, q, &result, state);
@@ -208,6 +210,15 @@ Runner AddSolveCommand(CLI::App* app) {
       ->add_option("--secure-budget", args->secure_budget,
                    "Most meetings --secure may add (default 8)")
       ->check(CLI::NonNegativeNumber)
+      ->needs(secure);
+  solve
+      ->add_option("--secure-method", args->secure_method,
+                   "meetings: add meetings with 3-step windows; "
+                   "reach: keep every gap between scheduled observations "
+                   "clear by reach-set constraints, no meetings; both: "
+                   "one-step meetings, and reach-set constraints lock the "
+                   "gaps the plan keeps clear (default)")
+      ->check(CLI::IsMember({"meetings", "reach", "both"}))
       ->needs(secure);
   return [args] { return Guarded("solve", [&] { return RunSolve(*args); }); };
 }
