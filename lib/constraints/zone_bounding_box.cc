@@ -68,31 +68,47 @@ void ForEachVertex(const Faces& faces, int dim, Visit&& visit) {
   }
 }
 
-}  // namespace
-
-BoundingBox ZoneBoundingBox(const ConvexZone& zone, double inflate) {
+// Extremes of the vertices of the zone clipped to |p_i| <= clip; `any` is
+// false when the clipped zone is empty.
+BoundingBox ClippedBox(const ConvexZone& zone, double inflate, double clip,
+                       bool* any) {
   const int dim = zone.dimension();
-  // Clip far beyond every face offset, so that a bounded zone's vertices
-  // are all inside; a vertex on the clip box marks an unbounded side.
-  double clip = 1e6;
-  for (double b : zone.offsets()) {
-    clip = std::max(clip, 1e3 * (std::abs(b) + std::abs(inflate)));
-  }
   BoundingBox box;
   box.lo.fill(kInfinity);
   box.hi.fill(-kInfinity);
-  bool any = false;
+  *any = false;
   ForEachVertex(ClippedFaces(zone, inflate, clip), dim,
                 [&](const Eigen::VectorXd& p) {
-                  any = true;
+                  *any = true;
                   for (int i = 0; i < dim; ++i) {
                     box.lo[i] = std::min(box.lo[i], p[i]);
                     box.hi[i] = std::max(box.hi[i], p[i]);
                   }
                 });
+  return box;
+}
+
+}  // namespace
+
+// An extreme that moves when the clip box doubles is unbounded: the largest
+// p_i over the zone clipped at C, g(C), is concave and nondecreasing in C,
+// so g(C) = g(2 C) implies g is constant beyond C (the true extreme).  A
+// side that only a bounded zone's far vertex makes move (a needle longer
+// than C) is reported infinite too, which is safe for a broad phase.
+BoundingBox ZoneBoundingBox(const ConvexZone& zone, double inflate) {
+  const int dim = zone.dimension();
+  double clip = 1e6;
+  for (double b : zone.offsets()) {
+    clip = std::max(clip, 1e3 * (std::abs(b) + std::abs(inflate)));
+  }
+  bool any = false, any_far = false;
+  BoundingBox box = ClippedBox(zone, inflate, clip, &any);
+  const BoundingBox far = ClippedBox(zone, inflate, 2.0 * clip, &any_far);
+  const double tol = 1e-9 * clip;
   for (int i = 0; i < 3; ++i) {
-    if (!any || i >= dim || box.lo[i] <= -0.5 * clip) box.lo[i] = -kInfinity;
-    if (!any || i >= dim || box.hi[i] >= 0.5 * clip) box.hi[i] = kInfinity;
+    const bool open = !any || i >= dim;
+    if (open || far.lo[i] < box.lo[i] - tol) box.lo[i] = -kInfinity;
+    if (open || far.hi[i] > box.hi[i] + tol) box.hi[i] = kInfinity;
   }
   return box;
 }

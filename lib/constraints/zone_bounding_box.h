@@ -18,8 +18,10 @@ struct BoundingBox {
 
 // The box of {p : n_k . p <= b_k + inflate for all k}: the extremes of the
 // vertices found by intersecting every `dimension` faces (and faces of a
-// large clip box), kept when they satisfy all faces.  Cost
-// O(C(F + 2d, d) F), fine for zones of tens of faces; run once per zone.
+// large clip box), kept when they satisfy all faces.  A side that moves when
+// the clip box doubles is unbounded (+-infinity), also when the zone runs
+// to infinity at a slant.  Cost O(C(F + 2d, d) F), fine for zones of tens
+// of faces; run once per zone.
 BoundingBox ZoneBoundingBox(const ConvexZone& zone, double inflate);
 
 }  // namespace vigil::internal

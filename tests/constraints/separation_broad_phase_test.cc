@@ -7,31 +7,15 @@
 #include <tuple>
 
 #include "constraint_test_util.h"
+#include "support/broad_phase_test_util.h"
 #include "vigil/constraints.h"
 #include "vigil/trajectory.h"
 
 namespace vigil {
 namespace {
 
+using testing::RandomWalks;
 using Key = std::tuple<int, int, int>;  // agent a < agent b, segment
-
-// Random walks with steps of at most max_step, starts spread over `side`.
-Trajectory RandomWalks(int agents, int horizon, int dim, double side,
-                       double max_step, unsigned seed) {
-  Trajectory q(agents, horizon, dim);
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (int a = 0; a < agents; ++a) {
-    for (int i = 0; i < dim; ++i) q.at(a, 0)[i] = side * u(rng);
-    for (int j = 1; j <= horizon; ++j) {
-      for (int i = 0; i < dim; ++i) {
-        q.at(a, j)[i] =
-            q.at(a, j - 1)[i] + max_step / std::sqrt(dim) * (2 * u(rng) - 1);
-      }
-    }
-  }
-  return q;
-}
 
 std::set<Key> BruteForce(const Trajectory& q, double radius) {
   std::set<Key> keys;
@@ -75,7 +59,7 @@ TEST_P(BroadPhaseTest, FindsExactlyTheBruteForcePairs) {
   SeparationConstraint c("sep", dim, 0.5, agents, horizon, steps);
   EXPECT_EQ(c.num_terms(), 0);  // the constructor adds none
   EXPECT_DOUBLE_EQ(c.activation_radius(), 0.5 + 2 * 0.3);
-  const Trajectory q = RandomWalks(agents, horizon, dim, 8.0, 0.3, 21);
+  const Trajectory q = RandomWalks(agents, horizon, dim, 4.0, 0.3, 21);
   const std::set<Key> expected = BruteForce(q, c.activation_radius());
   ASSERT_GT(expected.size(), 10u);  // the scene has close pairs
   EXPECT_TRUE(c.UpdateTerms(q));
@@ -90,8 +74,8 @@ TEST_P(BroadPhaseTest, AppendsAsAgentsMoveWithoutDuplicates) {
   const int agents = 40, horizon = 8;
   const std::vector<double> steps(agents, 0.25);
   SeparationConstraint c("sep", dim, 0.4, agents, horizon, steps);
-  const Trajectory q1 = RandomWalks(agents, horizon, dim, 6.0, 0.25, 1);
-  const Trajectory q2 = RandomWalks(agents, horizon, dim, 6.0, 0.25, 2);
+  const Trajectory q1 = RandomWalks(agents, horizon, dim, 3.0, 0.25, 1);
+  const Trajectory q2 = RandomWalks(agents, horizon, dim, 3.0, 0.25, 2);
   c.UpdateTerms(q1);
   std::vector<PositionRef> before;
   for (int t = 0; t < c.num_terms(); ++t) {
@@ -113,7 +97,7 @@ TEST_P(BroadPhaseTest, OrderIsDeterministic) {
   const std::vector<double> steps(30, 0.3);
   SeparationConstraint c1("a", dim, 0.5, 30, 6, steps);
   SeparationConstraint c2("b", dim, 0.5, 30, 6, steps);
-  const Trajectory q = RandomWalks(30, 6, dim, 4.0, 0.3, 8);
+  const Trajectory q = RandomWalks(30, 6, dim, 2.0, 0.3, 8);
   c1.UpdateTerms(q);
   c2.UpdateTerms(q);
   ASSERT_EQ(c1.num_terms(), c2.num_terms());

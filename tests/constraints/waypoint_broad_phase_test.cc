@@ -4,34 +4,20 @@
 // term, and a solve with lazily added terms ends feasible per the verifier.
 #include <gtest/gtest.h>
 
-#include <cmath>
+#include <algorithm>
 #include <memory>
-#include <random>
 #include <set>
+#include <string>
 #include <utility>
 
+#include "support/broad_phase_test_util.h"
 #include "vigil/vigil.h"
 
 namespace vigil {
 namespace {
 
+using testing::RandomWalks;
 using Unit = std::pair<int, int>;  // agent, first step
-
-Trajectory RandomWalks(int agents, int horizon, double side, double step,
-                       unsigned seed) {
-  Trajectory q(agents, horizon, 2);
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int a = 0; a < agents; ++a) {
-    for (int i = 0; i < 2; ++i) q.at(a, 0)[i] = side * u(rng);
-    for (int j = 1; j <= horizon; ++j) {
-      for (int i = 0; i < 2; ++i) {
-        q.at(a, j)[i] = q.at(a, j - 1)[i] + step / std::sqrt(2.0) * u(rng);
-      }
-    }
-  }
-  return q;
-}
 
 std::vector<int> AllAgents(int n) {
   std::vector<int> agents(n);
@@ -82,7 +68,7 @@ TEST_P(WaypointBroadPhaseTest, NearUnitsAndTheNearestGetTerms) {
   EXPECT_EQ(lazy.num_terms(), 0);
   int near = 0;  // over all seeds: the scenes have near units
   for (unsigned seed : {1u, 2u, 3u, 4u, 5u}) {
-    const Trajectory q = RandomWalks(agents, horizon, 3.0, 0.4, seed);
+    const Trajectory q = RandomWalks(agents, horizon, 2, 3.0, 0.4, seed);
     lazy.UpdateTerms(q);
     std::vector<Unit> all_units, lazy_units;
     const std::vector<double> d = Values(all, q, &all_units);
@@ -116,7 +102,7 @@ TEST_P(WaypointBroadPhaseTest, ProjectionMovesTheSameMemberAsWithEveryTerm) {
                            ZoneOptions::kAllTerms);
     WaypointConstraint lazy("w", point, 0.2, window, AllAgents(agents),
                             ZoneOptions::kBroadPhase);
-    const Trajectory q = RandomWalks(agents, horizon, 5.0, 0.3, seed);
+    const Trajectory q = RandomWalks(agents, horizon, 2, 5.0, 0.3, seed);
     lazy.UpdateTerms(q);
     std::vector<Unit> all_units, lazy_units;
     std::vector<double> v_all = Values(all, q, &all_units);
@@ -146,7 +132,7 @@ INSTANTIATE_TEST_SUITE_P(Windows, WaypointBroadPhaseTest,
 TEST(WaypointBroadPhase, FarTeamStillHasTheNearestTerm) {
   WaypointConstraint c("w", Eigen::Vector2d(100, 100), 0.5, {2, 6}, {0, 1, 2},
                        ZoneOptions::kBroadPhase);
-  const Trajectory q = RandomWalks(3, 8, 2.0, 0.3, 9);
+  const Trajectory q = RandomWalks(3, 8, 2, 2.0, 0.3, 9);
   ASSERT_TRUE(c.UpdateTerms(q));
   EXPECT_EQ(c.num_terms(), 1);
   EXPECT_FALSE(c.UpdateTerms(q));
@@ -157,14 +143,6 @@ TEST(WaypointBroadPhase, FarTeamStillHasTheNearestTerm) {
   EXPECT_THROW(c.UpdateTerms(Trajectory(3, 5, 2)), std::invalid_argument);
   EXPECT_THROW(c.UpdateTerms(Trajectory(2, 8, 2)), std::invalid_argument);
 }
-
-struct StepResidual {
-  template <typename T>
-  void operator()(const T* x, T* r) const {
-    r[0] = x[2] - x[0];
-    r[1] = x[3] - x[1];
-  }
-};
 
 // Three agents, an any-agent waypoint off their straight lines; its terms
 // come only from UpdateTerms during the solve.
@@ -179,21 +157,7 @@ TEST(WaypointBroadPhase, SolveWithLazyTermsIsFeasible) {
       std::vector<int>{0, 1, 2}, ZoneOptions::kBroadPhase);
   const WaypointConstraint& w = *waypoint;
   problem.AddConstraint(std::move(waypoint));
-  auto energy = std::make_unique<AutoDiffObjectiveTerm<StepResidual, 2, 2, 2>>(
-      "energy", StepResidual{}, 1.0);
-  for (int a = 0; a < 3; ++a) {
-    for (int j = 1; j <= horizon; ++j) {
-      energy->AddStencil({PositionRef{a, j - 1}, PositionRef{a, j}});
-    }
-  }
-  problem.AddObjectiveTerm(std::move(energy));
-  Trajectory q = problem.StraightLine();
-  SolverOptions options;
-  options.num_threads = 1;
-  SolverSummary summary;
-  Solve(options, &problem, &q, &summary);
-  EXPECT_EQ(summary.status, SolverStatus::kConverged) << summary.FullReport();
-  EXPECT_LE(Verify(problem, q).worst, 1e-6);
+  testing::ExpectLazySolveFeasible(&problem);
   EXPECT_GT(w.num_terms(), 0);
   EXPECT_LT(w.num_terms(), 3 * 10);
 }

@@ -4,34 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <memory>
-#include <random>
 #include <set>
 #include <utility>
 
+#include "support/broad_phase_test_util.h"
 #include "vigil/vigil.h"
 
 namespace vigil {
 namespace {
 
-// Random walks with steps of at most max_step, starts spread over
-// [-side, side]^dim.
-Trajectory RandomWalks(int agents, int horizon, int dim, double side,
-                       double max_step, unsigned seed) {
-  Trajectory q(agents, horizon, dim);
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int a = 0; a < agents; ++a) {
-    for (int i = 0; i < dim; ++i) q.at(a, 0)[i] = side * u(rng);
-    for (int j = 1; j <= horizon; ++j) {
-      for (int i = 0; i < dim; ++i) {
-        q.at(a, j)[i] = q.at(a, j - 1)[i] + max_step / std::sqrt(dim) * u(rng);
-      }
-    }
-  }
-  return q;
-}
-
+using testing::RandomWalks;
 using Unit = std::pair<int, int>;  // agent, first step
 
 // Terms as units; fails on a malformed stencil or a duplicate.
@@ -216,18 +198,39 @@ TEST(ZoneBroadPhase, CoversHalfspacesAndSharpCorners) {
   EXPECT_EQ(n.num_terms(), 2);
 }
 
+// A wedge |y| < 0.4 x is unbounded along x and, further out, along y too;
+// its bounding box must not stop at the y it reaches where the box that
+// finds its vertices clips it (1e6 m here).  Stationary agents deep inside
+// far from the origin, and one beside the wedge: only the inside ones are
+// violating, and they must get terms.
+TEST(ZoneBroadPhase, CoversZonesWhoseSidesAllRunToInfinity) {
+  const ConvexZone wedge = ConvexZone::Halfspaces(
+      {Eigen::Vector2d(-0.4, 1), Eigen::Vector2d(-0.4, -1)}, {0.0, 0.0});
+  const std::vector<Eigen::Vector2d> places = {
+      {2e6, 7e5}, {2e7, -7e6}, {1e3, 100}, {-10, 1e7}};
+  ZoneConstraint c("wedge", wedge, static_cast<int>(places.size()), 2,
+                   {0.0, true, ZoneOptions::kBroadPhase});
+  Trajectory q(static_cast<int>(places.size()), 2, 2);
+  for (size_t a = 0; a < places.size(); ++a) {
+    for (int j = 0; j <= 2; ++j) {
+      q.position(static_cast<int>(a), j) = places[a];
+    }
+  }
+  ASSERT_TRUE(c.UpdateTerms(q));
+  std::set<Unit> expected;
+  for (int a = 0; a < 3; ++a) {
+    ASSERT_GT(wedge.Depth(places[a]), 0.0);
+    expected.insert({a, 0});
+    expected.insert({a, 1});
+  }
+  ASSERT_LT(wedge.Depth(places[3]), -1e6);
+  EXPECT_EQ(TermUnits(c), expected);
+}
+
 // Agent a's straight line cuts a corner of a box (a local method cannot
 // choose a side for a path through a box's middle); the zone's terms come only
 // from UpdateTerms during the solve, and the verifier (which measures every
 // segment) finds the result feasible.
-struct StepResidual {
-  template <typename T>
-  void operator()(const T* x, T* r) const {
-    r[0] = x[2] - x[0];
-    r[1] = x[3] - x[1];
-  }
-};
-
 TEST(ZoneBroadPhase, SolveWithLazyTermsIsFeasible) {
   const int horizon = 40;
   Problem problem(2, horizon, 0.5);
@@ -237,22 +240,8 @@ TEST(ZoneBroadPhase, SolveWithLazyTermsIsFeasible) {
   ZoneConstraint& zone = problem.AddZone(
       "box", ConvexZone::Box(Eigen::Vector2d(4, 0.1), Eigen::Vector2d(6, 3)),
       {0.05, true, ZoneOptions::kBroadPhase});
-  auto energy = std::make_unique<AutoDiffObjectiveTerm<StepResidual, 2, 2, 2>>(
-      "energy", StepResidual{}, 1.0);
-  for (int a = 0; a < 2; ++a) {
-    for (int j = 1; j <= horizon; ++j) {
-      energy->AddStencil({PositionRef{a, j - 1}, PositionRef{a, j}});
-    }
-  }
-  problem.AddObjectiveTerm(std::move(energy));
   EXPECT_EQ(zone.num_terms(), 0);
-  Trajectory q = problem.StraightLine();
-  SolverOptions options;
-  options.num_threads = 1;
-  SolverSummary summary;
-  Solve(options, &problem, &q, &summary);
-  EXPECT_EQ(summary.status, SolverStatus::kConverged) << summary.FullReport();
-  EXPECT_LE(Verify(problem, q).worst, 1e-6);
+  testing::ExpectLazySolveFeasible(&problem);
   // Agent a's segments near the box have terms; agent b (3 m away) has none.
   const std::set<Unit> units = TermUnits(zone);
   EXPECT_FALSE(units.empty());

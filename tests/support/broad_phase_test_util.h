@@ -1,0 +1,80 @@
+// Shared pieces of the broad-phase tests (zones, waypoints, separation):
+// random-walk scenes and the "a solve with lazily added terms is feasible"
+// check.
+#ifndef VIGIL_TESTS_SUPPORT_BROAD_PHASE_TEST_UTIL_H_
+#define VIGIL_TESTS_SUPPORT_BROAD_PHASE_TEST_UTIL_H_
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "vigil/autodiff_objective.h"
+#include "vigil/problem.h"
+#include "vigil/solver.h"
+#include "vigil/trajectory.h"
+#include "vigil/verifier.h"
+
+namespace vigil::testing {
+
+// Random walks: starts uniform in [-side, side]^dim, then per step each
+// coordinate moves uniformly within +-max_step / sqrt(dim) (so no step is
+// longer than max_step).
+inline Trajectory RandomWalks(int agents, int horizon, int dim, double side,
+                              double max_step, unsigned seed) {
+  Trajectory q(agents, horizon, dim);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int a = 0; a < agents; ++a) {
+    for (int i = 0; i < dim; ++i) q.at(a, 0)[i] = side * u(rng);
+    for (int j = 1; j <= horizon; ++j) {
+      for (int i = 0; i < dim; ++i) {
+        q.at(a, j)[i] = q.at(a, j - 1)[i] + max_step / std::sqrt(dim) * u(rng);
+      }
+    }
+  }
+  return q;
+}
+
+// r = q_{j+1} - q_j in 2-D.
+struct StepResidual {
+  template <typename T>
+  void operator()(const T* x, T* r) const {
+    r[0] = x[2] - x[0];
+    r[1] = x[3] - x[1];
+  }
+};
+
+// Adds the path energy sum_a sum_j |q_{a,j+1} - q_{a,j}|^2 of every agent of
+// a 2-D problem.
+inline void AddPathEnergy(Problem* problem) {
+  auto energy = std::make_unique<AutoDiffObjectiveTerm<StepResidual, 2, 2, 2>>(
+      "energy", StepResidual{}, 1.0);
+  for (int a = 0; a < problem->num_agents(); ++a) {
+    for (int j = 1; j <= problem->horizon(); ++j) {
+      energy->AddStencil({PositionRef{a, j - 1}, PositionRef{a, j}});
+    }
+  }
+  problem->AddObjectiveTerm(std::move(energy));
+}
+
+// Minimises the path energy from straight lines (one thread, so that the
+// run is reproducible) and checks that the solve converged and that the
+// verifier, which measures every unit whether it has a term or not, finds
+// the result feasible.  Constraints with a broad phase get their terms only
+// from UpdateTerms during the solve.
+inline void ExpectLazySolveFeasible(Problem* problem) {
+  AddPathEnergy(problem);
+  Trajectory q = problem->StraightLine();
+  SolverOptions options;
+  options.num_threads = 1;
+  SolverSummary summary;
+  Solve(options, problem, &q, &summary);
+  EXPECT_EQ(summary.status, SolverStatus::kConverged) << summary.FullReport();
+  EXPECT_LE(Verify(*problem, q).worst, 1e-6);
+}
+
+}  // namespace vigil::testing
+
+#endif  // VIGIL_TESTS_SUPPORT_BROAD_PHASE_TEST_UTIL_H_
