@@ -1,5 +1,6 @@
 // Plan <-> JSON ("vigil-plan/1").
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -86,6 +87,52 @@ Json SecureMeetingsJson(const std::vector<SecureMeeting>& meetings,
   return rows;
 }
 
+// Length of the well-formed UTF-8 sequence at text[i] (2 to 4 bytes), or 0.
+size_t Utf8Length(const std::string& text, size_t i) {
+  const auto c = static_cast<unsigned char>(text[i]);
+  const size_t n = c >= 0xc2 && c <= 0xdf   ? 2
+                   : c >= 0xe0 && c <= 0xef ? 3
+                   : c >= 0xf0 && c <= 0xf4 ? 4
+                                            : 0;
+  if (n == 0 || i + n > text.size()) return 0;
+  for (size_t k = 1; k < n; ++k) {
+    if ((static_cast<unsigned char>(text[i + k]) & 0xc0) != 0x80) return 0;
+  }
+  return n;
+}
+
+// Messages quote the file (names, values, the parser's last token): control
+// characters, C1 controls (U+0080..U+009F, e.g. CSI) and malformed UTF-8 are
+// escaped so that a message is one line that cannot drive a terminal.
+std::string Printable(const std::string& text) {
+  std::string out;
+  char escaped[8];
+  for (size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const size_t n = c < 0x80 ? 1 : Utf8Length(text, i);
+    const unsigned next = n == 2 ? static_cast<unsigned char>(text[i + 1]) : 0;
+    if (n == 1 && c >= 0x20 && c != 0x7f) {
+      out += text[i];
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (n == 2 && c == 0xc2 && next < 0xa0) {  // C1 control
+      std::snprintf(escaped, sizeof(escaped), "\\u%04x", next);
+      out += escaped;
+    } else if (n > 1) {
+      out.append(text, i, n);
+    } else {  // C0 control, DEL or a byte of malformed UTF-8
+      std::snprintf(escaped, sizeof(escaped), "\\x%02x", c);
+      out += escaped;
+    }
+    i += n == 0 ? 1 : n;
+  }
+  return out;
+}
+
+[[noreturn]] void Reject(const std::string& message) {
+  throw PlanError(PlanError::Kind::kBadData, Printable(message));
+}
+
 bool AllFinite(const std::vector<double>& values) {
   for (double v : values) {
     if (!std::isfinite(v)) return false;
@@ -100,9 +147,7 @@ class Field {
       : value_(value), path_(std::move(path)), source_(source) {}
 
   [[noreturn]] void Fail(const std::string& what) const {
-    throw PlanError(
-        PlanError::Kind::kBadData,
-        *source_ + ": " + (path_.empty() ? "" : path_ + ": ") + what);
+    Reject(*source_ + ": " + (path_.empty() ? "" : path_ + ": ") + what);
   }
   bool Has(const char* key) const {
     return value_.is_object() && value_.contains(key) &&
@@ -159,19 +204,28 @@ class Field {
   const std::string* source_;
 };
 
+// Every agent has horizon + 1 positions; checked before the trajectory is
+// allocated, so that a small file cannot claim a huge horizon.
+void CheckPositionCounts(const Field& agents, int horizon) {
+  const size_t steps = static_cast<size_t>(horizon) + 1;
+  for (size_t a = 0; a < agents.size(); ++a) {
+    const Field positions = agents[a]["positions"];
+    if (positions.size() != steps) {
+      positions.Fail("expected horizon + 1 = " + std::to_string(steps) +
+                     " positions, got " + std::to_string(positions.size()));
+    }
+  }
+}
+
 void ReadAgents(const Field& agents, Plan* plan) {
   const size_t n = agents.size();
   if (n == 0) agents.Fail("expected at least one agent");
+  CheckPositionCounts(agents, plan->horizon);
   plan->trajectory =
       Trajectory(static_cast<int>(n), plan->horizon, plan->dimension);
   for (size_t a = 0; a < n; ++a) {
     plan->agent_names.push_back(agents[a]["name"].String());
     const Field positions = agents[a]["positions"];
-    if (positions.size() != static_cast<size_t>(plan->horizon) + 1) {
-      positions.Fail(
-          "expected horizon + 1 = " + std::to_string(plan->horizon + 1) +
-          " positions, got " + std::to_string(positions.size()));
-    }
     for (int j = 0; j <= plan->horizon; ++j) {
       const Field p = positions[j];
       if (p.size() != static_cast<size_t>(plan->dimension)) {
@@ -385,8 +439,7 @@ Plan PlanFromJson(const std::string& text, const std::string& source) {
   try {
     json = Json::parse(text);
   } catch (const Json::exception& error) {  // syntax, number overflow
-    throw PlanError(PlanError::Kind::kBadData,
-                    source + ": JSON syntax error: " + error.what());
+    Reject(source + ": JSON syntax error: " + error.what());
   }
   const Field root(json, "", &source);
   if (!json.is_object()) root.Fail("expected a JSON object");
