@@ -1,6 +1,8 @@
 #include "vigil/problem.h"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <sstream>
 
 #include "vigil/information_objective.h"
@@ -18,6 +20,13 @@ std::string Describe(const Eigen::VectorXd& v) {
   return out.str();
 }
 
+// Whether agents x (horizon + 1) x dimension coordinates fit the int
+// indices of variables, rows and trajectories.
+bool FitsIndex(std::int64_t agents, std::int64_t horizon,
+               std::int64_t dimension) {
+  return agents * (horizon + 1) * dimension <= std::numeric_limits<int>::max();
+}
+
 }  // namespace
 
 Problem::Problem(int dimension, int horizon, double max_step)
@@ -29,6 +38,10 @@ Problem::Problem(int dimension, int horizon, double max_step)
   if (horizon < 1) {
     throw ProblemError("horizon = " + std::to_string(horizon) +
                        ": must be at least 1");
+  }
+  if (!FitsIndex(1, horizon, dimension)) {
+    throw ProblemError("horizon = " + std::to_string(horizon) +
+                       ": one agent's coordinates would exceed 2^31 - 1");
   }
   if (!(std::isfinite(max_step) && max_step > 0.0)) {
     throw ProblemError("max_step: must be a finite number > 0");
@@ -81,6 +94,11 @@ int Problem::AddAgent(const Agent& agent) {
   if (agent.max_step &&
       !(std::isfinite(*agent.max_step) && *agent.max_step > 0.0)) {
     throw ProblemError(what + " max_step: must be a finite number > 0");
+  }
+  if (!FitsIndex(num_agents() + 1, horizon_, dimension_)) {
+    throw ProblemError(what + ": " + std::to_string(num_agents() + 1) +
+                       " agents x " + std::to_string(horizon_ + 1) +
+                       " steps have more than 2^31 - 1 coordinates");
   }
   const int index = num_agents();
   agents_.push_back(agent);
