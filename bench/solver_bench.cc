@@ -69,24 +69,27 @@ void SetSizeCounters(benchmark::State& state, const Assembled& a) {
                        benchmark::Counter::kInvert);
 }
 
-void BM_JacobianEvaluation(benchmark::State& state) {
+// Times step(problem, assembled) on the benchmark's size, with the size
+// counters.
+template <class Step>
+void TimeOnAssembled(benchmark::State& state, Step step) {
   BenchProblem& p = GetProblem(state.range(0), state.range(1));
   Assembled a(p);
   for (auto _ : state) {
-    a.jacobian.Evaluate(p.straight, true, &a.values);
+    step(p, a);
     benchmark::ClobberMemory();
   }
   SetSizeCounters(state, a);
 }
 
+void BM_JacobianEvaluation(benchmark::State& state) {
+  TimeOnAssembled(state, [](BenchProblem& p, Assembled& a) {
+    a.jacobian.Evaluate(p.straight, true, &a.values);
+  });
+}
+
 void BM_NormalAssembly(benchmark::State& state) {
-  BenchProblem& p = GetProblem(state.range(0), state.range(1));
-  Assembled a(p);
-  for (auto _ : state) {
-    a.Assemble();
-    benchmark::ClobberMemory();
-  }
-  SetSizeCounters(state, a);
+  TimeOnAssembled(state, [](BenchProblem&, Assembled& a) { a.Assemble(); });
 }
 
 void BM_CholmodAnalysis(benchmark::State& state) {
