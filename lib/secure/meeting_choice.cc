@@ -35,6 +35,20 @@ double ReachFraction(const Problem& problem, int agent, int t,
   return alpha;
 }
 
+// The largest of the fractions alpha * k / 8 (k = 8..1) of the move
+// p -> p + d at which `agent` can be at step t; 0 (where the plan has it)
+// when none.
+double FreeFraction(const MeetingReach& reach, int agent, int t,
+                    const Eigen::VectorXd& p, const Eigen::VectorXd& d,
+                    double alpha) {
+  constexpr int kSteps = 8;
+  for (int k = kSteps; k >= 1; --k) {
+    const double f = alpha * k / kSteps;
+    if (reach.Reachable(agent, t, p + f * d)) return f;
+  }
+  return 0.0;
+}
+
 StepWindow Clamp(StepWindow w, StepWindow to) {
   return {std::max(w.first, to.first), std::min(w.last, to.last)};
 }
@@ -59,15 +73,40 @@ GapSteps CandidateSteps(const Gap& gap, int horizon) {
   return {{T / 4, T - T / 4}, {0, T}};
 }
 
-bool CanMeetAt(const Problem& problem, const Trajectory& q, int a, int b, int t,
-               double distance) {
+MeetingReach::MeetingReach(const Problem& problem)
+    : problem_(problem), space_(problem) {
+  for (const Agent& agent : problem.agents()) {
+    starts_.push_back(space_.From(agent.start));
+    goals_.push_back(agent.goal ? std::optional(space_.From(*agent.goal))
+                                : std::nullopt);
+  }
+}
+
+bool MeetingReach::Reachable(int agent, int t, const Eigen::VectorXd& x) const {
+  // Rounding slack: the ball test above admits its boundary.
+  const double v = problem_.max_step(agent), slack = 1e-9 * (1.0 + v * t);
+  if (!(space_.Distance(starts_[agent], x) <= v * t + slack)) return false;
+  const auto& goal = goals_[agent];
+  return !goal ||
+         space_.Distance(*goal, x) <= v * (problem_.horizon() - t) + slack;
+}
+
+bool CanMeetAt(const MeetingReach& reach, const Problem& problem,
+               const Trajectory& q, int a, int b, int t, double distance) {
   const Eigen::VectorXd pa = q.position(a, t), pb = q.position(b, t);
   const Eigen::VectorXd d = pb - pa;
   const double gap = d.norm();
   if (gap <= distance) return true;
-  const double alpha = ReachFraction(problem, a, t, pa, d);
-  const double beta = ReachFraction(problem, b, t, pb, -d);
+  const double alpha =
+      FreeFraction(reach, a, t, pa, d, ReachFraction(problem, a, t, pa, d));
+  const double beta =
+      FreeFraction(reach, b, t, pb, -d, ReachFraction(problem, b, t, pb, -d));
   return std::max(0.0, 1.0 - alpha - beta) * gap <= distance;
+}
+
+bool CanMeetAt(const Problem& problem, const Trajectory& q, int a, int b, int t,
+               double distance) {
+  return CanMeetAt(MeetingReach(problem), problem, q, a, b, t, distance);
 }
 
 std::optional<MeetingChoice> ChooseMeeting(const Problem& problem,
@@ -78,11 +117,13 @@ std::optional<MeetingChoice> ChooseMeeting(const Problem& problem,
   steps.candidates = Clamp(steps.candidates, steps.allowed);
   if (steps.candidates.first > steps.candidates.last) return std::nullopt;
   const double middle = 0.5 * (steps.candidates.first + steps.candidates.last);
+  const MeetingReach reach(problem);
   std::optional<MeetingChoice> best;
   double best_offset = std::numeric_limits<double>::infinity();
   for (int t = steps.candidates.first; t <= steps.candidates.last; ++t) {
     for (int b = 0; b < problem.num_agents(); ++b) {
-      if (b == gap.agent || !CanMeetAt(problem, q, gap.agent, b, t, distance)) {
+      if (b == gap.agent ||
+          !CanMeetAt(reach, problem, q, gap.agent, b, t, distance)) {
         continue;
       }
       const double now = (q.position(gap.agent, t) - q.position(b, t)).norm();

@@ -4,7 +4,9 @@
 #define VIGIL_SECURE_MEETING_CHOICE_H_
 
 #include <optional>
+#include <vector>
 
+#include "secure/free_space.h"
 #include "vigil/constraints.h"
 #include "vigil/problem.h"
 #include "vigil/trajectory.h"
@@ -30,14 +32,34 @@ struct GapSteps {
 // observed: the middle half of [0, T].
 GapSteps CandidateSteps(const Gap& gap, int horizon);
 
+// What the reachability test knows of a problem: the zone-avoiding path
+// lengths and, per agent, the sources at its start and goal.
+class MeetingReach {
+ public:
+  explicit MeetingReach(const Problem& problem);
+  // x can be agent's position at step t: outside every zone, with paths
+  // from its start and to its goal within its travel bound.
+  bool Reachable(int agent, int t, const Eigen::VectorXd& x) const;
+
+ private:
+  const Problem& problem_;
+  FreeSpace space_;
+  std::vector<FreeSpace::Source> starts_;
+  std::vector<std::optional<FreeSpace::Source>> goals_;
+};
+
 // Sufficient test that agents a and b can be within `distance` of each
-// other at step t, given their starts, goals and travel bounds only: each
-// moves from its position in q towards the other's along the segment
-// between them, as far as its reachable set at step t (ball of radius v t
-// around the start, intersected with the ball of radius v (T - t) around
-// the goal) allows.
+// other at step t, given their starts, goals, travel bounds and forbidden
+// zones: each moves from its position in q towards the other's along the
+// segment between them, as far as its reachable set at step t (the points
+// within v t of its start and v (T - t) of its goal along paths that avoid
+// the zones) allows.  Without zones the largest such move is exact (balls
+// around start and goal); with zones it is searched among 8 fractions of
+// that move.
 bool CanMeetAt(const Problem& problem, const Trajectory& q, int a, int b, int t,
                double distance);
+bool CanMeetAt(const MeetingReach& reach, const Problem& problem,
+               const Trajectory& q, int a, int b, int t, double distance);
 
 struct MeetingChoice {
   int observer = -1;

@@ -1,7 +1,9 @@
 # Secure-by-schedule planning: meeting choice, SecureSolve, and the
 # `vigil audit` / `solve --secure` / `render --audit` commands.
-vigil_add_test(security_test meeting_choice_test.cc scenario_reach_test.cc
+vigil_add_test(security_test free_space_test.cc meeting_choice_test.cc
+  scenario_reach_test.cc
   secure_solve_test.cc)
+vigil_add_test(secure_shipped_test secure_shipped_test.cc)
 if(NOT TARGET vigil_cli)
   return()
 endif()

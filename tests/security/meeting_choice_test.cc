@@ -176,5 +176,51 @@ TEST(ChooseMeeting, NoneWhenNobodyCanGetClose) {
   EXPECT_FALSE(ChooseMeeting(problem, q, Gap{0, 0, 12}, 0.9, 1).has_value());
 }
 
+// a and b walk lanes 4 m apart with a long wall between them; c walks
+// 4.5 m on a's other side.  Travel bounds alone would let a and b meet in
+// the middle (each can cover 2 m sideways), but around the wall's ends
+// neither can get there and back in time: the straight-line test would
+// choose b, the nearer agent, for an impossible meeting.
+Problem WalledLanes() {
+  Problem problem(2, 20, 1.0);
+  problem.AddAgent({"a", Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 0), {}});
+  problem.AddAgent({"b", Eigen::Vector2d(0, 4), Eigen::Vector2d(10, 4), {}});
+  problem.AddAgent(
+      {"c", Eigen::Vector2d(0, -4.5), Eigen::Vector2d(10, -4.5), {}});
+  problem.AddZone("wall", ConvexZone::Box(Eigen::Vector2d(-5, 1.5),
+                                          Eigen::Vector2d(15, 2.5)));
+  return problem;
+}
+
+TEST(CanMeetAt, ForbiddenZonesBlockTheWay) {
+  const Problem walled = WalledLanes();
+  const Trajectory q = walled.StraightLine();
+  // The same lanes without the wall: the meeting is possible.
+  Problem open(2, 20, 1.0);
+  for (const Agent& agent : walled.agents()) open.AddAgent(agent);
+  EXPECT_TRUE(CanMeetAt(open, q, 0, 1, 10, 0.9));
+  // Through the wall it is not (the wall is 1 m thick: 0.9 m cannot reach
+  // across it, and the way round is 10 m longer than a's budget allows).
+  for (int t = 1; t < 20; ++t) {
+    EXPECT_FALSE(CanMeetAt(walled, q, 0, 1, t, 0.9)) << t;
+  }
+  // c is on a's side: reachable.
+  EXPECT_TRUE(CanMeetAt(walled, q, 0, 2, 10, 0.9));
+  // A wall with open ends a and b can walk round: possible again.
+  Problem short_wall(2, 20, 1.0);
+  for (const Agent& agent : walled.agents()) short_wall.AddAgent(agent);
+  short_wall.AddZone("wall", ConvexZone::Box(Eigen::Vector2d(4, 1.5),
+                                             Eigen::Vector2d(6, 2.5)));
+  EXPECT_TRUE(CanMeetAt(short_wall, q, 0, 1, 10, 0.9));
+}
+
+TEST(ChooseMeeting, DoesNotChooseAnObserverBehindAWall) {
+  const Problem walled = WalledLanes();
+  const Trajectory q = walled.StraightLine();
+  const auto choice = ChooseMeeting(walled, q, Gap{0, 0, 20}, 0.9, 1);
+  ASSERT_TRUE(choice.has_value());
+  EXPECT_EQ(choice->observer, 2);  // c, not the nearer b behind the wall
+}
+
 }  // namespace
 }  // namespace vigil

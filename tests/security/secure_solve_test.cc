@@ -5,12 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <set>
-#include <sstream>
 
 #include "vigil/audit.h"
-#include "vigil/scenario.h"
 #include "vigil/verifier.h"
 
 namespace vigil {
@@ -162,82 +159,6 @@ TEST(SecureSolve, MethodNames) {
     EXPECT_EQ(ParseSecureMethod(ToString(m)), m);
   }
   EXPECT_FALSE(ParseSecureMethod("Both").has_value());
-}
-
-std::string Iterations(const std::vector<int>& iterations) {
-  std::ostringstream text;
-  for (size_t i = 0; i < iterations.size(); ++i) {
-    text << (i ? " " : "") << iterations[i];
-  }
-  return text.str();
-}
-
-// Runs SecureSolve on a shipped scenario; prints the iterations of each
-// solve (docs/security.md quotes them).
-Scenario Shipped(const std::string& file) {
-  return LoadScenario(std::string(VIGIL_SOURCE_DIR) + "/scenarios/security/" +
-                      file);
-}
-
-SecureSolveSummary SecureSolveScenario(const std::string& file,
-                                       SecureMethod method, bool carry,
-                                       Scenario* s, Trajectory* q) {
-  SecureSolveOptions secure;
-  secure.method = method;
-  secure.carry_duals = carry;
-  SecureSolveSummary summary;
-  SecureSolve(s->solver, *s->observation, s->protected_zones, secure,
-              &s->problem, q, &summary);
-  int resolves = 0;
-  for (size_t i = 1; i < summary.solve_iterations.size(); ++i) {
-    resolves += summary.solve_iterations[i];
-  }
-  std::printf(
-      "%s, %s, duals %s: %s; %zu meetings, %zu reach sets, iterations %s "
-      "(re-solves %d)\n",
-      file.c_str(), ToString(method), carry ? "carried" : "reset",
-      summary.message.c_str(), summary.meetings.size(),
-      summary.reach_constraints.size(),
-      Iterations(summary.solve_iterations).c_str(), resolves);
-  return summary;
-}
-
-// With and without carrying the duals over: the re-solves of the carried
-// runs resume the solver's state (warm_start "used"), the others start
-// afresh; both end secure, and the independent audit and the verifier
-// agree.
-TEST(SecureSolve, DualCarryOverOnShippedScenarios) {
-  for (const char* file : {"patrol.yaml", "survey.yaml"}) {
-    for (bool carry : {false, true}) {
-      SCOPED_TRACE(std::string(file) + (carry ? " carry" : ""));
-      Scenario s = Shipped(file);
-      Trajectory q = s.problem.StraightLine();
-      const SecureSolveSummary summary =
-          SecureSolveScenario(file, SecureMethod::kBoth, carry, &s, &q);
-      ASSERT_TRUE(summary.Succeeded()) << summary.message;
-      EXPECT_TRUE(
-          AuditPlan(s.problem, q, *s.observation, s.protected_zones).secure);
-      EXPECT_TRUE(Verify(s.problem, q).Feasible(1e-6));
-      ASSERT_GT(summary.solves, 1);
-      EXPECT_EQ(summary.solver.warm_start, carry ? "used" : "");
-      EXPECT_EQ(static_cast<int>(summary.solve_iterations.size()),
-                summary.solves);
-    }
-  }
-}
-
-// On survey the re-solves move the paths: meetings alone spend the budget
-// (printed for docs/security.md, not asserted: that is the solver's
-// behaviour), while both (above) locks secure gaps and succeeds.
-TEST(SecureSolve, MeetingsOnlyOnSurveyForComparison) {
-  for (bool carry : {false, true}) {
-    Scenario s = Shipped("survey.yaml");
-    Trajectory q = s.problem.StraightLine();
-    const SecureSolveSummary summary = SecureSolveScenario(
-        "survey.yaml", SecureMethod::kMeetings, carry, &s, &q);
-    EXPECT_GE(summary.solves, 1);
-    EXPECT_TRUE(Verify(s.problem, q).Feasible(1e-6) || !summary.Succeeded());
-  }
 }
 
 TEST(SecureSolve, ZeroBudgetStopsAfterTheFirstAudit) {

@@ -1,0 +1,131 @@
+// Zone-avoiding path lengths on a visibility graph (see free_space.h).
+#include "secure/free_space.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "vigil/constraints.h"
+
+namespace vigil::internal {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Does the segment a + s (b - a), s in [0, 1], meet the open zone
+// {n_k . x < c_k}?  Clips [0, 1] against every face (Cyrus-Beck).
+bool SegmentMeets(const ConvexZone& zone, const Eigen::VectorXd& a,
+                  const Eigen::VectorXd& b) {
+  double lo = 0.0, hi = 1.0;
+  for (int k = 0; k < zone.num_faces(); ++k) {
+    const Eigen::VectorXd& n = zone.normals()[k];
+    const double nd = n.dot(b - a), r = zone.offsets()[k] - n.dot(a);
+    if (nd == 0.0) {
+      if (r <= 0.0) return false;
+    } else if (nd > 0.0) {
+      hi = std::min(hi, r / nd);
+    } else {
+      lo = std::max(lo, r / nd);
+    }
+    if (!(lo < hi)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+FreeSpace::FreeSpace(const Problem& problem) : dimension_(problem.dimension()) {
+  for (int c = 0; c < problem.num_constraints(); ++c) {
+    const auto* zone =
+        dynamic_cast<const ZoneConstraint*>(&problem.constraint(c));
+    if (zone != nullptr) {
+      zones_.push_back(zone->zone().Inflated(zone->options().margin));
+    }
+  }
+  BuildGraph();
+}
+
+FreeSpace::FreeSpace(std::vector<ConvexZone> zones, int dimension)
+    : dimension_(dimension), zones_(std::move(zones)) {
+  BuildGraph();
+}
+
+void FreeSpace::BuildGraph() {
+  if (dimension_ != 2) return;
+  for (const ConvexZone& zone : zones_) {
+    for (const Eigen::Vector2d& v :
+         zone.Inflated(kClearance).PolygonVertices()) {
+      const Eigen::VectorXd vertex = v;
+      if (Free(vertex)) vertices_.push_back(vertex);
+    }
+  }
+  if (num_vertices() > kMaxVertices) {
+    vertices_.clear();
+    return;
+  }
+  const int n = num_vertices();
+  between_.assign(static_cast<size_t>(n) * n, kInfinity);
+  for (int i = 0; i < n; ++i) {
+    between_[i * n + i] = 0.0;
+    for (int j = i + 1; j < n; ++j) {
+      if (SegmentFree(vertices_[i], vertices_[j])) {
+        between_[i * n + j] = between_[j * n + i] =
+            (vertices_[i] - vertices_[j]).norm();
+      }
+    }
+  }
+  for (int k = 0; k < n; ++k) {  // Floyd-Warshall: the graph is small
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        between_[i * n + j] = std::min(
+            between_[i * n + j], between_[i * n + k] + between_[k * n + j]);
+      }
+    }
+  }
+}
+
+bool FreeSpace::Free(const Eigen::VectorXd& x) const {
+  for (const ConvexZone& zone : zones_) {
+    if (zone.Contains(x)) return false;
+  }
+  return true;
+}
+
+bool FreeSpace::SegmentFree(const Eigen::VectorXd& a,
+                            const Eigen::VectorXd& b) const {
+  for (const ConvexZone& zone : zones_) {
+    if (SegmentMeets(zone, a, b)) return false;
+  }
+  return true;
+}
+
+FreeSpace::Source FreeSpace::From(const Eigen::VectorXd& point) const {
+  const int n = num_vertices();
+  Source source{point, std::vector<double>(n, kInfinity)};
+  for (int i = 0; i < n; ++i) {
+    if (!SegmentFree(point, vertices_[i])) continue;
+    const double first = (point - vertices_[i]).norm();
+    for (int j = 0; j < n; ++j) {
+      source.to_vertex[j] =
+          std::min(source.to_vertex[j], first + between_[i * n + j]);
+    }
+  }
+  return source;
+}
+
+double FreeSpace::Distance(const Source& source,
+                           const Eigen::VectorXd& x) const {
+  if (!Free(x)) return kInfinity;
+  if (SegmentFree(source.point, x)) return (source.point - x).norm();
+  double best = kInfinity;
+  for (int j = 0; j < num_vertices(); ++j) {
+    if (source.to_vertex[j] + (vertices_[j] - x).norm() < best &&
+        SegmentFree(vertices_[j], x)) {
+      best = source.to_vertex[j] + (vertices_[j] - x).norm();
+    }
+  }
+  return best;
+}
+
+}  // namespace vigil::internal
