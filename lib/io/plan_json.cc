@@ -1,5 +1,6 @@
 // Plan <-> JSON ("vigil-plan/1").
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -184,9 +185,22 @@ class Field {
     if (!std::isfinite(v)) Fail("expected a finite number");
     return v;
   }
+  // An int; larger integers are rejected, not wrapped (4294967297 is not 1).
   int Integer() const {
     if (!value_.is_number_integer()) Fail("expected an integer");
-    return value_.get<int>();
+    if (value_.is_number_unsigned()) {
+      const auto v = value_.get<std::uint64_t>();
+      if (v > static_cast<std::uint64_t>(std::numeric_limits<int>::max())) {
+        Fail("integer " + std::to_string(v) + " is out of range");
+      }
+      return static_cast<int>(v);
+    }
+    const auto v = value_.get<std::int64_t>();
+    if (v < std::numeric_limits<int>::min() ||
+        v > std::numeric_limits<int>::max()) {
+      Fail("integer " + std::to_string(v) + " is out of range");
+    }
+    return static_cast<int>(v);
   }
   std::string String() const {
     if (!value_.is_string()) Fail("expected a string");
