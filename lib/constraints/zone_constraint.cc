@@ -125,13 +125,23 @@ bool ZoneConstraint::UpdateTerms(const Trajectory& q) {
 bool ZoneConstraint::UpdateAgentTerms(const Trajectory& q, int agent) {
   const int dim = dimension();
   double longest2 = 0.0;
+  std::array<double, 3> lo, hi;  // the agent's bounding box
+  for (int i = 0; i < dim; ++i) lo[i] = hi[i] = q.at(agent, 0)[i];
   for (int j = 0; j < horizon_; ++j) {
-    longest2 = std::max(
-        longest2, SquaredDistance(q.at(agent, j), q.at(agent, j + 1), dim));
+    const double* next = q.at(agent, j + 1);
+    longest2 = std::max(longest2, SquaredDistance(q.at(agent, j), next, dim));
+    for (int i = 0; i < dim; ++i) {
+      lo[i] = std::min(lo[i], next[i]);
+      hi[i] = std::max(hi[i], next[i]);
+    }
   }
   const double longest = std::sqrt(longest2);
   const double reach = 2.0 * longest;
   if (!std::isfinite(reach)) return false;  // the verifier reports it
+  // No unit can be near when the whole path's box, grown by reach, is not.
+  for (int i = 0; i < dim; ++i) {
+    if (lo[i] - reach > box_hi_[i] || hi[i] + reach < box_lo_[i]) return false;
+  }
   const internal::FlatZone zone{normals_flat_.data(), zone_.offsets().data(),
                                 zone_.num_faces()};
   const int units = units_per_agent();
