@@ -52,8 +52,10 @@ struct SecureSolveOptions {
   SecureMethod method = SecureMethod::kBoth;
   // Meetings it may add in total (each one costs a solve).
   int budget = 8;
-  // Meeting distance = distance_factor * ObservationModel::distance: the
-  // slack keeps the solver's tolerance from undoing the observation.
+  // Meeting distance = s + distance_factor (D - s), D the observation
+  // distance and s the problem's separation distance (0 without one): the
+  // slack keeps the solver's tolerance from undoing the observation, and
+  // the meeting stays compatible with the separation.
   double distance_factor = 0.9;
   // Meeting window: the chosen step +- window_half_width, inside the gap
   // (kMeetings; kBoth always uses one-step windows).
@@ -82,8 +84,10 @@ struct SecureMeeting {
 };
 
 struct SecureSolveSummary {
-  SolverSummary solver;                 // of the last solve
-  AuditReport audit;                    // of the returned trajectory
+  SolverSummary solver;  // of the last solve
+  // The audit of the returned trajectory; unset when no solve gave a usable
+  // trajectory (invalid input, memory limit).
+  std::optional<AuditReport> audit;
   std::vector<SecureMeeting> meetings;  // in the order added
   // Names of the ReachSetConstraints it added (kReach, kBoth), in order.
   std::vector<std::string> reach_constraints;

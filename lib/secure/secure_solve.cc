@@ -3,6 +3,7 @@
 // again from the current plan (see vigil/secure_solve.h).
 #include "vigil/secure_solve.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -118,6 +119,22 @@ void AddReachSets(const ObservationModel& observation,
   }
 }
 
+// s + factor (D - s): inside (s, D] for separation s < D (the loader
+// requires D > s).
+double MeetingDistance(const Problem& problem,
+                       const ObservationModel& observation,
+                       const SecureSolveOptions& secure) {
+  double separation = 0.0;
+  for (int c = 0; c < problem.num_constraints(); ++c) {
+    const auto* s =
+        dynamic_cast<const SeparationConstraint*>(&problem.constraint(c));
+    if (s != nullptr) separation = std::max(separation, s->distance());
+  }
+  separation = std::min(separation, observation.distance);
+  return separation +
+         secure.distance_factor * (observation.distance - separation);
+}
+
 }  // namespace
 
 const char* ToString(SecureMethod method) {
@@ -165,7 +182,7 @@ void SecureSolve(const SolverOptions& options,
   *summary = SecureSolveSummary{};
   SolverState local;
   SolverState* current = state != nullptr ? state : &local;
-  const double distance = secure.distance_factor * observation.distance;
+  const double distance = MeetingDistance(*problem, observation, secure);
   const double tolerance = options.feasibility_tolerance;
   const int half_width =
       secure.method == SecureMethod::kBoth ? 0 : secure.window_half_width;
@@ -189,7 +206,7 @@ void SecureSolve(const SolverOptions& options,
                          ToString(summary->solver.status) + ")";
       return;
     }
-    if (summary->audit.secure) {
+    if (summary->audit->secure) {
       summary->message = "secure";
       return;
     }
@@ -209,8 +226,8 @@ void SecureSolve(const SolverOptions& options,
       AddReachSets(observation, zones, secure.reach_margin, tolerance, true, *q,
                    problem, &summary->reach_constraints);
     }
-    const auto added =
-        AddMeeting(summary->audit, distance, half_width, *q, problem, &counter);
+    const auto added = AddMeeting(*summary->audit, distance, half_width, *q,
+                                  problem, &counter);
     if (!added) {
       summary->message =
           "no meeting can split the remaining insecure gaps (too short, or "

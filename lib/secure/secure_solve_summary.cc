@@ -14,7 +14,7 @@ std::string GapEnd(int step, const char* open) {
 }  // namespace
 
 bool SecureSolveSummary::Succeeded() const {
-  return solver.status == SolverStatus::kConverged && audit.secure;
+  return solver.status == SolverStatus::kConverged && audit && audit->secure;
 }
 
 std::string SecureSolveSummary::BriefReport(const Problem& problem) const {
@@ -27,7 +27,7 @@ std::string SecureSolveSummary::BriefReport(const Problem& problem) const {
         << (reach_constraints.size() == 1 ? "" : "s");
   }
   out << " (" << solves << " solve" << (solves == 1 ? "" : "s")
-      << "); audit: " << audit.BriefReport(problem)
+      << "); audit: " << (audit ? audit->BriefReport(problem) : "none")
       << "; last solve: " << solver.BriefReport();
   return out.str();
 }

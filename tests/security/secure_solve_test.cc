@@ -153,6 +153,48 @@ TEST(SecureSolve, ReachWithScheduledMeetingsIsSecureInOneSolve) {
   EXPECT_TRUE(Verify(problem, q).Feasible(1e-6));
 }
 
+// Finding V1: with a separation s close to the observation distance D, the
+// meetings ask for s + 0.9 (D - s), not 0.9 D < s (which is infeasible).
+TEST(SecureSolve, MeetingsRespectTheSeparation) {
+  for (SecureMethod method : {SecureMethod::kMeetings, SecureMethod::kBoth}) {
+    SCOPED_TRACE(ToString(method));
+    std::vector<ProtectedZone> zones;
+    Problem problem = Patrol(&zones);
+    problem.AddSeparation("separation", 0.95);
+    Trajectory q = problem.StraightLine();
+    SecureSolveOptions options;
+    options.method = method;
+    SecureSolveSummary summary;
+    SecureSolve(SolverOptions{}, Model(), zones, options, &problem, &q,
+                &summary);
+    ASSERT_FALSE(summary.meetings.empty());
+    for (const SecureMeeting& m : summary.meetings) {
+      EXPECT_NEAR(m.distance, 0.95 + 0.9 * 0.05, 1e-12) << m.name;
+    }
+    EXPECT_TRUE(summary.Succeeded()) << summary.BriefReport(problem);
+    EXPECT_TRUE(Verify(problem, q).Feasible(1e-6));
+  }
+}
+
+// Finding V2: when no solve gave a usable trajectory there is no audit,
+// and the report does not claim one.
+TEST(SecureSolve, NoAuditWhenTheSolveIsRefused) {
+  std::vector<ProtectedZone> zones;
+  Problem problem = Patrol(&zones);
+  Trajectory q = problem.StraightLine();
+  SolverOptions solver;
+  solver.max_memory_bytes = 1;  // refused before any work
+  SecureSolveSummary summary;
+  SecureSolve(solver, Model(), zones, SecureSolveOptions{}, &problem, &q,
+              &summary);
+  EXPECT_EQ(summary.solver.status, SolverStatus::kMemoryLimit);
+  EXPECT_FALSE(summary.audit.has_value());
+  EXPECT_FALSE(summary.Succeeded());
+  const std::string brief = summary.BriefReport(problem);
+  EXPECT_NE(brief.find("audit: none"), std::string::npos) << brief;
+  EXPECT_EQ(brief.find("audit: secure"), std::string::npos) << brief;
+}
+
 TEST(SecureSolve, MethodNames) {
   for (SecureMethod m :
        {SecureMethod::kMeetings, SecureMethod::kReach, SecureMethod::kBoth}) {
@@ -172,7 +214,8 @@ TEST(SecureSolve, ZeroBudgetStopsAfterTheFirstAudit) {
   EXPECT_FALSE(summary.Succeeded());
   EXPECT_EQ(summary.solves, 1);
   EXPECT_TRUE(summary.meetings.empty());
-  EXPECT_FALSE(summary.audit.secure);
+  ASSERT_TRUE(summary.audit.has_value());
+  EXPECT_FALSE(summary.audit->secure);
   EXPECT_EQ(summary.message, "budget of 0 meetings spent");
   EXPECT_NE(summary.BriefReport(problem).find("NOT secure"), std::string::npos);
 }

@@ -104,12 +104,13 @@ int SolveSecure(const SolveArgs& args, const SolverOptions& options,
   plan->secure_meetings = result.meetings;
   if (args.verbose) {
     std::cerr << summary->FullReport() << "\n"
-              << result.audit.FullReport(scenario->problem);
+              << (result.audit ? result.audit->FullReport(scenario->problem)
+                               : std::string());
   }
   std::cout << result.BriefReport(scenario->problem) << "\n"
             << result.MeetingsReport(scenario->problem);
   if (summary->status != SolverStatus::kConverged) return kExitNotConverged;
-  return result.audit.secure ? kExitOk : kExitInsecure;
+  return result.audit && result.audit->secure ? kExitOk : kExitInsecure;
 }
 
 int RunSolve(const SolveArgs& args) {
