@@ -1,19 +1,46 @@
 // Infeasibility detection (paper section IV-D) in a form that survives an
-// adaptive penalty.  For an infeasible problem the scaled dual grows by the
-// primal residual every iteration (u^{k+1} = u^k + r^k, r^k -> delta != 0),
-// so u^k / k -> delta.  With changing rho the unscaled dual y = rho u is the
+// adaptive penalty and does not depend on the problem's length unit.
+//
+// Growth.  For an infeasible problem the scaled dual grows by the primal
+// residual every iteration (u^{k+1} = u^k + r^k, r^k -> delta != 0), so
+// u^k / k -> delta.  With changing rho the unscaled dual y = rho u is the
 // quantity that accumulates: y^{k+1} - y^k = rho^k r^k.  Over a window of W
 // iterations the detector measures, per constraint,
 //   g_c = |y_c^k - y_c^{k-W}| / sum_{j in window} rho_c^j,
-// the rho-weighted mean of the residual vectors (metres for the built-in
-// constraints).  It reports infeasibility when the total primal residual
-// stays above its tolerance and did not halve over the window while some
-// g_c exceeds the threshold without decaying (at least half its value in
-// the previous window) while its rho climbed tenfold over the window (or
-// sits at max_rho; not required without adaptive rho); those constraints
-// are the ones at fault.  The first
-// window is not judged (it holds the transient from the initial guess) and
-// the verdict needs two consecutive suspicious windows.
+// the rho-weighted mean residual (metres for the built-in constraints).
+// A constraint is *persistent* in a window when g_c exceeds the threshold,
+// stayed within a factor 2 of its value in the previous window (neither
+// decaying, as a converging residual does, nor jumping, as after a switch
+// of the iterate) and its rho climbed tenfold over the window or sits at
+// max_rho (the penalty rule raised it because the residual would not
+// halve; not required without adaptive rho).
+//
+// Certificate.  A persistent residual is also what a slowly converging
+// feasible problem shows while its penalties are small, or when max_rho is
+// too weak for the problem's length scale.  What an infeasible problem
+// shows in addition is a dual that grows in a direction the variables
+// cannot answer: at a stationary q-step grad f + J~^T y = 0, so
+// J~^T (y^k - y^{k-W}) = -(change of grad f), which vanishes when q settles
+// although the duals keep growing.  That is the (linearised) Farkas
+// certificate: the constraints' pulls cancel each other, or act on rows no
+// free variable moves.  For a feasible problem the growing duals pull
+// against the objective, and do not cancel.  With dy the window's dual
+// growth the detector measures the unit-free ratio
+//   kappa = |J~^T dy| / (|dy| |J~|_F / sqrt(m)),
+// the net pull against what dy would exert on rows of typical Jacobian
+// norm (|J~|_F estimated with random signs): independent of the length
+// unit, of translation and of rho's magnitude; ~1 when nothing cancels.
+//
+// Verdict: two consecutive judged windows (the first window holds the
+// transient from the initial guess and is never judged) with persistent
+// constraints and kappa <= kStationarity, or kappa <= kPartialStationarity
+// at a fixed point of ADMM (an inexact q-step at a huge rho leaves part of
+// the pull uncancelled while nothing moves any more); or a single judged
+// window with kappa <= kStationarity in whose two halves every persistent
+// g_c agrees within kUnchanged (the iterate had settled already).  The
+// constraints at fault are those whose dual growth |dy_c| is at least
+// kSignificantGrowth of the largest persistent one's (the conflict, not every
+// constraint the conflict touches).
 #ifndef VIGIL_SOLVER_INFEASIBILITY_DETECTOR_H_
 #define VIGIL_SOLVER_INFEASIBILITY_DETECTOR_H_
 
@@ -21,11 +48,22 @@
 #include <vector>
 
 #include "solver/admm_constraints.h"
+#include "solver/stacked_jacobian.h"
 
 namespace vigil::internal {
 
 class InfeasibilityDetector {
  public:
+  // Below this kappa the pulls cancel: a certificate on its own.
+  static constexpr double kStationarity = 0.1;
+  // Below this kappa, a certificate at a fixed point of ADMM: every
+  // persistent g_c within kUnchanged of the previous window's, rho at
+  // max_rho all window long.
+  static constexpr double kPartialStationarity = 0.3;
+  static constexpr double kUnchanged = 0.01;
+  // Culprits: dual growth at least this fraction of the largest.
+  static constexpr double kSignificantGrowth = 0.1;
+
   InfeasibilityDetector(int window, double threshold, bool adaptive_rho,
                         double max_rho)
       : window_(window),
@@ -34,27 +72,50 @@ class InfeasibilityDetector {
         max_rho_(max_rho) {}
 
   // Starts a new window from the current duals (after a structure change
-  // too: rows were appended).
+  // too: rows were appended).  `primal` is not used (kept for callers).
   void Reset(const AdmmConstraints& admm, std::span<const double> u,
-             std::span<const double> rho, double primal);
+             std::span<const double> rho, double primal = 0.0);
 
-  // Records one iteration: u after its update (before any rho change) and
-  // the rho it used.  Returns true when the window closes and the problem
-  // looks infeasible.
+  // Records one iteration: u after its update (before any rho change), the
+  // rho it used, and the evaluation at the new q (`values` transformed, w
+  // its ADMM values, as for ResidualMeter).  Returns true when a window
+  // closes with the verdict "infeasible".
+  bool Record(const AdmmConstraints& admm, const StackedValues& values,
+              int num_variables, std::span<const double> u,
+              std::span<const double> rho);
+
+  // Without the evaluation no certificate can be computed: the verdict
+  // then needs two windows at a fixed point (see AtFixedPoint).
   bool Record(const AdmmConstraints& admm, std::span<const double> u,
               std::span<const double> rho, double primal,
               double primal_tolerance);
 
   // g_c of the last closed window (0 before the first one closes).
   const std::vector<double>& growth() const { return growth_; }
-  // Constraints at fault at the verdict: g_c > threshold without decay,
-  // plus the binding ones (multiplier |rho_c u_c| at least a tenth of the
-  // largest among the former).
+  // kappa at the last judged window (1 when none was computed).
+  double stationarity() const { return kappa_; }
+  // Constraints at fault at the verdict.
   const std::vector<int>& at_fault() const { return at_fault_; }
 
  private:
-  void AddBinding(const AdmmConstraints& admm, std::span<const double> u,
+  // Closes the window: g_c, the persistent constraints; returns them.
+  std::vector<int> CloseWindow(const AdmmConstraints& admm,
+                               std::span<const double> u,
+                               std::span<const double> rho);
+  double Stationarity(const AdmmConstraints& admm, const StackedValues& values,
+                      int num_variables, std::span<const double> u,
+                      std::span<const double> rho);
+  void Accumulate(const AdmmConstraints& admm, std::span<const double> u,
                   std::span<const double> rho);
+  bool AtFixedPoint(const std::vector<int>& persistent) const;
+  bool SettledInWindow(const AdmmConstraints& admm, std::span<const double> u,
+                       std::span<const double> rho,
+                       const std::vector<int>& persistent) const;
+  // The constraints whose dual growth is significant.
+  std::vector<int> Conflict(const std::vector<int>& persistent) const;
+  bool Verdict(bool suspicious, bool settled, const AdmmConstraints& admm,
+               std::span<const double> u, std::span<const double> rho,
+               std::vector<int> persistent);
 
   int window_;
   double threshold_;
@@ -63,8 +124,12 @@ class InfeasibilityDetector {
   int count_ = 0;
   int windows_closed_ = 0;
   bool previous_suspicious_ = false;
-  double primal_at_start_ = 0.0;
-  std::vector<double> y_start_, rho_sum_, rho_start_, growth_;
+  double kappa_ = 1.0;
+  std::vector<double> y_start_, y_half_, rho_sum_, rho_half_sum_, rho_start_,
+      growth_, dual_growth_;
+  std::vector<unsigned char> at_max_;     // rho_c at max_rho all window long
+  std::vector<unsigned char> unchanged_;  // g_c within kUnchanged
+  std::vector<double> violation_, pull_, scratch_;
   std::vector<int> at_fault_;
 };
 

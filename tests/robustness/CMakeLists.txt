@@ -21,3 +21,5 @@ vigil_add_test(memory_estimate_test memory_estimate_test.cc)
 
 vigil_add_test(infeasibility_matrix_test infeasibility_matrix_test.cc)
 target_link_libraries(infeasibility_matrix_test PRIVATE yaml-cpp)
+
+vigil_add_test(infeasibility_detector_test infeasibility_detector_test.cc)
