@@ -8,6 +8,6 @@ vigil_add_test(constraints_test
   waypoint_broad_phase_test.cc
   zone_broad_phase_test.cc
   zone_depth_test.cc)
-# Replaces global operator new to count allocations: a program of its own.
+# Replaces malloc and operator new to count allocations: a program of its own.
 vigil_add_test(constraints_allocation_test allocation_test.cc
                ${VIGIL_HEAP_COUNTER})

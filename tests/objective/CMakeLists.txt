@@ -8,6 +8,6 @@ vigil_add_test(objective_test
   information_threads_test.cc
   location_index_test.cc
   sensor_footprint_test.cc)
-# Replaces global operator new to count allocations: a program of its own.
+# Replaces malloc and operator new to count allocations: a program of its own.
 vigil_add_test(objective_workspace_test information_workspace_test.cc
                ${VIGIL_HEAP_COUNTER})
