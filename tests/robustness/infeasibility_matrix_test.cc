@@ -5,8 +5,13 @@
 // infeasible), no miss (an infeasible one reported anything else), and
 // every infeasible report names a culprit constraint.  A scenario the
 // loader rejects with a message naming the culprit also counts as
-// detected ("loader").  The table it prints is the one in
+// detected ("loader").  Feasible cases are the generated scenarios and
+// look-alikes of the infeasible kinds that stay feasible (a gap between
+// the zones, a door in the walls, enough travel, ...): the tight problems
+// where a false alarm is likeliest.  The table it prints is the one in
 // docs/robustness.md; set VIGIL_MATRIX_MARKDOWN=FILE to write it there.
+// Diagnostics: VIGIL_MATRIX_CASE=i runs case i only, VIGIL_MATRIX_LOG=1
+// prints the solver log and summary, VIGIL_MATRIX_YAML=FILE solves a file.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -16,9 +21,13 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <iostream>
+#include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vigil/generator.h"
@@ -36,30 +45,23 @@ constexpr bool kSanitized = false;
 #endif
 
 struct Case {
+  Case(std::string kind_, std::string yaml_, bool infeasible_,
+       std::set<std::string> culprits_,
+       std::optional<Trajectory> proof_ = std::nullopt)
+      : kind(std::move(kind_)),
+        yaml(std::move(yaml_)),
+        infeasible(infeasible_),
+        culprits(std::move(culprits_)),
+        proof(std::move(proof_)) {}
   std::string kind;
   std::string yaml;
   bool infeasible = false;
-  std::set<std::string> culprits;  // any of them may be named
+  // The constraints in conflict: a report must name at least one, and the
+  // culprit precision counts the named ones among them.
+  std::set<std::string> culprits;
+  // Feasible look-alikes: a trajectory that satisfies the problem.
+  std::optional<Trajectory> proof;
 };
-
-// False alarms (finding R6) fail the test only with VIGIL_MATRIX_STRICT=1
-// too, until the solver is back at the bar; they are always printed.
-//
-// Kinds that only ADMM's detector (u^k / k over a window) can find: the
-// presolve's reachability does not see zones, bounds, separation or two
-// meetings together.  Its misses there are known (finding R3 in
-// /work/notes/findings.md) and reported, but fail the test only with
-// VIGIL_MATRIX_STRICT=1 until the detector meets the bar.
-const std::set<std::string>& DetectorKinds() {
-  static const std::set<std::string> kinds = {
-      "waypoint covered by two zones",
-      "goal walled in",
-      "travel bound below start-goal distance / T",
-      "two meetings that conflict",
-      "waypoint outside the bounds",
-      "meeting closer than the separation"};
-  return kinds;
-}
 
 GeneratorOptions Base(int seed) {
   GeneratorOptions g;
@@ -99,13 +101,16 @@ Eigen::Vector2d At(const YAML::Node& p) {
 // A generated scenario as a YAML tree, with helpers for the edits.
 struct Editable {
   YAML::Node root;
+  Trajectory reference;  // satisfies the generated scenario
   int steps = 0;
   double max_step = 0.0;
   double side = 0.0;  // bounds max x (the map is [0, side]^2)
 
   explicit Editable(int seed) {
     const GeneratorOptions g = Base(seed);
-    root = YAML::Load(GenerateScenario(g).yaml);
+    GeneratedScenario generated = GenerateScenario(g);
+    root = YAML::Load(generated.yaml);
+    reference = std::move(generated.reference);
     steps = g.steps;
     max_step = root["max_step"].as<double>();
     side = root["bounds"]["max"][0].as<double>();
@@ -284,7 +289,12 @@ Case ConflictingMeetings(int seed) {
   }
   e.Add("meetings", e.Meeting("m_x01", "x0", "x1", 2, 2, 0.1));
   e.Add("meetings", e.Meeting("m_x02", "x0", "x2", 2, 2, 0.1));
-  return {"two meetings that conflict", Emit(e.root), true, {"m_x01", "m_x02"}};
+  // x1 and x2 start 3 m apart and cover 1 m each by step 2: their travel
+  // bounds are part of the conflict.
+  return {"two meetings that conflict",
+          Emit(e.root),
+          true,
+          {"m_x01", "m_x02", "travel/x1", "travel/x2"}};
 }
 
 Case WaypointOutsideBounds(int seed) {
@@ -307,12 +317,79 @@ Case MeetingCloserThanSeparation(int seed) {
           {"m_close", "separation"}};
 }
 
+// Feasible look-alikes: the generated scenario tightened around its own
+// reference trajectory, so that the reference still proves it feasible
+// (Cases() checks that with the verifier).  They are as tight as the
+// infeasible kinds' constraints, just on the feasible side.
+Case FeasibleCase(const std::string& kind, const Editable& e) {
+  return {kind, Emit(e.root), false, {}, e.reference};
+}
+
+double Distance(const Trajectory& q, int a, int b, int j) {
+  return (q.position(a, j) - q.position(b, j)).norm();
+}
+
+Case TightTravelBounds(int seed) {
+  Editable e(seed);
+  for (int i = 0; i < e.num_agents(); ++i) {
+    double longest = 0.0;
+    for (int j = 1; j <= e.steps; ++j) {
+      longest = std::max(
+          longest,
+          (e.reference.position(i, j) - e.reference.position(i, j - 1)).norm());
+    }
+    e.agent(i)["max_step"] = 1.02 * longest + 1e-3;
+  }
+  return FeasibleCase("travel bounds 2% above the reference's steps", e);
+}
+
+Case TightKeepInBounds(int seed) {
+  Editable e(seed);
+  Eigen::Vector2d lo = e.reference.position(0, 0);
+  Eigen::Vector2d hi = lo;
+  for (int i = 0; i < e.num_agents(); ++i) {
+    for (int j = 0; j <= e.steps; ++j) {
+      lo = lo.cwiseMin(Eigen::Vector2d(e.reference.position(i, j)));
+      hi = hi.cwiseMax(Eigen::Vector2d(e.reference.position(i, j)));
+    }
+  }
+  e.root["bounds"]["min"] = Point(lo.x() - 0.05, lo.y() - 0.05);
+  e.root["bounds"]["max"] = Point(hi.x() + 0.05, hi.y() + 0.05);
+  return FeasibleCase("bounds 5 cm around the reference", e);
+}
+
+Case WaypointOnTheReference(int seed) {
+  Editable e(seed);
+  const int a = e.LongestTrip(), j = e.steps / 2;
+  const Eigen::Vector2d p = e.reference.position(a, j);
+  e.Add("waypoints", e.Waypoint("w_ref", p, 0.05, a, j - 1, j + 1));
+  return FeasibleCase("waypoint of radius 5 cm on the reference", e);
+}
+
+Case MeetingOnTheReference(int seed) {
+  Editable e(seed);
+  // The pair closest at mid-horizon meets there, at 5% above its distance.
+  const int j = e.steps / 2;
+  int a = 0, b = 1;
+  for (int i = 0; i < e.num_agents(); ++i) {
+    for (int k = i + 1; k < e.num_agents(); ++k) {
+      if (Distance(e.reference, i, k, j) < Distance(e.reference, a, b, j)) {
+        a = i, b = k;
+      }
+    }
+  }
+  e.Add("meetings", e.Meeting("m_ref", e.name(a), e.name(b), j, j,
+                              1.05 * Distance(e.reference, a, b, j) + 1e-3));
+  return FeasibleCase("meeting at the reference's distance (+5%)", e);
+}
+
 struct Result {
   std::string kind;
   bool infeasible = false;
   std::string outcome;  // status, or "loader"
   bool detected = false;
   bool culprit_named = false;
+  int num_named = 0, num_named_culprits = 0;  // for the culprit precision
   int iterations = 0;
   double seconds = 0.0;
   std::string named;
@@ -334,10 +411,12 @@ Result SolveCase(const Case& c) {
   try {
     Scenario s = ParseScenario(c.yaml, c.kind + ".yaml");
     ApplyLimit(&s.solver);
+    if (std::getenv("VIGIL_MATRIX_LOG")) s.solver.log = &std::cout;
     Trajectory q = s.problem.StraightLine();
     SolverSummary summary;
     Solve(s.solver, &s.problem, &q, &summary);
     r.outcome = ToString(summary.status);
+    if (std::getenv("VIGIL_MATRIX_LOG")) std::cout << summary.FullReport();
     r.iterations = summary.iterations;
     r.seconds = summary.total_seconds;
     r.detected = summary.status == SolverStatus::kInfeasible;
@@ -357,6 +436,8 @@ Result SolveCase(const Case& c) {
       r.named += (r.named.empty() ? "" : ", ") + n;
     }
     if (c.culprits.count(n)) r.culprit_named = true;
+    ++r.num_named;
+    r.num_named_culprits += static_cast<int>(c.culprits.count(n));
   }
   return r;
 }
@@ -377,24 +458,39 @@ std::vector<Case> Cases() {
                                      ConflictingMeetings,
                                      WaypointOutsideBounds,
                                      MeetingCloserThanSeparation};
-  const int seeds = kSanitized ? 1 : 3;
-  for (const Maker& make : makers) {
-    int made = 0;
-    for (int seed = 100; made < seeds && seed < 140; ++seed) {
-      Case c = make(seed);
-      if (c.yaml.empty()) continue;  // this seed does not fit the recipe
-      cases.push_back(std::move(c));
-      ++made;
+  const std::vector<Maker> look_alikes = {TightTravelBounds, TightKeepInBounds,
+                                          WaypointOnTheReference,
+                                          MeetingOnTheReference};
+  auto add = [&](const std::vector<Maker>& kinds, int first_seed, int seeds) {
+    for (const Maker& make : kinds) {
+      int made = 0;
+      for (int seed = first_seed; made < seeds && seed < first_seed + 40;
+           ++seed) {
+        Case c = make(seed);
+        if (c.yaml.empty()) continue;  // this seed does not fit the recipe
+        cases.push_back(std::move(c));
+        ++made;
+      }
     }
-  }
+  };
+  add(look_alikes, 200, kSanitized ? 0 : 3);
+  add(makers, 100, kSanitized ? 1 : 3);
   return cases;
+}
+
+std::string Range(std::vector<int> v) {
+  if (v.empty()) return "-";
+  std::sort(v.begin(), v.end());
+  return std::to_string(v.front()) + " / " + std::to_string(v[v.size() / 2]) +
+         " / " + std::to_string(v.back());
 }
 
 std::string MarkdownTable(const std::vector<Result>& results) {
   std::ostringstream t;
-  t << "| problem | kind | cases | reported infeasible | outcome | "
-       "iterations to detection (min / max) | culprit named |\n"
-    << "|---|---|---|---|---|---|---|\n";
+  t << "| problem | kind | cases | reported infeasible | outcomes | "
+       "iterations to detection (min / median / max) | culprit named | "
+       "culprit precision |\n"
+    << "|---|---|---|---|---|---|---|---|\n";
   std::vector<std::string> kinds;
   for (const Result& r : results) {
     if (std::find(kinds.begin(), kinds.end(), r.kind) == kinds.end()) {
@@ -402,50 +498,73 @@ std::string MarkdownTable(const std::vector<Result>& results) {
     }
   }
   for (const std::string& kind : kinds) {
-    int cases = 0, detected = 0, named = 0, lo = 1 << 30, hi = 0;
+    int cases = 0, detected = 0, named = 0, listed = 0, right = 0;
     bool infeasible = false;
-    std::set<std::string> outcomes;
+    std::vector<int> iterations;
+    std::map<std::string, int> outcomes;
     for (const Result& r : results) {
       if (r.kind != kind) continue;
       infeasible = r.infeasible;
       ++cases;
-      outcomes.insert(r.outcome);
+      ++outcomes[r.outcome];
       if (r.detected) {
         ++detected;
-        lo = std::min(lo, r.iterations);
-        hi = std::max(hi, r.iterations);
+        iterations.push_back(r.iterations);
       }
       named += r.culprit_named;
+      listed += r.num_named;
+      right += r.num_named_culprits;
     }
     std::string outcome;
-    for (const std::string& o : outcomes)
-      outcome += (outcome.empty() ? "" : ", ") + o;
-    t << "| " << (infeasible ? "infeasible" : "feasible") << " | " << kind
-      << " | " << cases << " | " << detected << " | " << outcome << " | ";
-    if (detected > 0) {
-      t << lo << " / " << hi;
-    } else {
-      t << "-";
+    for (const auto& [o, n] : outcomes) {
+      outcome += (outcome.empty() ? "" : ", ") + o + " " + std::to_string(n);
     }
-    t << " | "
+    char precision[32] = "-";
+    if (infeasible && listed > 0) {
+      std::snprintf(precision, sizeof(precision), "%d / %d", right, listed);
+    }
+    t << "| " << (infeasible ? "infeasible" : "feasible") << " | " << kind
+      << " | " << cases << " | " << detected << " | " << outcome << " | "
+      << Range(iterations) << " | "
       << (infeasible ? std::to_string(named) + " / " + std::to_string(cases)
                      : std::string("-"))
-      << " |\n";
+      << " | " << precision << " |\n";
   }
   return t.str();
 }
 
+// The generated scenarios carry their proof; the look-alikes keep it.
+TEST(InfeasibilityMatrix, FeasibleLookAlikesAreFeasibleByTheirReference) {
+  int checked = 0;
+  for (const Case& c : Cases()) {
+    if (!c.proof) continue;
+    Scenario s = ParseScenario(c.yaml, c.kind + ".yaml");
+    const VerificationReport report = Verify(s.problem, *c.proof);
+    EXPECT_LE(report.worst, 1e-9) << c.kind << "\n" << report.Table(1e-9);
+    ++checked;
+  }
+  EXPECT_GE(checked, kSanitized ? 0 : 10);
+}
+
 TEST(InfeasibilityMatrix, NoFalseAlarmNoMissCulpritsNamed) {
-  const std::vector<Case> cases = Cases();
+  std::vector<Case> cases = Cases();
+  if (const char* file = std::getenv("VIGIL_MATRIX_YAML")) {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    cases = {{"file", text.str(), false, {}, std::nullopt}};
+  }
   int feasible = 0, infeasible = 0;
   for (const Case& c : cases) (c.infeasible ? infeasible : feasible)++;
-  if (!kSanitized) {
-    ASSERT_GE(feasible, 20);
-    ASSERT_GE(infeasible, 20);
+  if (!kSanitized && cases.size() > 1) {
+    ASSERT_GE(feasible, 25);
+    ASSERT_GE(infeasible, 25);
   }
   std::vector<Result> results;
-  int false_alarms = 0, misses = 0;
+  int false_alarms = 0, misses = 0, listed = 0, right = 0;
+  const char* only = std::getenv("VIGIL_MATRIX_CASE");
   for (size_t i = 0; i < cases.size(); ++i) {
+    if (only && std::atoi(only) != static_cast<int>(i)) continue;
     const Result r = SolveCase(cases[i]);
     results.push_back(r);
     std::printf("case %2zu  %-44s %-15s %4d it %6.2f s  named: %s\n", i,
@@ -453,27 +572,27 @@ TEST(InfeasibilityMatrix, NoFalseAlarmNoMissCulpritsNamed) {
                 r.named.c_str());
     if (!r.infeasible && r.detected) {
       ++false_alarms;
-      if (std::getenv("VIGIL_MATRIX_STRICT") != nullptr)
-        ADD_FAILURE() << "false alarm: case " << i << " (" << r.kind
-                      << "): " << r.outcome << ", named " << r.named;
+      ADD_FAILURE() << "false alarm: case " << i << " (" << r.kind
+                    << "): " << r.outcome << ", named " << r.named;
     }
     if (r.infeasible && !r.detected) {
       ++misses;
-      const bool strict = std::getenv("VIGIL_MATRIX_STRICT") != nullptr;
-      if (strict || !DetectorKinds().count(r.kind)) {
-        ADD_FAILURE() << "miss: case " << i << " (" << r.kind
-                      << "): " << r.outcome << " after " << r.iterations
-                      << " iterations";
-      }
+      ADD_FAILURE() << "miss: case " << i << " (" << r.kind
+                    << "): " << r.outcome << " after " << r.iterations
+                    << " iterations";
     }
     if (r.infeasible && r.detected) {
       EXPECT_TRUE(r.culprit_named)
           << "case " << i << " (" << r.kind << ") named: " << r.named;
+      listed += r.num_named;
+      right += r.num_named_culprits;
     }
   }
   const std::string table = MarkdownTable(results);
-  std::printf("%d feasible, %d infeasible: %d false alarms, %d misses\n%s",
-              feasible, infeasible, false_alarms, misses, table.c_str());
+  std::printf(
+      "%d feasible, %d infeasible: %d false alarms, %d misses; culprit "
+      "precision %d / %d\n%s",
+      feasible, infeasible, false_alarms, misses, right, listed, table.c_str());
   if (const char* out = std::getenv("VIGIL_MATRIX_MARKDOWN")) {
     std::ofstream(out) << table;
   }
