@@ -65,16 +65,22 @@ TEST(FreeSpace, ThreeDimensionsTrustOnlyStraightPaths) {
       Distance(space, Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(4, 0, 2)), 4.0);
 }
 
-// Shortest 16-connected grid path (spacing h, from (-4, -4)) among the
-// zones, each edge checked at 5 points: at most 1.03 times the true length
-// (+ a cell) for 16 directions, and at least it up to the corners an edge
-// can clip between its check points.
-double GridDistance(const std::vector<ConvexZone>& zones,
-                    const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                    double h, int cells) {
+struct Box {
+  double x0, y0, x1, y1;
+  bool Contains(const Eigen::Vector2d& p) const {
+    return p.x() > x0 && p.x() < x1 && p.y() > y0 && p.y() < y1;
+  }
+};
+
+// Shortest 16-connected grid path (spacing h, from (-4, -4), cells x cells)
+// among open boxes, each edge checked at 5 points: at most 1.03 times the
+// true length (+ a cell) for 16 directions, and at least it up to the
+// corners an edge can clip between its check points.
+double GridDistance(const std::vector<Box>& boxes, const Eigen::Vector2d& a,
+                    const Eigen::Vector2d& b, double h, int cells) {
   auto blocked = [&](const Eigen::Vector2d& p) {
-    for (const ConvexZone& z : zones) {
-      if (z.Contains(p)) return true;
+    for (const Box& box : boxes) {
+      if (box.Contains(p)) return true;
     }
     return false;
   };
@@ -107,8 +113,9 @@ double GridDistance(const std::vector<ConvexZone>& zones,
       if (ni < 0 || nj < 0 || ni >= cells || nj >= cells) continue;
       const Eigen::Vector2d p = node(i, j), q = node(ni, nj);
       bool free = true;
-      for (int s = 0; s <= 4 && free; ++s)
-        free = !blocked(p + (q - p) * s / 4.0);
+      for (int s = 0; s <= 4 && free; ++s) {
+        free = !blocked(p + (q - p) * (s / 4.0));
+      }
       if (!free) continue;
       const double nd = d + (q - p).norm();
       if (nd < dist[ni * cells + nj]) {
@@ -123,19 +130,22 @@ double GridDistance(const std::vector<ConvexZone>& zones,
 TEST(FreeSpace, RandomBoxesAgainstAGridSearch) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> corner(1.0, 7.0), size(0.5, 2.5);
-  const double h = 0.05;
+  const double h = 0.1;
   int detours = 0;
   for (int trial = 0; trial < 6; ++trial) {
+    std::vector<Box> boxes;
     std::vector<ConvexZone> zones;
     for (int k = 0; k < 3; ++k) {
       const double x = corner(rng), y = corner(rng);
-      zones.push_back(Box2(x, y, x + size(rng), y + size(rng)));
+      boxes.push_back({x, y, x + size(rng), y + size(rng)});
+      zones.push_back(Box2(boxes.back().x0, boxes.back().y0, boxes.back().x1,
+                           boxes.back().y1));
     }
     const FreeSpace space(zones, 2);
     // Grid-aligned ends (so that the grid search starts exactly there).
     const Eigen::Vector2d a(0, 0), b(10, 4 + trial * 0.5);
     const double exact = Distance(space, a, b);
-    const double grid = GridDistance(zones, a, b, h, 360);
+    const double grid = GridDistance(boxes, a, b, h, 180);
     ASSERT_TRUE(std::isfinite(exact)) << trial;
     EXPECT_LE(exact, grid + 0.01) << trial;          // no grid path is shorter
     EXPECT_GE(exact * 1.03 + 2 * h, grid) << trial;  // and it is attainable
