@@ -15,8 +15,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Does the segment a + s (b - a), s in [0, 1], meet the open zone
 // {n_k . x < c_k}?  Clips [0, 1] against every face (Cyrus-Beck).
-bool SegmentMeets(const ConvexZone& zone, const Eigen::VectorXd& a,
-                  const Eigen::VectorXd& b) {
+bool SegmentMeets(const ConvexZone& zone, const FreeSpace::Point& a,
+                  const FreeSpace::Point& b) {
   double lo = 0.0, hi = 1.0;
   for (int k = 0; k < zone.num_faces(); ++k) {
     const Eigen::VectorXd& n = zone.normals()[k];
@@ -29,6 +29,14 @@ bool SegmentMeets(const ConvexZone& zone, const Eigen::VectorXd& a,
       lo = std::max(lo, r / nd);
     }
     if (!(lo < hi)) return false;
+  }
+  return true;
+}
+
+// x is in the open zone: n_k . x < b_k for every face.
+bool Inside(const ConvexZone& zone, const FreeSpace::Point& x) {
+  for (int k = 0; k < zone.num_faces(); ++k) {
+    if (!(zone.normals()[k].dot(x) < zone.offsets()[k])) return false;
   }
   return true;
 }
@@ -85,15 +93,14 @@ void FreeSpace::BuildGraph() {
   }
 }
 
-bool FreeSpace::Free(const Eigen::VectorXd& x) const {
+bool FreeSpace::Free(const Point& x) const {
   for (const ConvexZone& zone : zones_) {
-    if (zone.Contains(x)) return false;
+    if (Inside(zone, x)) return false;
   }
   return true;
 }
 
-bool FreeSpace::SegmentFree(const Eigen::VectorXd& a,
-                            const Eigen::VectorXd& b) const {
+bool FreeSpace::SegmentFree(const Point& a, const Point& b) const {
   for (const ConvexZone& zone : zones_) {
     if (SegmentMeets(zone, a, b)) return false;
   }
@@ -114,8 +121,7 @@ FreeSpace::Source FreeSpace::From(const Eigen::VectorXd& point) const {
   return source;
 }
 
-double FreeSpace::Distance(const Source& source,
-                           const Eigen::VectorXd& x) const {
+double FreeSpace::Distance(const Source& source, const Point& x) const {
   if (!Free(x)) return kInfinity;
   if (SegmentFree(source.point, x)) return (source.point - x).norm();
   double best = kInfinity;

@@ -37,14 +37,16 @@ class FreeSpace {
   };
   Source From(const Eigen::VectorXd& point) const;
 
+  using Point = Eigen::Ref<const Eigen::VectorXd>;
   // Length of the shortest path from the source to x that stays out of
-  // every zone; +infinity when x is inside a zone or there is none.
-  double Distance(const Source& source, const Eigen::VectorXd& x) const;
+  // every zone; +infinity when x is inside a zone or there is none.  No
+  // allocation.
+  double Distance(const Source& source, const Point& x) const;
 
   // x is outside every (grown) zone.
-  bool Free(const Eigen::VectorXd& x) const;
+  bool Free(const Point& x) const;
   // The segment a-b misses the interior of every (grown) zone.
-  bool SegmentFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
+  bool SegmentFree(const Point& a, const Point& b) const;
 
   int num_vertices() const { return static_cast<int>(vertices_.size()); }
 

@@ -8,13 +8,21 @@
 namespace vigil::internal {
 namespace {
 
+// A 2-D or 3-D point without heap storage (the search runs per candidate
+// step and observer).
+using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 3, 1>;
+
+Vec At(const Trajectory& q, int agent, int t) {
+  return Eigen::Map<const Eigen::VectorXd>(q.at(agent, t), q.dimension());
+}
+
 // Largest alpha in [0, 1] such that p + s d stays in the ball (c, r) for
 // every s in [0, alpha] (p is in the ball, up to the solver's tolerance).
-double ReachAlong(const Eigen::VectorXd& p, const Eigen::VectorXd& d,
-                  const Eigen::VectorXd& c, double r) {
+double ReachAlong(const Vec& p, const Vec& d, const Eigen::VectorXd& c,
+                  double r) {
   const double a = d.squaredNorm();
   if (a == 0.0) return 1.0;
-  const Eigen::VectorXd w = p - c;
+  const Vec w = p - c;
   const double b = w.dot(d);
   const double disc = b * b - a * (w.squaredNorm() - r * r);
   if (disc <= 0.0) return 0.0;
@@ -23,8 +31,8 @@ double ReachAlong(const Eigen::VectorXd& p, const Eigen::VectorXd& d,
 
 // How far (fraction of the segment p -> p + d) agent `agent` can move
 // along it at step t within its reachable set.
-double ReachFraction(const Problem& problem, int agent, int t,
-                     const Eigen::VectorXd& p, const Eigen::VectorXd& d) {
+double ReachFraction(const Problem& problem, int agent, int t, const Vec& p,
+                     const Vec& d) {
   const Agent& info = problem.agent(agent);
   const double v = problem.max_step(agent);
   double alpha = ReachAlong(p, d, info.start, v * t);
@@ -38,13 +46,13 @@ double ReachFraction(const Problem& problem, int agent, int t,
 // The largest of the fractions alpha * k / 8 (k = 8..1) of the move
 // p -> p + d at which `agent` can be at step t; 0 (where the plan has it)
 // when none.
-double FreeFraction(const MeetingReach& reach, int agent, int t,
-                    const Eigen::VectorXd& p, const Eigen::VectorXd& d,
-                    double alpha) {
+double FreeFraction(const MeetingReach& reach, int agent, int t, const Vec& p,
+                    const Vec& d, double alpha) {
   constexpr int kSteps = 8;
   for (int k = kSteps; k >= 1; --k) {
     const double f = alpha * k / kSteps;
-    if (reach.Reachable(agent, t, p + f * d)) return f;
+    const Vec x = p + f * d;
+    if (reach.Reachable(agent, t, x)) return f;
   }
   return 0.0;
 }
@@ -74,34 +82,45 @@ GapSteps CandidateSteps(const Gap& gap, int horizon) {
 }
 
 MeetingReach::MeetingReach(const Problem& problem)
-    : problem_(problem), space_(problem) {
-  for (const Agent& agent : problem.agents()) {
-    starts_.push_back(space_.From(agent.start));
-    goals_.push_back(agent.goal ? std::optional(space_.From(*agent.goal))
-                                : std::nullopt);
+    : problem_(problem),
+      space_(problem),
+      sources_(2 * static_cast<size_t>(problem.num_agents())) {}
+
+const FreeSpace::Source& MeetingReach::SourceAt(int agent, bool goal) const {
+  std::optional<FreeSpace::Source>& source = sources_[2 * agent + goal];
+  if (!source) {
+    const Agent& info = problem_.agent(agent);
+    source = space_.From(goal ? *info.goal : info.start);
   }
+  return *source;
 }
 
-bool MeetingReach::Reachable(int agent, int t, const Eigen::VectorXd& x) const {
+bool MeetingReach::Reachable(int agent, int t,
+                             const FreeSpace::Point& x) const {
   // Rounding slack: the ball test above admits its boundary.
   const double v = problem_.max_step(agent), slack = 1e-9 * (1.0 + v * t);
-  if (!(space_.Distance(starts_[agent], x) <= v * t + slack)) return false;
-  const auto& goal = goals_[agent];
-  return !goal ||
-         space_.Distance(*goal, x) <= v * (problem_.horizon() - t) + slack;
+  if (!(space_.Distance(SourceAt(agent, false), x) <= v * t + slack)) {
+    return false;
+  }
+  return !problem_.agent(agent).goal ||
+         space_.Distance(SourceAt(agent, true), x) <=
+             v * (problem_.horizon() - t) + slack;
 }
 
 bool CanMeetAt(const MeetingReach& reach, const Problem& problem,
                const Trajectory& q, int a, int b, int t, double distance) {
-  const Eigen::VectorXd pa = q.position(a, t), pb = q.position(b, t);
-  const Eigen::VectorXd d = pb - pa;
+  const Vec pa = At(q, a, t), pb = At(q, b, t);
+  const Vec d = pb - pa;
   const double gap = d.norm();
   if (gap <= distance) return true;
-  const double alpha =
-      FreeFraction(reach, a, t, pa, d, ReachFraction(problem, a, t, pa, d));
-  const double beta =
-      FreeFraction(reach, b, t, pb, -d, ReachFraction(problem, b, t, pb, -d));
-  return std::max(0.0, 1.0 - alpha - beta) * gap <= distance;
+  // Travel bounds alone first (exact along the segment, cheap); the
+  // zone-aware search only for pairs that pass.
+  const double alpha = ReachFraction(problem, a, t, pa, d);
+  const double beta = ReachFraction(problem, b, t, pb, -d);
+  if ((1.0 - alpha - beta) * gap > distance) return false;
+  const double alpha_free = FreeFraction(reach, a, t, pa, d, alpha);
+  const double beta_free = FreeFraction(reach, b, t, pb, -d, beta);
+  return std::max(0.0, 1.0 - alpha_free - beta_free) * gap <= distance;
 }
 
 bool CanMeetAt(const Problem& problem, const Trajectory& q, int a, int b, int t,
@@ -122,19 +141,17 @@ std::optional<MeetingChoice> ChooseMeeting(const Problem& problem,
   double best_offset = std::numeric_limits<double>::infinity();
   for (int t = steps.candidates.first; t <= steps.candidates.last; ++t) {
     for (int b = 0; b < problem.num_agents(); ++b) {
-      if (b == gap.agent ||
-          !CanMeetAt(reach, problem, q, gap.agent, b, t, distance)) {
-        continue;
-      }
-      const double now = (q.position(gap.agent, t) - q.position(b, t)).norm();
+      if (b == gap.agent) continue;
+      const double now = (At(q, gap.agent, t) - At(q, b, t)).norm();
       const double offset = std::abs(t - middle);
       // Distances equal up to rounding (parallel lanes) are ties.
       const double tie = 1e-9 * (1.0 + now);
       if (best &&
           (now > best->current_distance + tie ||
            (now >= best->current_distance - tie && offset >= best_offset))) {
-        continue;
+        continue;  // no better than the best: skip the reachability test
       }
+      if (!CanMeetAt(reach, problem, q, gap.agent, b, t, distance)) continue;
       best = MeetingChoice{
           b, t,
           Clamp({t - window_half_width, t + window_half_width}, steps.allowed),

@@ -33,19 +33,22 @@ struct GapSteps {
 GapSteps CandidateSteps(const Gap& gap, int horizon);
 
 // What the reachability test knows of a problem: the zone-avoiding path
-// lengths and, per agent, the sources at its start and goal.
+// lengths and, per agent, the sources at its start and goal (computed when
+// first needed).
 class MeetingReach {
  public:
   explicit MeetingReach(const Problem& problem);
   // x can be agent's position at step t: outside every zone, with paths
   // from its start and to its goal within its travel bound.
-  bool Reachable(int agent, int t, const Eigen::VectorXd& x) const;
+  bool Reachable(int agent, int t, const FreeSpace::Point& x) const;
 
  private:
+  const FreeSpace::Source& SourceAt(int agent, bool goal) const;
+
   const Problem& problem_;
   FreeSpace space_;
-  std::vector<FreeSpace::Source> starts_;
-  std::vector<std::optional<FreeSpace::Source>> goals_;
+  // [2 agent] = start, [2 agent + 1] = goal.
+  mutable std::vector<std::optional<FreeSpace::Source>> sources_;
 };
 
 // Sufficient test that agents a and b can be within `distance` of each
