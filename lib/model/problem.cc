@@ -125,15 +125,17 @@ bool Problem::IsFixed(int agent, int step) const {
   return step == 0 || (step == horizon_ && agents_[agent].goal.has_value());
 }
 
+// Indexes the agents added since the last call.  The layout is agent-major
+// and an agent's fixed steps depend on it alone, so earlier agents keep their
+// indices: adding n agents costs O(n T), not O(n^2 T).
 void Problem::RebuildVariables() {
-  variable_index_.assign(static_cast<size_t>(num_agents()) * (horizon_ + 1),
-                         -1);
-  num_variables_ = 0;
-  for (int a = 0; a < num_agents(); ++a) {
+  const size_t steps = static_cast<size_t>(horizon_) + 1;
+  const int first = static_cast<int>(variable_index_.size() / steps);
+  variable_index_.resize(static_cast<size_t>(num_agents()) * steps, -1);
+  for (int a = first; a < num_agents(); ++a) {
     for (int j = 0; j <= horizon_; ++j) {
       if (IsFixed(a, j)) continue;
-      variable_index_[static_cast<size_t>(a) * (horizon_ + 1) + j] =
-          num_variables_;
+      variable_index_[static_cast<size_t>(a) * steps + j] = num_variables_;
       num_variables_ += dimension_;
     }
   }
