@@ -2,10 +2,12 @@
 // carrying the ADMM state over between re-solves, and meetings alone on
 // survey for comparison.  Prints the iterations of every solve
 // (docs/security.md quotes them).  A program of its own: the survey solves
-// take seconds.
+// take seconds.  The runs that only measure (survey with the duals reset,
+// meetings alone on survey) run with VIGIL_SECURE_MEASURE=1.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -60,10 +62,16 @@ SecureSolveSummary SecureSolveScenario(const std::string& file,
 // runs resume the solver's state (warm_start "used"), the others start
 // afresh.  Every run that ends secure passes the independent audit and the
 // verifier; patrol and the default (carried) survey run must end secure.
+bool Measuring() {
+  const char* flag = std::getenv("VIGIL_SECURE_MEASURE");
+  return flag != nullptr && std::string(flag) == "1";
+}
+
 TEST(SecureSolveShipped, DualCarryOver) {
   for (const auto& [file, carry] :
        {std::pair{"patrol.yaml", false}, std::pair{"patrol.yaml", true},
         std::pair{"survey.yaml", false}, std::pair{"survey.yaml", true}}) {
+    if (std::string(file) == "survey.yaml" && !carry && !Measuring()) continue;
     SCOPED_TRACE(std::string(file) + (carry ? " carry" : ""));
     Scenario s = Shipped(file);
     Trajectory q = s.problem.StraightLine();
@@ -87,6 +95,7 @@ TEST(SecureSolveShipped, DualCarryOver) {
 // (printed for docs/security.md, not asserted: that is the solver's
 // behaviour), while both (above) locks secure gaps and succeeds.
 TEST(SecureSolveShipped, MeetingsOnlyOnSurveyForComparison) {
+  if (!Measuring()) GTEST_SKIP() << "set VIGIL_SECURE_MEASURE=1 to measure";
   Scenario s = Shipped("survey.yaml");
   Trajectory q = s.problem.StraightLine();
   const SecureSolveSummary summary =
