@@ -135,6 +135,18 @@ double MeetingDistance(const Problem& problem,
          secure.distance_factor * (observation.distance - separation);
 }
 
+// The penalty a cold start gives every constraint: initial_rho / L^2, L
+// the mean travel bound (1 when not finite), as the solver does
+// (findings S2), so appended constraints start as they would alone.
+double ColdStartRho(const SolverOptions& options, const Problem& problem) {
+  double sum = 0.0;
+  for (int a = 0; a < problem.num_agents(); ++a) sum += problem.max_step(a);
+  const double mean =
+      problem.num_agents() > 0 ? sum / problem.num_agents() : 1.0;
+  const double l = std::isfinite(mean) && mean > 0.0 ? mean : 1.0;
+  return options.initial_rho / (l * l);
+}
+
 }  // namespace
 
 const char* ToString(SecureMethod method) {
@@ -237,9 +249,9 @@ void SecureSolve(const SolverOptions& options,
     summary->meetings.push_back(*added);
     // The next solve starts from the current plan; the rows of the
     // constraints it already had keep their duals.
-    if (!secure.carry_duals ||
-        !internal::ExtendSolverState(*problem, constraints_before, *q,
-                                     options.initial_rho, current)) {
+    if (!secure.carry_duals || !internal::ExtendSolverState(
+                                   *problem, constraints_before, *q,
+                                   ColdStartRho(options, *problem), current)) {
       *current = SolverState{};
     }
   }

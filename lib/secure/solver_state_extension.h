@@ -22,7 +22,8 @@ int AdmmRows(const Constraint& constraint);
 // `state` came from a solve of `problem`'s first `old_constraints`
 // constraints.  Appends fresh rows for the others, as the solver starts its
 // own rows (z = P(D(q)) for separable ones, z = 0 for a scalar row, u = 0,
-// rho = initial_rho), so the existing rows keep their duals.  Returns false
+// rho = initial_rho: pass the solver's cold-start penalty), so the existing
+// rows keep their duals.  Returns false
 // and clears `state` (a cold start) when its sizes do not match the first
 // old_constraints constraints.
 bool ExtendSolverState(const Problem& problem, int old_constraints,
