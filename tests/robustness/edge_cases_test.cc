@@ -277,8 +277,10 @@ map: {grid: {min: [2, 2], max: [2, 2], spacing: 1.0}, sigma: 1.0}
 
 // The same two-agent problem (zone, meeting, waypoint, bounds, map) with
 // every length multiplied by `scale`; the feasibility tolerance scales too
-// (1e-6 of the problem's unit).
-std::string ScaledScenario(double scale, double offset) {
+// (1e-6 of the problem's unit).  The waypoint is at (1, 6) (feasible) or
+// at `waypoint` (e.g. outside the bounds [-1, 9]^2: infeasible).
+std::string ScaledScenario(double scale, double offset,
+                           Eigen::Vector2d waypoint = {1, 6}) {
   auto x = [&](double v) {
     std::ostringstream s;
     s.precision(17);
@@ -305,7 +307,7 @@ std::string ScaledScenario(double scale, double offset) {
     << ", max: " << point(5, 6) << "}}]\n"
     << "meetings: [{name: m, agents: [a, b], window: [12, 18], distance: "
     << len(0.2) << "}]\n"
-    << "waypoints: [{name: w, point: " << point(1, 6)
+    << "waypoints: [{name: w, point: " << point(waypoint.x(), waypoint.y())
     << ", radius: " << len(0.3) << "}]\n"
     << "bounds: {min: " << point(-1, -1) << ", max: " << point(9, 9) << "}\n"
     << "map: {grid: {min: " << point(0, 0) << ", max: " << point(8, 8)
@@ -331,10 +333,51 @@ INSTANTIATE_TEST_SUITE_P(TinyToHuge, ScaledCoordinates,
                          ::testing::Values(std::pair{1e-3, 0.0},
                                            std::pair{1.0, 0.0},
                                            std::pair{1e3, 0.0},
-                                           std::pair{1e6, 0.0}));
-// At scale 1e-6 (options scaled too) the solve ends INFEASIBLE, and at unit
-// scale 1e6 m from the origin it does not converge (finding R5):
-// tests/robustness/pending/translated_problem_test.cc.
+                                           std::pair{1e6, 0.0},
+                                           std::pair{1.0, 1e6}));
+// Micrometres: the solve does not converge yet (finding R5,
+// tests/robustness/pending/translated_problem_test.cc), but it must not call
+// the problem infeasible either (nor 1e6 m from the origin): the detector's
+// evidence is unit-free and translation invariant.
+class ScaledCoordinatesNoFalseAlarm
+    : public ::testing::TestWithParam<std::pair<double, double>> {};
+
+TEST_P(ScaledCoordinatesNoFalseAlarm, IsNeverReportedInfeasible) {
+  const auto [scale, offset] = GetParam();
+  const Outcome out = SolveText(ScaledScenario(scale, offset));
+  EXPECT_NE(out.summary.status, SolverStatus::kInfeasible)
+      << out.summary.FullReport();
+  EXPECT_TRUE(AllFinite(out.q));
+}
+
+INSTANTIATE_TEST_SUITE_P(TinyAndFar, ScaledCoordinatesNoFalseAlarm,
+                         ::testing::Values(std::pair{1e-6, 0.0},
+                                           std::pair{1.0, 1e6}));
+
+// The same problem with the waypoint outside the bounds is infeasible at
+// every scale and offset; the report names the waypoint or the bounds.
+// (At 1e-6 the penalties cannot reach the needed size, max_rho = 1e8 being
+// 1e-4 in unit-scale terms: the solve ends MAX_ITERATIONS, a miss.)
+class ScaledInfeasible
+    : public ::testing::TestWithParam<std::pair<double, double>> {};
+
+TEST_P(ScaledInfeasible, IsReportedNamingTheWaypointOrTheBounds) {
+  const auto [scale, offset] = GetParam();
+  const Outcome out =
+      SolveText(ScaledScenario(scale, offset, Eigen::Vector2d(10.5, 4)));
+  EXPECT_EQ(out.summary.status, SolverStatus::kInfeasible)
+      << out.summary.BriefReport();
+  const std::vector<std::string>& named = out.summary.infeasible_constraints;
+  EXPECT_TRUE(Contains(named, "w") || Contains(named, "bounds"))
+      << out.summary.FullReport();
+}
+
+INSTANTIATE_TEST_SUITE_P(MilliToMega, ScaledInfeasible,
+                         ::testing::Values(std::pair{1e-3, 0.0},
+                                           std::pair{1.0, 0.0},
+                                           std::pair{1e3, 0.0},
+                                           std::pair{1e6, 0.0},
+                                           std::pair{1.0, 1e6}));
 
 TEST(EdgeCases, NonFiniteInitialTrajectoryIsRefusedOrNeverComesBack) {
   Scenario s = ParseScenario(ScaledScenario(1.0, 0.0), "edge.yaml");
