@@ -63,11 +63,15 @@ struct SolverOptions {
   // point, so it does not change the solutions; 0 turns it off.
   double proximal_weight = 0.1;
 
-  // Penalty of the augmented Lagrangian.  rho_c starts at initial_rho for
-  // every constraint c; every 2 iterations it is multiplied by rho_tau
-  // where c's violation did not halve since the last check and divided by
-  // it where c is satisfied (docs/algorithm.md, "Penalty").
-  double initial_rho = 0.1;
+  // Penalty of the augmented Lagrangian.  rho_c starts at
+  // rho_0 = initial_rho / L^2 for every constraint c, L the agents' mean
+  // travel bound (problem length unit; 1 when unbounded), so that the
+  // objective, not the constraints, shapes the first iterates
+  // (continuation).  Every 2 iterations rho_c is multiplied by rho_tau
+  // where c's violation did not halve since the last check, and divided by
+  // it, down to rho_0, where c is satisfied (docs/algorithm.md,
+  // "Penalty").  Paper tests (L = 0.5 m): rho_0 = 1e-3.
+  double initial_rho = 2.5e-4;
   bool adaptive_rho = true;
   double rho_mu = 2.0;   // unused since the q-step minimises over z too
   double rho_tau = 1.4;  // factor of each change (paper)
@@ -207,11 +211,19 @@ struct SolverSummary {
   double final_primal_residual = 0.0, final_dual_residual = 0.0;
 };
 
-// The ADMM state, for warm starts: z and u per constraint row (constraints
-// in problem order, rows in term order), rho per constraint.  Filled by
-// Solve(); passed back in with the same problem (or one with the same
-// constraint rows), it resumes from where it stopped.  A state whose sizes
-// do not match is ignored (summary.warm_start says so).
+// The ADMM state, for warm starts: z and u per ADMM row, rho per
+// constraint.  ADMM rows: the rows of constraint c are contiguous, in
+// constraint (problem) order; a SeparableConstraint (travel, zone, bounds,
+// separation) has num_rows() rows in term order, any other constraint (the
+// unions: meeting, waypoint) ONE scalar row, its distance to its set (z <=
+// 0).  So appending constraints appends rows (and penalties) at the end,
+// and a caller may extend a state for them: z = P(D_c(q)) (or 0 for a
+// union), u = 0, rho = initial_rho.  Terms a constraint appends during a
+// solve (broad phases, UpdateTerms) grow its own rows: a state is only
+// valid for the problem object, with its terms, that produced it.  Filled
+// by Solve(); passed back in with the same problem (or one with the same
+// ADMM rows), it resumes from where it stopped.  A state whose sizes do not
+// match is ignored (summary.warm_start says so).
 struct SolverState {
   std::vector<double> z, u, rho;
   bool empty() const { return z.empty(); }

@@ -14,6 +14,9 @@ namespace vigil::internal {
 namespace {
 
 constexpr int kPolishRetryInterval = 5;
+// rho_0 is at least this times the least-squares objective terms' mean
+// Gauss-Newton curvature (path energy: about 2 per coordinate).
+constexpr double kCurvatureRho = 1.0;
 
 double ObjectiveAt(const Problem& problem, const Trajectory& q,
                    const SolverOptions& options) {
@@ -75,6 +78,64 @@ void Admm::ExpandToStackedRows(std::vector<double>* z,
     std::copy_n(z_.begin() + from, count, z->begin() + to);
     std::copy_n(u_.begin() + from, count, u->begin() + to);
   }
+}
+
+// rho_0 = max(initial_rho / L^2, c_bar): L the agents' mean travel bound
+// in the problem's length unit (1 when unbounded), c_bar the mean diagonal
+// of J_r^T J_r of the least-squares objective terms at the initial guess
+// (the information objective has none: its clipped curvature blocks vary
+// too much between a straight line and a plan to set a scale).  rho weighs
+// squared lengths against the objective: a problem drawn in millimetres needs
+// 10^6 times the rho of the same problem in metres, and a stiff objective (path
+// energy, curvature ~2 per coordinate) needs a rho on its own scale.
+double Admm::StartingRho() {
+  if (starting_rho_ > 0.0) return starting_rho_;
+  double sum = 0.0;
+  int count = 0;
+  for (int a = 0; a < problem_.num_agents(); ++a) {
+    const double v = problem_.max_step(a);
+    if (std::isfinite(v) && v > 0.0) sum += v, ++count;
+  }
+  const double length = count > 0 ? sum / count : 1.0;
+  const double rho = std::max(options_.initial_rho / (length * length),
+                              kCurvatureRho * ObjectiveCurvatureScale());
+  starting_rho_ = std::isfinite(rho)
+                      ? std::clamp(rho, options_.min_rho, options_.max_rho)
+                      : options_.initial_rho;
+  return starting_rho_;
+}
+
+// The mean diagonal entry of J_r^T J_r at q_, J_r the Jacobian of the
+// least-squares objective terms' residuals (0 without any).
+double Admm::ObjectiveCurvatureScale() const {
+  const int n = layout_.num_variables();
+  if (n == 0) return 0.0;
+  double trace = 0.0;
+  StackedValues values;
+  jacobian_->Evaluate(q_, true, &values);
+  for (int g = 0; g < jacobian_->num_terms(); ++g) {
+    const auto& term = jacobian_->term(g);
+    if (term.function < num_constraints_) continue;
+    const double* block = values.jacobian.data() + term.block_begin;
+    for (int k = 0; k < term.rows * term.num_columns; ++k) {
+      trace += block[k] * block[k];
+    }
+  }
+  return trace / n;
+}
+
+// The verifier's violation of each constraint, in problem order (its
+// report lists the start/goal rows first).
+std::span<const double> Admm::ConstraintViolations() {
+  violations_.assign(num_constraints_, 0.0);
+  const size_t first = report_.constraints.size() >= violations_.size()
+                           ? report_.constraints.size() - violations_.size()
+                           : 0;
+  for (size_t c = 0;
+       c < violations_.size() && first + c < report_.constraints.size(); ++c) {
+    violations_[c] = report_.constraints[first + c].violation;
+  }
+  return violations_;
 }
 
 double Admm::RhoMean() const {
@@ -146,6 +207,7 @@ void Admm::RefreshTerms() {
 
 void Admm::InitializeDuals() {
   const int m = constraint_rows();
+  StartingRho();  // at the initial guess, warm start or not
   if (state_ != nullptr && !state_->empty()) {
     const bool sizes_match =
         static_cast<int>(state_->z.size()) == m &&
@@ -173,7 +235,7 @@ void Admm::InitializeDuals() {
     z_.resize(m);
     rows_->Project(w.data(), z_.data());
     u_.assign(m, 0.0);
-    rho_.assign(num_constraints_, options_.initial_rho);
+    rho_.assign(num_constraints_, StartingRho());
   }
   z_prev_ = z_;
   target_.resize(m);
@@ -277,11 +339,12 @@ Admm::Next Admm::Iterate(int k) {
                      q_step_.current().admm_values, layout_.num_variables(), z_,
                      z_prev_, u_, rho_, options_);
   report_ = Verify(problem_, q_);
+  if (report_.worst <= options_.feasibility_tolerance) polish_failed_ = false;
   RecordIteration(k);
   if (CheckConvergence(step) == Next::kStop) return Next::kStop;
   if (options_.detect_infeasibility && num_constraints_ > 0 &&
-      detector_.Record(*rows_, u_, rho_, residuals_.primal(),
-                       residuals_.primal_tolerance()) &&
+      detector_.Record(*rows_, q_step_.current().stacked,
+                       layout_.num_variables(), u_, rho_) &&
       report_.worst > options_.feasibility_tolerance) {
     Finish(SolverStatus::kInfeasible,
            "the duals of the constraints listed grow linearly while the "
@@ -297,8 +360,12 @@ Admm::Next Admm::Iterate(int k) {
     return Next::kStop;
   }
   if (k % options_.rho_update_interval == 0) {
-    AdaptPenalty(options_, residuals_, *rows_, &rho_, &u_, &previous_primal_,
-                 k);
+    // After a failed polish the residuals are within their tolerances but
+    // the plan is not feasible: the violated constraints' rho is raised.
+    AdaptPenalty(
+        options_, residuals_, *rows_, StartingRho(),
+        polish_failed_ ? ConstraintViolations() : std::span<const double>(),
+        &rho_, &u_, &previous_primal_, k);
   }
   RefreshTerms();
   return Next::kContinue;
@@ -333,7 +400,10 @@ Admm::Next Admm::CheckConvergence(const QStepResult& step) {
       summary_.iterations - last_polish_iteration_ < kPolishRetryInterval) {
     return Next::kContinue;
   }
-  if (!TryPolish()) return Next::kContinue;
+  if (!TryPolish()) {
+    polish_failed_ = true;
+    return Next::kContinue;
+  }
   Finish(SolverStatus::kConverged, level + "; polished to feasibility");
   return Next::kStop;
 }

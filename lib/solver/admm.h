@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,9 @@ class Admm {
   void Finish(SolverStatus status, const std::string& message);
   double Seconds() const;
   double RhoMean() const;
+  double StartingRho();
+  double ObjectiveCurvatureScale() const;
+  std::span<const double> ConstraintViolations();
   int constraint_rows() const;
 
   const SolverOptions& options_;
@@ -67,11 +71,14 @@ class Admm {
   InfeasibilityDetector detector_;
   Reachability reachability_;
   std::vector<double> z_, z_prev_, u_, rho_, target_, previous_primal_;
+  std::vector<double> violations_;  // verifier, per constraint
   Trajectory last_finite_;
   VerificationReport report_;
   int last_polish_iteration_ = -1000000;
   int acceptable_count_ = 0;
   bool finished_ = false;
+  double starting_rho_ = 0.0;   // computed once, at the first call
+  bool polish_failed_ = false;  // and infeasible since
 };
 
 }  // namespace vigil::internal

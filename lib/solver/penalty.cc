@@ -11,26 +11,34 @@ namespace {
 // 30 x 200 scaling test does; every 2, both converge.
 constexpr int kCheckInterval = 2;
 
-// The factor for a residual r (previous check: r_prev) and tolerance.
+// The factor for a residual r (previous check: r_prev) and tolerance;
+// `feasible`: the verifier sees the constraint within feasibility_tolerance.
 double Factor(const SolverOptions& options, double r, double r_prev,
-              double tolerance) {
-  if (r <= tolerance) return 1.0 / options.rho_tau;
+              double tolerance, bool feasible) {
+  if (r <= tolerance) return feasible ? 1.0 / options.rho_tau : options.rho_tau;
   return r > 0.5 * r_prev ? options.rho_tau : 1.0;
 }
 
 }  // namespace
 
 bool AdaptPenalty(const SolverOptions& options, const ResidualMeter& residuals,
-                  const AdmmConstraints& admm, std::vector<double>* rho,
+                  const AdmmConstraints& admm, double rho_floor,
+                  std::span<const double> violation, std::vector<double>* rho,
                   std::vector<double>* u, std::vector<double>* previous_primal,
                   int iteration) {
   const size_t n = rho->size();
+  const auto feasible = [&](size_t c) {
+    return c >= violation.size() ||
+           violation[c] <= options.feasibility_tolerance;
+  };
+  bool all_feasible = true;
+  for (size_t c = 0; c < n; ++c) all_feasible &= feasible(c);
   // Slot n holds the total's previous value.
   previous_primal->resize(n + 1, 0.0);
   if (!options.adaptive_rho || iteration % kCheckInterval != 0) return false;
   const double shared =
       Factor(options, residuals.primal(), (*previous_primal)[n],
-             residuals.primal_tolerance());
+             residuals.primal_tolerance(), all_feasible);
   (*previous_primal)[n] = residuals.primal();
   bool changed = false;
   for (size_t c = 0; c < n; ++c) {
@@ -38,12 +46,16 @@ bool AdaptPenalty(const SolverOptions& options, const ResidualMeter& residuals,
     const double factor =
         options.per_constraint_rho
             ? Factor(options, rc.primal, (*previous_primal)[c],
-                     rc.primal_tolerance)
+                     rc.primal_tolerance, feasible(c))
             : shared;
     (*previous_primal)[c] = rc.primal;
     const double old_rho = (*rho)[c];
-    const double new_rho =
-        std::clamp(old_rho * factor, options.min_rho, options.max_rho);
+    // A decrease stops at the starting rho: below it, a constraint that is
+    // satisfied now and then loses its stiffness and is broken again.
+    const double floor =
+        factor < 1.0 ? std::max(options.min_rho, rho_floor) : options.min_rho;
+    const double new_rho = std::clamp(std::max(old_rho * factor, floor),
+                                      options.min_rho, options.max_rho);
     if (new_rho == old_rho) continue;
     changed = true;
     (*rho)[c] = new_rho;

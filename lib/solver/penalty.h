@@ -15,17 +15,25 @@ namespace vigil::internal {
 // Every 2 iterations (a "check"), for each constraint c with primal
 // residual r_c = |w_c - z_c| and its tolerance:
 //   r_c above tolerance and r_c > r_c(previous check) / 2  ->  rho *= tau;
-//   r_c within tolerance                                    ->  rho /= tau;
-//   otherwise (violated but halving)                        ->  unchanged,
-// clamped to [min_rho, max_rho].  `previous_primal` holds r_c of the last
-// check (updated here).  With per_constraint_rho = false every constraint
-// takes the decision made on the totals.  The scaled duals u are
-// multiplied by rho_old / rho_new so that rho u is unchanged.  (The q-step
-// minimises over z too, so there is no ADMM dual residual to balance:
-// Boyd's residual-balancing rule does not apply, and rho_mu is unused.)
-// Returns true when some rho changed.
+//   r_c within tolerance at this check and the last one, verifier sees c
+//   feasible                                 ->  rho /= tau, not below
+//   rho_floor; r_c within tolerance now only                           ->
+//   unchanged; r_c within tolerance, verifier sees c violated          ->  rho
+//   *= tau; otherwise (violated but halving)                        ->
+//   unchanged,
+// clamped to [min_rho, max_rho].  `violation` holds the verifier's
+// violation of each constraint (empty: treated as feasible), passed after
+// a failed polish: the ADMM tolerance is far looser than
+// feasibility_tolerance, and ADMM must then close the gap itself.
+// `previous_primal` holds r_c of the last check (updated here).  With
+// per_constraint_rho = false every constraint takes the decision made on the
+// totals.  The scaled duals u are multiplied by rho_old / rho_new so that rho u
+// is unchanged.  (The q-step minimises over z too, so there is no ADMM dual
+// residual to balance: Boyd's residual-balancing rule does not apply, and
+// rho_mu is unused.) Returns true when some rho changed.
 bool AdaptPenalty(const SolverOptions& options, const ResidualMeter& residuals,
-                  const AdmmConstraints& admm, std::vector<double>* rho,
+                  const AdmmConstraints& admm, double rho_floor,
+                  std::span<const double> violation, std::vector<double>* rho,
                   std::vector<double>* u, std::vector<double>* previous_primal,
                   int iteration);
 

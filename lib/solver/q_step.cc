@@ -266,10 +266,29 @@ QStepResult QStepSolver::Run(std::span<const double> rho,
     ++result.iterations;
   }
   MarkCurrent(*q);
-  if (result.numerical_failure || result.stationary) return result;
-  result.gradient_norm = Norm(current_.gradient);
-  result.stationary = result.gradient_norm <= GradientTolerance();
+  if (result.numerical_failure) return result;
+  // Stationarity of the Lagrangian, not of F: the proximal term's gradient
+  // sigma (x - x_k) is left out, or a q-step that moved (the proximal term
+  // balancing the objective's pull) would look stationary.  A step that
+  // found no decrease at all (stalled at x_k) still counts.
+  const bool stalled_at_start = result.stationary && result.iterations == 0;
+  result.gradient_norm = LagrangianGradientNorm(*q);
+  result.stationary =
+      stalled_at_start || result.gradient_norm <= GradientTolerance();
   return result;
+}
+
+// |grad F - sigma (x - x_k)| at q, the current point.
+double QStepSolver::LagrangianGradientNorm(const Trajectory& q) const {
+  if (proximal_ == 0.0) return Norm(current_.gradient);
+  layout_.Gather(q, prox_x_.data());
+  double sq = 0.0;
+  for (size_t i = 0; i < prox_x_.size(); ++i) {
+    const double g =
+        current_.gradient[i] - proximal_ * (prox_x_[i] - start_x_[i]);
+    sq += g * g;
+  }
+  return std::sqrt(sq);
 }
 
 // One accepted Levenberg-Marquardt step, raising the damping after rejected

@@ -42,8 +42,10 @@ struct PointEvaluation {
 };
 
 struct QStepResult {
-  int iterations = 0;       // accepted steps
-  bool stationary = false;  // gradient small, or no decrease possible
+  int iterations = 0;  // accepted steps
+  // |grad f + sum_c rho_c J~_c^T e_c| (the proximal term left out) within
+  // tolerance at the end point, or no decrease possible from the start.
+  bool stationary = false;
   bool numerical_failure = false;
   double gradient_norm = 0.0;
   // |grad F| at the q-step's start (with the current u: the Lagrangian's
@@ -82,6 +84,7 @@ class QStepSolver {
   bool Step(std::span<const double> rho, std::span<const double> u,
             Trajectory* q, QStepResult* result);
   double GradientTolerance() const;
+  double LagrangianGradientNorm(const Trajectory& q) const;
   void EvaluatePoint(const Trajectory& q, bool derivatives,
                      PointEvaluation* out) const;
   void EvaluatePenalty(std::span<const double> rho, std::span<const double> u,

@@ -58,9 +58,9 @@ TEST(PaperExperiments, Test1TravelAndBoundsFromStraightLine) {
   const Outcome out = Test1(&problem);
   std::cout << "  authors' test 1: min 1.85 max 5.51 (objective 1.5606)\n";
   ExpectFeasible(problem, out);
-  // Quality, not only feasibility: within 5 % of the authors' saved
-  // objective (whose plan is 0.012 m over the travel bound).
-  EXPECT_LE(out.summary.final_objective, 1.05 * 1.5606);
+  // Quality, not only feasibility: at most the authors' saved objective
+  // (whose plan is 0.012 m over the travel bound; Vigil reaches 1.5373).
+  EXPECT_LE(out.summary.final_objective, 1.5606);
 }
 
 TEST(PaperExperiments, Test2BoxesAndMeetingFromTest1) {
@@ -69,9 +69,10 @@ TEST(PaperExperiments, Test2BoxesAndMeetingFromTest1) {
   // The authors' run with this window (seed_10x10_2Zone_1Observation).
   std::cout << "  authors' test 2: min 1.46 max 7.26 (objective 1.7963)\n";
   ExpectFeasible(problem, out);
-  // Within 10 % of the authors' saved objective (their plan is 0.019 m
-  // over the travel bound, and zones were checked at positions only).
-  EXPECT_LE(out.summary.final_objective, 1.10 * 1.7963);
+  // At most the authors' saved objective (their plan is 0.019 m over the
+  // travel bound, and zones were checked at positions only; Vigil reaches
+  // 1.7163, 1.7809 with the 0.1.x penalty rule).
+  EXPECT_LE(out.summary.final_objective, 1.7963);
 }
 
 TEST(PaperExperiments, Test3WaypointAndSecondMeetingFromTest2) {

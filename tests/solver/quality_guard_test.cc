@@ -33,12 +33,12 @@ TEST(QualityGuard, Generated3x40WithinReachOfIpopt) {
             << "\n  IPOPT (bench/ipopt): " << kIpoptObjective3x40 << "\n";
   ASSERT_EQ(summary.status, SolverStatus::kConverged) << summary.FullReport();
   EXPECT_LE(Verify(scenario.problem, q).worst, 1e-6);
-  // The straight line costs 3.918.  The bound is loose (this solver reaches
-  // 3.77, a local optimum of this nonconvex objective; IPOPT finds a better
-  // basin), but it fails when the solve stops at the straight line, as the
-  // acceptable-level stop without stationarity once did (3.80 after 81
-  // iterations with the objective still falling).
-  EXPECT_LE(summary.final_objective, 1.32 * kIpoptObjective3x40);
+  // The straight line costs 3.918; with initial_rho = 0.1 (0.1.x) the solve
+  // converged to the local optimum next to it, 3.77 = 1.31 x IPOPT's.  The
+  // penalty continuation (rho_0 = initial_rho / L^2, docs/algorithm.md)
+  // reaches 3.20 = 1.115 x; the bound fails if the solve falls back into
+  // that basin.
+  EXPECT_LE(summary.final_objective, 1.15 * kIpoptObjective3x40);
 }
 
 }  // namespace
