@@ -60,6 +60,11 @@ std::vector<ConvexZone> RandomBoxes(const Endpoints& ends, int count,
 }
 
 TEST(Scaling, ThirtyAgentsTwoHundredStepsConvergeFeasibly) {
+#if defined(__SANITIZE_ADDRESS__)
+  // About 380 iterations on 12 k variables: minutes at -O1 with ASan; the
+  // solver's code paths are covered by the smaller solve tests there.
+  GTEST_SKIP() << "too slow under ASan";
+#endif
   std::mt19937 rng(20260612);
   const Endpoints ends = RandomEndpoints(&rng);
   double longest = 0.0;
