@@ -1,12 +1,12 @@
 // Plan <-> JSON ("vigil-plan/1").
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "io/printable_text.h"
 #include "vigil/plan.h"
 
 namespace vigil {
@@ -88,50 +88,8 @@ Json SecureMeetingsJson(const std::vector<SecureMeeting>& meetings,
   return rows;
 }
 
-// Length of the well-formed UTF-8 sequence at text[i] (2 to 4 bytes), or 0.
-size_t Utf8Length(const std::string& text, size_t i) {
-  const auto c = static_cast<unsigned char>(text[i]);
-  const size_t n = c >= 0xc2 && c <= 0xdf   ? 2
-                   : c >= 0xe0 && c <= 0xef ? 3
-                   : c >= 0xf0 && c <= 0xf4 ? 4
-                                            : 0;
-  if (n == 0 || i + n > text.size()) return 0;
-  for (size_t k = 1; k < n; ++k) {
-    if ((static_cast<unsigned char>(text[i + k]) & 0xc0) != 0x80) return 0;
-  }
-  return n;
-}
-
-// Messages quote the file (names, values, the parser's last token): control
-// characters, C1 controls (U+0080..U+009F, e.g. CSI) and malformed UTF-8 are
-// escaped so that a message is one line that cannot drive a terminal.
-std::string Printable(const std::string& text) {
-  std::string out;
-  char escaped[8];
-  for (size_t i = 0; i < text.size();) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    const size_t n = c < 0x80 ? 1 : Utf8Length(text, i);
-    const unsigned next = n == 2 ? static_cast<unsigned char>(text[i + 1]) : 0;
-    if (n == 1 && c >= 0x20 && c != 0x7f) {
-      out += text[i];
-    } else if (c == '\n') {
-      out += "\\n";
-    } else if (n == 2 && c == 0xc2 && next < 0xa0) {  // C1 control
-      std::snprintf(escaped, sizeof(escaped), "\\u%04x", next);
-      out += escaped;
-    } else if (n > 1) {
-      out.append(text, i, n);
-    } else {  // C0 control, DEL or a byte of malformed UTF-8
-      std::snprintf(escaped, sizeof(escaped), "\\x%02x", c);
-      out += escaped;
-    }
-    i += n == 0 ? 1 : n;
-  }
-  return out;
-}
-
 [[noreturn]] void Reject(const std::string& message) {
-  throw PlanError(PlanError::Kind::kBadData, Printable(message));
+  throw PlanError(PlanError::Kind::kBadData, internal::PrintableText(message));
 }
 
 bool AllFinite(const std::vector<double>& values) {

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <set>
 #include <vector>
 
+#include "io/printable_text.h"
 #include "vigil/scenario.h"
 
 namespace vigil::internal {
@@ -46,29 +46,6 @@ std::string TypeName(const YAML::Node& node) {
   }
 }
 
-// Messages quote the input (keys, values, names): control bytes are
-// escaped so that a message stays one line of printable text whatever the
-// file holds (no raw newline, no terminal escape sequence).
-std::string Printable(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char ch : text) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (c < 0x20 || c == 0x7f) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof(escaped), "\\x%02x", c);
-      out += escaped;
-    } else {
-      out += ch;
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 std::string Where(const std::string& file, const YAML::Mark& mark) {
@@ -96,7 +73,7 @@ YamlField YamlField::Child(YAML::Node node, std::string path) const {
 void YamlField::FailAt(const YAML::Mark& mark, const std::string& what) const {
   const std::string field = path_.empty() ? "" : path_ + ": ";
   throw ScenarioError(ScenarioError::Kind::kBadData,
-                      Printable(Where(*file_, mark) + field + what));
+                      PrintableText(Where(*file_, mark) + field + what));
 }
 
 void YamlField::Fail(const std::string& what) const { FailAt(mark_, what); }

@@ -1,7 +1,9 @@
 vigil_add_test(io_test
   atomic_file_test.cc
   plan_audit_io_test.cc
+  plan_hostile_input_test.cc
   plan_io_test.cc
+  printable_text_test.cc
   render_audit_test.cc
   render_test.cc
   scenario_loader_test.cc

@@ -289,6 +289,27 @@ TEST(ScenarioLoader, YamlSyntaxErrorGivesTheLine) {
   }
 }
 
+TEST(ScenarioLoader, MessagesEscapeControlsQuotedFromTheFile) {
+  // A name carrying C1 CSI (U+009B, UTF-8 c2 9b), ESC and a tab: the message
+  // quotes it escaped, so the terminal sees text, not control sequences.
+  const std::string text = Plus(
+      "meetings: [{agents: [r1, \"r\xc2\x9b"
+      "2J\\e[1m\\t\"], distance: 0.1}]\n");
+  try {
+    ParseScenario(text, "s.yaml");
+    FAIL();
+  } catch (const ScenarioError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("unknown agent 'r\\u009b2J\\x1b[1m\\t'"),
+              std::string::npos)
+        << message;
+    for (const char c : message) {
+      const auto byte = static_cast<unsigned char>(c);
+      EXPECT_TRUE(byte >= 0x20 && byte != 0x7f && byte != 0x9b) << message;
+    }
+  }
+}
+
 TEST(ScenarioLoader, EmptyFileIsRejected) {
   EXPECT_THROW(ParseScenario("", "e.yaml"), ScenarioError);
   EXPECT_THROW(ParseScenario("# only a comment\n", "e.yaml"), ScenarioError);

@@ -123,5 +123,15 @@ TEST(ProblemTest, FindsTheInformationObjective) {
   EXPECT_EQ(p.information()->name(), "information");
 }
 
+// (horizon + 1) x dimension coordinates of one agent must fit an int (the
+// AddAgent check for n agents is the same test; it cannot be run without
+// allocating gigabytes for the first agent).
+TEST(ProblemTest, RejectsAHorizonBeyondIntIndices) {
+  EXPECT_THROW(Problem(2, 2147483647, 1.0), ProblemError);
+  EXPECT_THROW(Problem(2, 1073741823, 1.0), ProblemError);
+  EXPECT_THROW(Problem(3, 715827882, 1.0), ProblemError);
+  EXPECT_NO_THROW(Problem(2, 1073741822, 1.0));
+}
+
 }  // namespace
 }  // namespace vigil

@@ -1,0 +1,51 @@
+#include "io/printable_text.h"
+
+#include <cstdio>
+
+namespace vigil::internal {
+namespace {
+
+// Length of the well-formed UTF-8 sequence at text[i] (2 to 4 bytes), or 0.
+size_t Utf8Length(const std::string& text, size_t i) {
+  const auto c = static_cast<unsigned char>(text[i]);
+  const size_t n = c >= 0xc2 && c <= 0xdf   ? 2
+                   : c >= 0xe0 && c <= 0xef ? 3
+                   : c >= 0xf0 && c <= 0xf4 ? 4
+                                            : 0;
+  if (n == 0 || i + n > text.size()) return 0;
+  for (size_t k = 1; k < n; ++k) {
+    if ((static_cast<unsigned char>(text[i + k]) & 0xc0) != 0x80) return 0;
+  }
+  return n;
+}
+
+}  // namespace
+
+std::string PrintableText(const std::string& text) {
+  std::string out;
+  char escaped[8];
+  for (size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const size_t n = c < 0x80 ? 1 : Utf8Length(text, i);
+    const unsigned next = n == 2 ? static_cast<unsigned char>(text[i + 1]) : 0;
+    if (n == 1 && c >= 0x20 && c != 0x7f) {
+      out += text[i];
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (n == 2 && c == 0xc2 && next < 0xa0) {  // C1 control
+      std::snprintf(escaped, sizeof(escaped), "\\u%04x", next);
+      out += escaped;
+    } else if (n > 1) {
+      out.append(text, i, n);
+    } else {  // C0 control, DEL or a byte of malformed UTF-8
+      std::snprintf(escaped, sizeof(escaped), "\\x%02x", c);
+      out += escaped;
+    }
+    i += n == 0 ? 1 : n;
+  }
+  return out;
+}
+
+}  // namespace vigil::internal
