@@ -160,12 +160,19 @@ void Admm::BuildStructure() {
                                                 options_.num_threads);
   rows_ =
       std::make_unique<AdmmConstraints>(problem_, *jacobian_, reachability_);
-  normal_ = std::make_unique<NormalMatrix>(*jacobian_, layout_);
-  if (normal_->size() > 0) {
+  auto normal = std::make_unique<NormalMatrix>(*jacobian_, layout_);
+  // Appended terms often fall inside the existing pattern (a zone term
+  // on a segment whose positions are already coupled by travel terms):
+  // the symbolic factorisation is then still valid.
+  const bool same_pattern = normal_ &&
+                            normal->col_ptr() == normal_->col_ptr() &&
+                            normal->row_index() == normal_->row_index();
+  normal_ = std::move(normal);
+  if (normal_->size() > 0 && !same_pattern) {
     cholesky_.Analyze(normal_->size(), normal_->col_ptr().data(),
                       normal_->row_index().data());
   }
-  ++times_.num_analyses;
+  if (!same_pattern) ++times_.num_analyses;
   q_step_.Bind(jacobian_.get(), rows_.get(), normal_.get(), &cholesky_);
 }
 

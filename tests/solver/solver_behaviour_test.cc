@@ -302,6 +302,31 @@ TEST(Solve, ReanalysesWhenConstraintsAppendTerms) {
   EXPECT_LE(Verify(problem, q).worst, 1e-6);
 }
 
+TEST(Solve, SkipsReanalysisWhenAppendedTermsKeepThePattern) {
+  // Broad-phase zone terms couple positions j and j + 1 of one agent, which
+  // the travel terms already couple: the structure is rebuilt, the
+  // symbolic factorisation kept.
+  Problem problem(2, 20, 0.6);
+  problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(8, 0)));
+  ZoneOptions zone;
+  zone.all_terms_up_to = ZoneOptions::kBroadPhase;
+  // The straight line (y = 0) is beyond the broad phase's reach of the box
+  // (2 x 0.4 m); the waypoint pulls the path to within it mid-solve.
+  ZoneConstraint& box = problem.AddZone(
+      "box", ConvexZone::Box(Eigen::Vector2d(3, 1.5), Eigen::Vector2d(5, 2.5)),
+      zone);
+  problem.AddWaypoint("w", Eigen::Vector2d(4, 1.2), 0.05, StepWindow{0, 20});
+  testing::AddPathEnergy(&problem);
+  Trajectory q = problem.StraightLine();
+  ASSERT_FALSE(box.UpdateTerms(q));  // no term at the straight line
+  SolverSummary summary;
+  Solve(SolverOptions(), &problem, &q, &summary);
+  EXPECT_EQ(summary.status, SolverStatus::kConverged) << summary.FullReport();
+  EXPECT_GT(box.num_terms(), 0);
+  EXPECT_EQ(summary.num_analyses, 1);
+  EXPECT_LE(Verify(problem, q).worst, 1e-6);
+}
+
 TEST(ToString, NamesEveryStatus) {
   EXPECT_STREQ(ToString(SolverStatus::kConverged), "CONVERGED");
   EXPECT_STREQ(ToString(SolverStatus::kInfeasible), "INFEASIBLE");
