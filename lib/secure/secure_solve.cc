@@ -199,9 +199,12 @@ void SecureSolve(const SolverOptions& options,
   const int half_width =
       secure.method == SecureMethod::kBoth ? 0 : secure.window_half_width;
   if (secure.method == SecureMethod::kReach) {
+    const int before = problem->num_constraints();
     AddReachSets(observation, zones, secure.reach_margin, tolerance, false, *q,
                  problem, &summary->reach_constraints);
-    *current = SolverState{};  // the layout changed before any solve
+    // A warm state given for the problem as it was gets the new rows.
+    internal::ExtendSolverState(*problem, before, *q,
+                                ColdStartRho(options, *problem), current);
   }
   int counter = 0;
   for (;;) {
