@@ -129,13 +129,13 @@ double InfeasibilityDetector::Stationarity(const AdmmConstraints& admm,
                                            std::span<const double> u,
                                            std::span<const double> rho) {
   const int rows = admm.num_rows();
-  violation_.resize(rows);
+  row_growth_.resize(rows);
   for (int c = 0; c < admm.num_constraints(); ++c) {
     for (int r = admm.row_begin(c); r < admm.row_end(c); ++r) {
-      violation_[r] = rho[c] * u[r] - y_start_[r];
+      row_growth_[r] = rho[c] * u[r] - y_start_[r];
     }
   }
-  if (!(Norm(violation_) > 0.0)) return 1.0;  // no growth
+  if (!(Norm(row_growth_) > 0.0)) return 1.0;  // no growth
   auto pull = [&](const std::vector<double>& weighted) {
     pull_.assign(num_variables, 0.0);
     for (int c = 0; c < admm.num_constraints(); ++c) {
@@ -143,7 +143,7 @@ double InfeasibilityDetector::Stationarity(const AdmmConstraints& admm,
     }
     return Norm(pull_);
   };
-  const double net = pull(violation_);
+  const double net = pull(row_growth_);
   // The Jacobian's RMS row norm |J~|_F / sqrt(m), estimated with random
   // signs (E |J~^T s|^2 = |J~|_F^2): the pull one unit of dual growth
   // exerts on a typical row.
@@ -156,7 +156,7 @@ double InfeasibilityDetector::Stationarity(const AdmmConstraints& admm,
   }
   const double typical = std::sqrt(frobenius_sq / rows);
   if (!(typical > 0.0)) return 0.0;  // nothing can move any row
-  return net / (Norm(violation_) * typical);
+  return net / (Norm(row_growth_) * typical);
 }
 
 std::vector<int> InfeasibilityDetector::Conflict(

@@ -129,7 +129,7 @@ class InfeasibilityDetector {
       growth_, dual_growth_;
   std::vector<unsigned char> at_max_;     // rho_c at max_rho all window long
   std::vector<unsigned char> unchanged_;  // g_c within kUnchanged
-  std::vector<double> violation_, pull_, scratch_;
+  std::vector<double> row_growth_, pull_, scratch_;  // dy per row, J~^T dy
   std::vector<int> at_fault_;
 };
 
