@@ -544,11 +544,28 @@ void Admm::Finish(SolverStatus status, const std::string& message) {
 }  // namespace vigil::internal
 
 namespace vigil {
+namespace {
+
+// Constraints append terms for the start (separation pairs, broad phases)
+// before the first structure is built; they belong in the estimate.  Bad
+// shapes and non-finite starts are left for Admm::Run to report.
+void AppendStartTerms(Problem* problem, const Trajectory& trajectory) {
+  if (!trajectory.SameShape(problem->NewTrajectory())) return;
+  Trajectory start = trajectory;
+  problem->ApplyFixedPositions(&start);
+  if (!internal::AllFinite(start.data())) return;
+  for (int c = 0; c < problem->num_constraints(); ++c) {
+    problem->mutable_constraint(c).UpdateTerms(start);
+  }
+}
+
+}  // namespace
 
 void Solve(const SolverOptions& options, Problem* problem,
            Trajectory* trajectory, SolverSummary* summary, SolverState* state) {
   if (options.max_memory_bytes > 0.0 && options.Validate().empty()) {
     // Refuse before the solver's working set exists.
+    AppendStartTerms(problem, *trajectory);
     const MemoryEstimate need = EstimateMemory(*problem, options);
     if (static_cast<double>(need.total) > options.max_memory_bytes) {
       *summary = SolverSummary();

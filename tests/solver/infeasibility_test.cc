@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "solver_test_problems.h"
+#include "vigil/memory_estimate.h"
 
 namespace vigil {
 namespace {
@@ -232,6 +233,45 @@ TEST(MemoryLimit, RefusesAboveTheLimitAndSolvesBelowIt) {
 
   options.max_memory_bytes = -1;
   EXPECT_NE(options.Validate().find("max_memory_bytes"), std::string::npos);
+}
+
+// 225 agents 0.6 m apart with a 0.5 m separation: the separation pairs are
+// terms the constraint appends for the start, which the estimate must count
+// (without them it is about 3x low).  A limit between the estimates before
+// and after those terms must refuse.
+Problem CrowdedProblem() {
+  const int side = 15;
+  Problem problem(2, 100, 0.1);
+  for (int i = 0; i < side; ++i) {
+    for (int k = 0; k < side; ++k) {
+      problem.AddAgent(
+          MakeAgent(std::string("a").append(std::to_string(i * side + k)),
+                    {0.6 * i, 0.6 * k}, Eigen::Vector2d(0.6 * i + 5, 0.6 * k)));
+    }
+  }
+  problem.AddSeparation("separation", 0.5);
+  return problem;
+}
+
+TEST(MemoryLimit, CountsTheTermsAppendedForTheStart) {
+  SolverOptions options;
+  options.max_iterations = 1;
+  Problem unrefreshed = CrowdedProblem();
+  const MemoryEstimate before = EstimateMemory(unrefreshed, options);
+  Problem problem = CrowdedProblem();
+  Trajectory q = problem.StraightLine();
+  for (int c = 0; c < problem.num_constraints(); ++c) {
+    problem.mutable_constraint(c).UpdateTerms(q);
+  }
+  const MemoryEstimate after = EstimateMemory(problem, options);
+  ASSERT_GT(after.total, 2 * before.total);
+
+  Problem fresh = CrowdedProblem();
+  options.max_memory_bytes =
+      0.5 * static_cast<double>(before.total + after.total);
+  SolverSummary summary;
+  Solve(options, &fresh, &q, &summary);
+  EXPECT_EQ(summary.status, SolverStatus::kMemoryLimit) << summary.message;
 }
 
 }  // namespace
