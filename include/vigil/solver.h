@@ -120,9 +120,10 @@ struct SolverOptions {
   // Infeasibility detection: over each window of iterations, the
   // rho-weighted mean primal residual of each constraint (the growth of its
   // unscaled dual rho u per unit of rho, metres for the built-ins).  When
-  // the total primal residual did not halve over the window and some
-  // constraint's figure exceeds the threshold, the solve stops with
-  // kInfeasible naming those constraints.  The first window is not judged.
+  // some constraint's figure stays above the threshold while the growing
+  // duals cancel each other's pull on the variables (a unit-free test,
+  // docs/algorithm.md), the solve stops with kInfeasible naming the
+  // constraints whose duals grow.  The first window is not judged.
   bool detect_infeasibility = true;
   int infeasibility_window = 50;
   double infeasibility_threshold = 1e-2;
