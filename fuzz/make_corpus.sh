@@ -17,4 +17,5 @@ cp "$src"/fuzz/regressions/solver_options/* "$corpus"/solver_options/ \
 # Scenarios that load without an initial plan (test3 needs test2's plan).
 ASAN_OPTIONS=detect_leaks=0 "$seed_plans" "$corpus"/plan \
   "$src"/scenarios/paper/test1.yaml "$src"/scenarios/examples/small.json \
-  "$src"/scenarios/examples/drones-3d.yaml >/dev/null
+  "$src"/scenarios/examples/drones-3d.yaml \
+  "$src"/scenarios/security/patrol.yaml >/dev/null

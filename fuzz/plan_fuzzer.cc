@@ -17,8 +17,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data,
     plan = vigil::PlanFromJson(text, "fuzz.json");
   } catch (const vigil::PlanError& error) {
     const std::string message = error.what();
-    if (message.empty() || message.find('\n') != std::string::npos) {
-      std::abort();  // messages are one non-empty line
+    if (message.empty()) std::abort();
+    for (const char c : message) {
+      const auto byte = static_cast<unsigned char>(c);
+      // One printable line: no C0 control (newline included), no DEL.
+      if (byte < 0x20 || byte == 0x7f) std::abort();
     }
     return 0;
   }

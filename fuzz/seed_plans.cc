@@ -1,13 +1,37 @@
 // Writes seed plans for fuzz_plan: each scenario given is solved briefly
 // (a plan with solver state and violations) and written as
 // <out>/<scenario name>.plan.json; the straight-line start too, as a plan
-// without solver state.  Usage: fuzz_seed_plans OUT_DIR SCENARIO...
+// without solver state.  A scenario with an observation model is also
+// solved with --secure's SecureSolve, so that the seeds carry the plan
+// file's `audit` and `secure_meetings` sections.
+// Usage: fuzz_seed_plans OUT_DIR SCENARIO...
 #include <exception>
 #include <filesystem>
 #include <iostream>
 
 #include "vigil/plan.h"
 #include "vigil/scenario.h"
+#include "vigil/secure_solve.h"
+
+namespace {
+
+void WriteSecurePlan(const char* path, const std::filesystem::path& out) {
+  vigil::Scenario s = vigil::LoadScenario(path);
+  vigil::Trajectory q = s.problem.StraightLine();
+  vigil::SecureSolveOptions secure;
+  secure.budget = 2;
+  vigil::SecureSolveSummary result;
+  vigil::SolverState state;
+  vigil::SecureSolve(s.solver, *s.observation, s.protected_zones, secure,
+                     &s.problem, &q, &result, &state);
+  vigil::Plan plan =
+      vigil::MakePlan(s.name, s.dt, s.problem, q, &result.solver, &state);
+  plan.audit = result.audit;
+  plan.secure_meetings = result.meetings;
+  vigil::WritePlan(plan, out / (s.name + ".secure.plan.json"));
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
@@ -18,6 +42,7 @@ int main(int argc, char** argv) {
   for (int i = 2; i < argc; ++i) {
     try {
       vigil::Scenario s = vigil::LoadScenario(argv[i]);
+      if (s.observation) WriteSecurePlan(argv[i], out);
       vigil::Trajectory q = s.problem.StraightLine();
       vigil::WritePlan(
           vigil::MakePlan(s.name, s.dt, s.problem, q, nullptr, nullptr),
