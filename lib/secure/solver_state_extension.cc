@@ -3,6 +3,8 @@
 
 #include <vector>
 
+#include "solver/admm_constraints.h"
+
 namespace vigil::internal {
 namespace {
 
@@ -29,12 +31,6 @@ void AppendProjectedValues(const Constraint& constraint, const Trajectory& q,
 
 }  // namespace
 
-int AdmmRows(const Constraint& constraint) {
-  return dynamic_cast<const SeparableConstraint*>(&constraint) != nullptr
-             ? constraint.num_rows()
-             : 1;
-}
-
 bool ExtendSolverState(const Problem& problem, int old_constraints,
                        const Trajectory& q, double initial_rho,
                        SolverState* state) {
@@ -49,7 +45,7 @@ bool ExtendSolverState(const Problem& problem, int old_constraints,
   }
   for (int c = old_constraints; c < problem.num_constraints(); ++c) {
     const Constraint& constraint = problem.constraint(c);
-    if (dynamic_cast<const SeparableConstraint*>(&constraint) == nullptr) {
+    if (EntersAsScalarRow(constraint)) {
       state->z.push_back(0.0);  // P((-inf, 0]) of a distance >= 0
     } else {
       AppendProjectedValues(constraint, q, &state->z);

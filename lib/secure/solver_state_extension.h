@@ -1,7 +1,7 @@
 // Carrying the ADMM state over when constraints are appended to a problem
 // (SecureSolve's re-solves after it adds meetings or reach-set constraints).
 //
-// The solver's layout (lib/solver/admm_constraints.h, solver.h
+// The solver's layout (lib/solver/admm_constraints.h: AdmmRows, solver.h
 // SolverState): rows of constraint c are contiguous, in constraint order; a
 // SeparableConstraint has num_rows() rows (D_c itself), any other
 // constraint (a union: meetings, waypoints) one scalar row, its distance to
@@ -15,9 +15,6 @@
 #include "vigil/trajectory.h"
 
 namespace vigil::internal {
-
-// ADMM rows of one constraint in the layout above.
-int AdmmRows(const Constraint& constraint);
 
 // `state` came from a solve of `problem`'s first `old_constraints`
 // constraints.  Appends fresh rows for the others, as the solver starts its

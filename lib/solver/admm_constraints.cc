@@ -5,6 +5,14 @@
 
 namespace vigil::internal {
 
+bool EntersAsScalarRow(const Constraint& constraint) {
+  return dynamic_cast<const SeparableConstraint*>(&constraint) == nullptr;
+}
+
+int AdmmRows(const Constraint& constraint) {
+  return EntersAsScalarRow(constraint) ? 1 : constraint.num_rows();
+}
+
 AdmmConstraints::AdmmConstraints(const Problem& problem,
                                  const StackedJacobian& jacobian,
                                  const Reachability& reachability)
@@ -12,11 +20,9 @@ AdmmConstraints::AdmmConstraints(const Problem& problem,
   int widest = 0;
   for (int c = 0; c < problem.num_constraints(); ++c) {
     const Constraint& constraint = problem.constraint(c);
-    const bool scalar =
-        dynamic_cast<const SeparableConstraint*>(&constraint) == nullptr;
+    const bool scalar = EntersAsScalarRow(constraint);
     scalar_.push_back(scalar ? 1 : 0);
-    row_begin_.push_back(row_begin_.back() +
-                         (scalar ? 1 : constraint.num_rows()));
+    row_begin_.push_back(row_begin_.back() + AdmmRows(constraint));
     if (scalar) widest = std::max(widest, constraint.num_rows());
   }
   projection_.resize(widest);

@@ -29,6 +29,12 @@
 
 namespace vigil::internal {
 
+// The row layout, shared with callers that build SolverStates: a constraint
+// that is not separable (a union: meetings, waypoints) enters as one scalar
+// row; a separable one with its num_rows() rows.
+bool EntersAsScalarRow(const Constraint& constraint);
+int AdmmRows(const Constraint& constraint);
+
 class AdmmConstraints {
  public:
   // Functions [0, problem.num_constraints()) of `jacobian` are the

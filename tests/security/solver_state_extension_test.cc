@@ -6,6 +6,7 @@
 
 #include <algorithm>
 
+#include "solver/admm_constraints.h"
 #include "vigil/reach_set_constraint.h"
 
 namespace vigil {
