@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <ostream>
 
 #include "solver/penalty.h"
@@ -209,7 +208,7 @@ void Admm::RefreshTerms() {
   u_ = std::move(u);
   z_prev_ = z_;
   target_.resize(z_.size());
-  detector_.Reset(*rows_, u_, rho_, residuals_.primal());
+  detector_.Reset(*rows_, u_, rho_);
 }
 
 void Admm::InitializeDuals() {
@@ -246,7 +245,7 @@ void Admm::InitializeDuals() {
   }
   z_prev_ = z_;
   target_.resize(m);
-  detector_.Reset(*rows_, u_, rho_, std::numeric_limits<double>::infinity());
+  detector_.Reset(*rows_, u_, rho_);
 }
 
 void Admm::UpdateDuals() {

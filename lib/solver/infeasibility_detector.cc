@@ -33,8 +33,7 @@ double Norm(const std::vector<double>& v) {
 
 void InfeasibilityDetector::Reset(const AdmmConstraints& admm,
                                   std::span<const double> u,
-                                  std::span<const double> rho,
-                                  double /*primal*/) {
+                                  std::span<const double> rho) {
   const int num_constraints = admm.num_constraints();
   y_start_.resize(u.size());
   for (int c = 0; c < num_constraints; ++c) {

@@ -72,9 +72,9 @@ class InfeasibilityDetector {
         max_rho_(max_rho) {}
 
   // Starts a new window from the current duals (after a structure change
-  // too: rows were appended).  `primal` is not used (kept for callers).
+  // too: rows were appended).
   void Reset(const AdmmConstraints& admm, std::span<const double> u,
-             std::span<const double> rho, double primal = 0.0);
+             std::span<const double> rho);
 
   // Records one iteration: u after its update (before any rho change), the
   // rho it used, and the evaluation at the new q (`values` transformed, w
