@@ -5,6 +5,8 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "bench_problems.h"
@@ -143,19 +145,36 @@ long PeakRssMegabytes() {
   return usage.ru_maxrss / 1024;
 }
 
+// The scenario's solver options, with time_limit_seconds (wall clock) from
+// $VIGIL_BENCH_TIME_LIMIT when that is set: the largest sizes need a cap.
+SolverOptions CompleteSolveOptions(const BenchProblem& p) {
+  SolverOptions options = p.scenario.solver;
+  if (const char* limit = std::getenv("VIGIL_BENCH_TIME_LIMIT")) {
+    options.time_limit_seconds = std::strtod(limit, nullptr);
+  }
+  return options;
+}
+
 void BM_CompleteSolve(benchmark::State& state) {
   BenchProblem& p = GetProblem(state.range(0), state.range(1));
+  const SolverOptions options = CompleteSolveOptions(p);
   SolverSummary summary;
   double worst = 0.0;
   for (auto _ : state) {
     Trajectory q = p.straight;
-    Solve(p.scenario.solver, &p.scenario.problem, &q, &summary);
+    Solve(options, &p.scenario.problem, &q, &summary);
     worst = Verify(p.scenario.problem, q).worst;
   }
   state.counters["iterations"] = summary.iterations;
+  state.counters["inner_iterations"] = summary.inner_iterations;
   state.counters["converged"] = summary.status == SolverStatus::kConverged;
   state.counters["worst_violation"] = worst;
+  state.counters["objective"] = summary.final_objective;
+  state.counters["initial_objective"] = summary.initial_objective;
+  state.counters["analyses"] = summary.num_analyses;
+  state.counters["factorizations"] = summary.num_factorizations;
   state.counters["peak_rss_mb"] = static_cast<double>(PeakRssMegabytes());
+  state.SetLabel(std::string(ToString(summary.status)));
 }
 
 #define VIGIL_SIZES             \

@@ -25,22 +25,37 @@ LABELS = {
 
 
 def load(paths):
+    """The iteration runs of every file (aggregates such as _mean dropped)."""
     runs = []
     for path in paths:
         with open(path) as f:
-            runs.extend(json.load(f)["benchmarks"])
+            runs.extend(r for r in json.load(f)["benchmarks"]
+                        if r.get("run_type", "iteration") == "iteration")
     return runs
 
 
+def median(values):
+    values = sorted(values)
+    mid = len(values) // 2
+    return values[mid] if len(values) % 2 else 0.5 * (values[mid - 1] +
+                                                       values[mid])
+
+
 def scaling_series(runs):
-    series = {}
+    """name -> [(agent-steps, CPU ns per agent-step)], the median of the
+    runs of a size when it was measured several times (repetitions or
+    several files)."""
+    samples = {}
     for run in runs:
         match = SIZE.match(run["name"])
         if not match or "s_per_agent_step" not in run:
             continue
         name, agents, steps = match.group(1), int(match.group(2)), int(match.group(3))
-        series.setdefault(name, []).append(
-            (agents * steps, run["s_per_agent_step"] * 1e9, agents, steps))
+        samples.setdefault((name, agents * steps), []).append(
+            run["s_per_agent_step"] * 1e9)
+    series = {}
+    for (name, agent_steps), values in samples.items():
+        series.setdefault(name, []).append((agent_steps, median(values)))
     return {k: sorted(v) for k, v in series.items()}
 
 
@@ -53,7 +68,7 @@ def plot_scaling(series, out_dir):
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("agents x steps")
-    ax.set_ylabel("time per agent-step [ns]")
+    ax.set_ylabel("CPU time per agent-step [ns]")
     ax.set_title("Cost per agent-step (flat = linear scaling)")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
