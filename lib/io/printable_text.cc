@@ -6,6 +6,9 @@ namespace vigil::internal {
 namespace {
 
 // Length of the well-formed UTF-8 sequence at text[i] (2 to 4 bytes), or 0.
+// The second byte's range excludes overlong forms (E0 80..9F, F0 80..8F:
+// E0 80 9B would be ESC), UTF-16 surrogates (ED A0..BF) and code points
+// beyond U+10FFFF (F4 90..BF), as RFC 3629's table does.
 size_t Utf8Length(const std::string& text, size_t i) {
   const auto c = static_cast<unsigned char>(text[i]);
   const size_t n = c >= 0xc2 && c <= 0xdf   ? 2
@@ -16,7 +19,10 @@ size_t Utf8Length(const std::string& text, size_t i) {
   for (size_t k = 1; k < n; ++k) {
     if ((static_cast<unsigned char>(text[i + k]) & 0xc0) != 0x80) return 0;
   }
-  return n;
+  const auto second = static_cast<unsigned char>(text[i + 1]);
+  const unsigned lo = c == 0xe0 ? 0xa0 : c == 0xf0 ? 0x90 : 0x80;
+  const unsigned hi = c == 0xed ? 0x9f : c == 0xf4 ? 0x8f : 0xbf;
+  return second >= lo && second <= hi ? n : 0;
 }
 
 }  // namespace

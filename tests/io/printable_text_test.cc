@@ -31,6 +31,20 @@ TEST(PrintableText, EscapesBytesOfMalformedUtf8) {
   EXPECT_EQ(PrintableText("\xc0\xaf"), "\\xc0\\xaf");
 }
 
+TEST(PrintableText, EscapesOverlongSurrogateAndOutOfRangeSequences) {
+  // E0 80 9B is an overlong ESC; ED A0 80 a UTF-16 surrogate; F4 90 80 80
+  // is beyond U+10FFFF; F0 8F BF BF an overlong U+FFFF.  All passed raw.
+  EXPECT_EQ(PrintableText("\xe0\x80\x9b[2J"), "\\xe0\\x80\\x9b[2J");
+  EXPECT_EQ(PrintableText("\xed\xa0\x80"), "\\xed\\xa0\\x80");
+  EXPECT_EQ(PrintableText("\xf4\x90\x80\x80"), "\\xf4\\x90\\x80\\x80");
+  EXPECT_EQ(PrintableText("\xf0\x8f\xbf\xbf"), "\\xf0\\x8f\\xbf\\xbf");
+  // The edges of the valid ranges still pass.
+  for (const char* ok : {"\xe0\xa0\x80", "\xed\x9f\xbf", "\xf0\x90\x80\x80",
+                         "\xf4\x8f\xbf\xbf"}) {
+    EXPECT_EQ(PrintableText(ok), ok);
+  }
+}
+
 TEST(PrintableText, KeepsPrintableAsciiAndWellFormedUtf8) {
   const std::string text = "zone \xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80 [1, 2]";
   EXPECT_EQ(PrintableText(text), text);
