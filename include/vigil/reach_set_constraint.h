@@ -84,8 +84,11 @@ std::vector<std::vector<int>> ScheduledObservations(
 
 // Adds a ReachSetConstraint named "<prefix>/<agent name>/<t1>-<t2>" for
 // every gap (t1, t2) between consecutive scheduled observations of every
-// agent that has no constraint of that name yet, against `zones`; returns
-// the constraints added (in agent, then step order).  Gaps before the first
+// agent that has no reach set of that name on that gap yet (a repeated
+// call adds nothing), against `zones`; returns the constraints added (in
+// agent, then step order).  Throws ProblemError when another constraint
+// (a meeting, a reach set of another gap) holds the name: skipping it would
+// leave the gap unguarded.  Gaps before the first
 // or after the last scheduled observation (start or goal not a checkpoint)
 // are open and not covered.  Throws ProblemError for an invalid margin or
 // zone dimension.

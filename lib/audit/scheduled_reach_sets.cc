@@ -14,6 +14,27 @@ void SortUnique(std::vector<int>* steps) {
   steps->erase(std::unique(steps->begin(), steps->end()), steps->end());
 }
 
+// True when `problem` already has the reach set `name` of agent's gap
+// (from, to) (a repeated call); throws when another constraint holds the
+// name, since skipping it would leave the gap unguarded.
+bool HasGapReachSet(const Problem& problem, const std::string& name, int agent,
+                    int from, int to) {
+  const Constraint* existing = problem.FindConstraint(name);
+  if (existing == nullptr) return false;
+  const auto* reach = dynamic_cast<const ReachSetConstraint*>(existing);
+  if (reach == nullptr || reach->agent() != agent ||
+      reach->step_from() != from || reach->step_to() != to) {
+    throw ProblemError(
+        std::string("reach constraint '")
+            .append(name)
+            .append("': the name is taken by a constraint of "
+                    "type '")
+            .append(existing->type())
+            .append("' that does not guard this gap; rename it"));
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<std::vector<int>> ScheduledObservations(
@@ -51,7 +72,7 @@ std::vector<ReachSetConstraint*> AddScheduledReachSets(
       const int from = steps[a][i - 1], to = steps[a][i];
       const std::string name = prefix + "/" + problem->agent(a).name + "/" +
                                std::to_string(from) + "-" + std::to_string(to);
-      if (problem->FindConstraint(name) != nullptr) continue;
+      if (HasGapReachSet(*problem, name, a, from, to)) continue;
       added.push_back(
           &AddReachSetConstraint(problem, name, a, from, to, zones, margin));
     }

@@ -514,6 +514,15 @@ void Loader::ReadReachEntry(const YamlField& entry,
 void Loader::ReadReachSets(const ObservationModel& model, double tolerance,
                            Problem* problem) const {
   const YamlField observation = root_["observation"];
+  // "enforce:" without a value must not read as absent: that would plan
+  // without the reach sets the file asks for.
+  if (observation["enforce"].present_but_null()) {
+    observation["enforce"].Fail(
+        "expected a mapping, got no value (enforce: {} for the defaults)");
+  }
+  if (observation["reach"].present_but_null()) {
+    observation["reach"].Fail("expected a list of gaps, got no value");
+  }
   for (const char* key : {"enforce", "reach"}) {
     if (observation.Has(key) && protected_zones_.empty()) {
       observation[key].Fail(

@@ -25,6 +25,9 @@ class YamlField {
   const std::string& path() const { return path_; }
   // Present and not null.
   bool exists() const { return node_.IsDefined() && !node_.IsNull(); }
+  // Present without a value ("key:" or "key: null"), which exists() treats
+  // as absent.
+  bool present_but_null() const { return node_.IsDefined() && node_.IsNull(); }
 
   // Throws ScenarioError: "<file>:<line>:<col>: <path>: <what>".
   [[noreturn]] void Fail(const std::string& what) const;

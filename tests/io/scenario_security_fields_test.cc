@@ -196,6 +196,12 @@ TEST(ScenarioReachSets, BadValuesAreRejectedWithTheFieldPath) {
        "observation.enforce.zones[1]", "given twice"},
       {"NoZones", both + "enforce: {zones: []}}", "observation.enforce.zones",
        "at least one"},
+      // Without a value the key read as absent: no reach sets, silently.
+      {"NullEnforce", both + "enforce: null}", "observation.enforce",
+       "got no value"},
+      {"EmptyEnforce", both + "enforce: }", "observation.enforce",
+       "enforce: {} for the defaults"},
+      {"NullReach", both + "reach: ~}", "observation.reach", "got no value"},
       {"OpenGaps", "{distance: 1, checkpoints: [start], enforce: {}}",
        "observation.enforce", "needs checkpoints [start, goal]"},
       {"UnknownAgent", both + "reach: [{agent: r9, from: 0, to: 4}]}",
@@ -241,6 +247,43 @@ TEST(ScenarioReachSets, BadValuesAreRejectedWithTheFieldPath) {
       EXPECT_NE(message.find(c.what), std::string::npos) << message;
     }
   }
+}
+
+// A meeting named like the reach set of a gap: enforce used to skip the
+// name as if the gap were guarded, leaving r1's gap 0-4 unconstrained.
+TEST(ScenarioReachSets, EnforceRejectsItsNameTakenByAnotherConstraint) {
+  const std::string scenario = Plus(
+      "obstacles:\n"
+      "  - {name: vault, box: {min: [1, 3], max: [2, 4]}, protected: true}\n"
+      "meetings:\n"
+      "  - {name: enforce/r1/0-4, agents: [r1, r2], window: [4, 4], "
+      "distance: 0.8}\n"
+      "observation: {distance: 1, checkpoints: [start, goal], enforce: {}}\n");
+  try {
+    const Scenario s = ParseScenario(scenario, "s.yaml");
+    ADD_FAILURE() << "accepted; reach sets: " << ReachNames(s).size();
+  } catch (const ScenarioError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find(": observation.enforce: "), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("'enforce/r1/0-4'"), std::string::npos) << message;
+    EXPECT_NE(message.find("type 'meeting'"), std::string::npos) << message;
+  }
+}
+
+// Loading applies enforce once; a second AddScheduledReachSets with the
+// same prefix finds every gap guarded and adds nothing.
+TEST(ScenarioReachSets, EnforceTwiceAddsNothing) {
+  Scenario s = ParseScenario(
+      Secured("{distance: 1, checkpoints: [start, goal], enforce: {}}"),
+      "s.yaml");
+  const size_t before = ReachNames(s).size();
+  ASSERT_EQ(before, 4u);
+  EXPECT_TRUE(AddScheduledReachSets(&s.problem, *s.observation,
+                                    s.protected_zones, 0.05,
+                                    s.solver.feasibility_tolerance, "enforce")
+                  .empty());
+  EXPECT_EQ(ReachNames(s).size(), before);
 }
 
 TEST(ScenarioReachSets, NeedProtectedZones) {
