@@ -119,8 +119,9 @@ struct SecureSolveSummary {
 // constraints are left to the solver); its window is t +- window_half_width
 // inside the gap.  Open gaps (before the first or after the last observation)
 // are split near their open end.  Stops at once when a solve does not converge
-// (summary->solver says why).  Throws ProblemError for invalid options or
-// observation model.
+// (summary->solver says why).  Throws ProblemError for invalid options,
+// observation model (distance not finite and > 0) or protected zones (of
+// another dimension), before it solves or changes anything.
 void SecureSolve(const SolverOptions& options,
                  const ObservationModel& observation,
                  const std::vector<ProtectedZone>& zones,

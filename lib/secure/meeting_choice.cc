@@ -128,7 +128,8 @@ bool CanMeetAt(const Problem& problem, const Trajectory& q, int a, int b, int t,
   return CanMeetAt(MeetingReach(problem), problem, q, a, b, t, distance);
 }
 
-std::optional<MeetingChoice> ChooseMeeting(const Problem& problem,
+std::optional<MeetingChoice> ChooseMeeting(const MeetingReach& reach,
+                                           const Problem& problem,
                                            const Trajectory& q, const Gap& gap,
                                            double distance,
                                            int window_half_width) {
@@ -136,7 +137,6 @@ std::optional<MeetingChoice> ChooseMeeting(const Problem& problem,
   steps.candidates = Clamp(steps.candidates, steps.allowed);
   if (steps.candidates.first > steps.candidates.last) return std::nullopt;
   const double middle = 0.5 * (steps.candidates.first + steps.candidates.last);
-  const MeetingReach reach(problem);
   std::optional<MeetingChoice> best;
   double best_offset = std::numeric_limits<double>::infinity();
   for (int t = steps.candidates.first; t <= steps.candidates.last; ++t) {
@@ -160,6 +160,14 @@ std::optional<MeetingChoice> ChooseMeeting(const Problem& problem,
     }
   }
   return best;
+}
+
+std::optional<MeetingChoice> ChooseMeeting(const Problem& problem,
+                                           const Trajectory& q, const Gap& gap,
+                                           double distance,
+                                           int window_half_width) {
+  return ChooseMeeting(MeetingReach(problem), problem, q, gap, distance,
+                       window_half_width);
 }
 
 }  // namespace vigil::internal

@@ -58,7 +58,9 @@ class MeetingReach {
 // within v t of its start and v (T - t) of its goal along paths that avoid
 // the zones) allows.  Without zones the largest such move is exact (balls
 // around start and goal); with zones it is searched among 8 fractions of
-// that move.
+// that move, and it is sufficient for the positions, not for the segments
+// between steps (a step across a bend of the shortest path can cut the
+// zone's corner).
 bool CanMeetAt(const Problem& problem, const Trajectory& q, int a, int b, int t,
                double distance);
 bool CanMeetAt(const MeetingReach& reach, const Problem& problem,
@@ -72,7 +74,14 @@ struct MeetingChoice {
 };
 // The observer and step that minimise the current distance to the gap's
 // agent over the candidate steps, among those CanMeetAt accepts; ties go to
-// the step nearest the middle of the candidates.  Unset when none.
+// the step nearest the middle of the candidates.  Unset when none.  `reach`
+// must be of `problem` (its zones, starts and goals); build it once for all
+// the gaps of a round: its visibility graph costs O(V^3).
+std::optional<MeetingChoice> ChooseMeeting(const MeetingReach& reach,
+                                           const Problem& problem,
+                                           const Trajectory& q, const Gap& gap,
+                                           double distance,
+                                           int window_half_width);
 std::optional<MeetingChoice> ChooseMeeting(const Problem& problem,
                                            const Trajectory& q, const Gap& gap,
                                            double distance,

@@ -49,9 +49,11 @@ std::optional<SecureMeeting> AddMeeting(const AuditReport& audit,
                                         double distance, int half_width,
                                         const Trajectory& q, Problem* problem,
                                         int* counter) {
+  // One visibility graph for all the gaps tried (meetings add no zones).
+  const internal::MeetingReach reach(*problem);
   for (const auto& [gap, zone] : InsecureGaps(audit)) {
     const auto choice =
-        internal::ChooseMeeting(*problem, q, gap, distance, half_width);
+        internal::ChooseMeeting(reach, *problem, q, gap, distance, half_width);
     if (!choice) continue;
     SecureMeeting m{UniqueName(*problem, counter),
                     gap.agent,
@@ -65,6 +67,16 @@ std::optional<SecureMeeting> AddMeeting(const AuditReport& audit,
     return m;
   }
   return std::nullopt;
+}
+
+// `base`, or base#2, base#3, ... when a constraint of the problem (the
+// caller's own) already holds the name.
+std::string FreeName(const Problem& problem, const std::string& base) {
+  std::string name = base;
+  for (int k = 2; problem.FindConstraint(name) != nullptr; ++k) {
+    name = std::string(base).append("#").append(std::to_string(k));
+  }
+  return name;
 }
 
 // True when `problem` has a reach-set constraint on agent's gap (from, to).
@@ -110,9 +122,9 @@ void AddReachSets(const ObservationModel& observation,
            !GapIsClear(*problem, q, a, from, to, zones, margin))) {
         continue;
       }
-      std::string name = std::string(kReachPrefix) + "/" +
-                         problem->agent(a).name + "/" + std::to_string(from) +
-                         "-" + std::to_string(to);
+      std::string name = FreeName(
+          *problem, std::string(kReachPrefix) + "/" + problem->agent(a).name +
+                        "/" + std::to_string(from) + "-" + std::to_string(to));
       AddReachSetConstraint(problem, name, a, from, to, zones, margin);
       added->push_back(std::move(name));
     }
@@ -145,6 +157,28 @@ double ColdStartRho(const SolverOptions& options, const Problem& problem) {
       problem.num_agents() > 0 ? sum / problem.num_agents() : 1.0;
   const double l = std::isfinite(mean) && mean > 0.0 ? mean : 1.0;
   return options.initial_rho / (l * l);
+}
+
+// The audit's conditions on the model, checked before the first solve (the
+// audit would refuse them only after it, with q moved and, for kReach, the
+// problem extended).
+void CheckModel(const Problem& problem, const ObservationModel& observation,
+                const std::vector<ProtectedZone>& zones) {
+  if (!std::isfinite(observation.distance) || !(observation.distance > 0.0)) {
+    throw ProblemError(std::string("SecureSolve: observation distance = ")
+                           .append(std::to_string(observation.distance))
+                           .append(": must be finite and positive"));
+  }
+  for (const ProtectedZone& zone : zones) {
+    if (zone.zone.dimension() != problem.dimension()) {
+      throw ProblemError(std::string("SecureSolve: protected zone '")
+                             .append(zone.name)
+                             .append("' has dimension ")
+                             .append(std::to_string(zone.zone.dimension()))
+                             .append(", the problem ")
+                             .append(std::to_string(problem.dimension())));
+    }
+  }
 }
 
 }  // namespace
@@ -191,6 +225,7 @@ void SecureSolve(const SolverOptions& options,
                  SolverState* state) {
   const std::string invalid = secure.Validate();
   if (!invalid.empty()) throw ProblemError("SecureSolveOptions: " + invalid);
+  CheckModel(*problem, observation, zones);
   *summary = SecureSolveSummary{};
   SolverState local;
   SolverState* current = state != nullptr ? state : &local;

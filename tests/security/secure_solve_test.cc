@@ -134,6 +134,27 @@ TEST(SecureSolve, ReachAloneReportsAnImpossibleGap) {
   EXPECT_EQ(summary.reach_constraints, expected);
 }
 
+// A constraint of the problem already named like a reach set SecureSolve
+// adds: the reach set gets a free name instead of failing the run with
+// "defined twice".
+TEST(SecureSolve, ReachSetNamesAvoidTakenNames) {
+  std::vector<ProtectedZone> zones;
+  Problem problem = Patrol(&zones);
+  problem.AddMeeting("secure/reach/courier/0-20", 0, 1, {0, 20}, 5.0);
+  Trajectory q = problem.StraightLine();
+  SecureSolveOptions options;
+  options.method = SecureMethod::kReach;
+  SecureSolveSummary summary;
+  SecureSolve(SolverOptions{}, Model(), zones, options, &problem, &q, &summary);
+  const std::vector<std::string> expected = {"secure/reach/courier/0-20#2",
+                                             "secure/reach/guard/0-20"};
+  EXPECT_EQ(summary.reach_constraints, expected);
+  for (const std::string& name : expected) {
+    ASSERT_NE(problem.FindConstraint(name), nullptr) << name;
+    EXPECT_EQ(problem.FindConstraint(name)->type(), "reach") << name;
+  }
+}
+
 // kReach with one-step meetings that split the mission: secure by
 // construction in one solve.
 TEST(SecureSolve, ReachWithScheduledMeetingsIsSecureInOneSolve) {
@@ -272,6 +293,42 @@ TEST(SecureSolve, InvalidOptionsAreRejected) {
                  ProblemError);
   }
   EXPECT_TRUE(SecureSolveOptions{}.Validate().empty());
+}
+
+// An invalid observation model or zone is refused before anything runs: it
+// used to surface from the first audit, after a full solve had moved q and
+// (reach) reach-set constraints had been added to the problem.
+TEST(SecureSolve, InvalidObservationModelIsRejectedBeforeSolving) {
+  std::vector<ProtectedZone> zones;
+  const Problem patrol = Patrol(&zones);
+  const Trajectory start = patrol.StraightLine();
+  ObservationModel zero = Model(), nan = Model();
+  zero.distance = 0.0;
+  nan.distance = NAN;
+  const std::vector<ProtectedZone> flat = {
+      {"cube",
+       ConvexZone::Box(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1))}};
+  struct Case {
+    ObservationModel model;
+    std::vector<ProtectedZone> zones;
+  };
+  for (const Case& c :
+       {Case{zero, zones}, Case{nan, zones}, Case{Model(), flat}}) {
+    for (SecureMethod method : {SecureMethod::kReach, SecureMethod::kBoth}) {
+      std::vector<ProtectedZone> unused;
+      Problem problem = Patrol(&unused);
+      Trajectory q = start;
+      SecureSolveOptions secure;
+      secure.method = method;
+      SecureSolveSummary summary;
+      EXPECT_THROW(SecureSolve(SolverOptions{}, c.model, c.zones, secure,
+                               &problem, &q, &summary),
+                   ProblemError);
+      EXPECT_EQ(summary.solves, 0);
+      EXPECT_EQ(problem.num_constraints(), patrol.num_constraints());
+      EXPECT_EQ(q.data(), start.data());
+    }
+  }
 }
 
 }  // namespace
