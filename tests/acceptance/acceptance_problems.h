@@ -1,0 +1,68 @@
+// Small problems for the acceptance audit of issue 3 (the ADMM solver),
+// built through the public API only.
+#ifndef VIGIL_TESTS_ACCEPTANCE_ACCEPTANCE_PROBLEMS_H_
+#define VIGIL_TESTS_ACCEPTANCE_ACCEPTANCE_PROBLEMS_H_
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "vigil/vigil.h"
+
+namespace vigil::acceptance {
+
+// r = x1 - x0: the sum of squared step lengths (path energy).
+struct StepResidual {
+  template <typename T>
+  void operator()(const T* x, T* r) const {
+    r[0] = x[2] - x[0];
+    r[1] = x[3] - x[1];
+  }
+};
+
+inline void AddPathEnergy(Problem* problem) {
+  auto term = std::make_unique<AutoDiffObjectiveTerm<StepResidual, 2, 2, 2>>(
+      "energy", StepResidual{});
+  for (int a = 0; a < problem->num_agents(); ++a) {
+    for (int j = 1; j <= problem->horizon(); ++j) {
+      term->AddStencil({PositionRef{a, j - 1}, PositionRef{a, j}});
+    }
+  }
+  problem->AddObjectiveTerm(std::move(term));
+}
+
+inline Agent MakeAgent(const std::string& name, Eigen::Vector2d start,
+                       Eigen::Vector2d goal) {
+  Agent agent;
+  agent.name = name;
+  agent.start = start;
+  agent.goal = Eigen::VectorXd(goal);
+  return agent;
+}
+
+// Two agents around a box, meeting on the way, inside keep-in bounds.
+inline Problem DetourProblem() {
+  Problem problem(2, 30, 0.5);
+  problem.AddAgent(MakeAgent("a", {0, 0}, {8, 0}));
+  problem.AddAgent(MakeAgent("b", {0, 2}, {8, 3}));
+  problem.AddBounds("map", Eigen::Vector2d(-2, -3), Eigen::Vector2d(10, 5));
+  problem.AddZone(
+      "box", ConvexZone::Box(Eigen::Vector2d(3, -1), Eigen::Vector2d(5, 1)));
+  problem.AddMeeting("meet", 0, 1, StepWindow{12, 18}, 0.2);
+  AddPathEnergy(&problem);
+  return problem;
+}
+
+// The paper's information objective on a small map (a non-least-squares
+// term with curvature blocks).
+inline void AddInformation(Problem* problem, Eigen::Vector2d lo,
+                           Eigen::Vector2d hi) {
+  InformationOptions info;
+  info.grid = MapGrid{lo, hi, 1.0};
+  info.fusion = Fusion::kPerAgent;
+  problem->AddObjectiveTerm(std::make_unique<InformationObjective>(info));
+}
+
+}  // namespace vigil::acceptance
+
+#endif  // VIGIL_TESTS_ACCEPTANCE_ACCEPTANCE_PROBLEMS_H_
