@@ -65,6 +65,43 @@ TEST(FreeSpace, ThreeDimensionsTrustOnlyStraightPaths) {
       Distance(space, Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(4, 0, 2)), 4.0);
 }
 
+// Overlapping and touching zones, and zones that run to infinity (whose
+// polygon vertices are clipped to a far box): hand-computed lengths.
+TEST(FreeSpace, OverlappingTouchingAndUnboundedZones) {
+  const Eigen::Vector2d origin(0, 0);
+  // An L of two overlapping boxes: under it, (1, -1), (3, -1), then
+  // straight on (the boundaries' crossing is no vertex of a shortest path).
+  const FreeSpace ell({Box2(1, -1, 3, 1), Box2(2, 0, 4, 3)}, 2);
+  EXPECT_NEAR(Distance(ell, origin, Eigen::Vector2d(5, 0)),
+              std::sqrt(2.0) + 2.0 + std::sqrt(5.0), 1e-5);
+  // Boxes sharing the edge x = 2: the open zones leave the seam free, as
+  // the solver's zone constraint does.
+  const FreeSpace seam({Box2(1, -1, 2, 1), Box2(2, -1, 3, 1)}, 2);
+  EXPECT_DOUBLE_EQ(
+      Distance(seam, Eigen::Vector2d(2, -2), Eigen::Vector2d(2, 2)), 4.0);
+  EXPECT_NEAR(Distance(seam, origin, Eigen::Vector2d(4, 0)),
+              2.0 + 2.0 * std::sqrt(2.0), 1e-5);
+  // The wedge y > |x|: round its apex.
+  const FreeSpace wedge(
+      {ConvexZone::Halfspaces({Eigen::Vector2d(1, -1), Eigen::Vector2d(-1, -1)},
+                              {0.0, 0.0})},
+      2);
+  EXPECT_NEAR(Distance(wedge, Eigen::Vector2d(-2, 1), Eigen::Vector2d(2, 1)),
+              2.0 * std::sqrt(5.0), 1e-5);
+  // The strip -1 < y < 1 cuts the plane in two: its clipped vertices, far
+  // out, give no way round.
+  const FreeSpace strip(
+      {ConvexZone::Halfspaces({Eigen::Vector2d(0, 1), Eigen::Vector2d(0, -1)},
+                              {1.0, 1.0})},
+      2);
+  EXPECT_GT(strip.num_vertices(), 0);
+  EXPECT_EQ(Distance(strip, Eigen::Vector2d(0, 2), Eigen::Vector2d(0, -2)),
+            std::numeric_limits<double>::infinity());
+  EXPECT_DOUBLE_EQ(
+      Distance(strip, Eigen::Vector2d(0, 2), Eigen::Vector2d(5, 1)),
+      std::hypot(5.0, 1.0));
+}
+
 struct Box {
   double x0, y0, x1, y1;
   bool Contains(const Eigen::Vector2d& p) const {
