@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
 
 namespace vigil::internal {
@@ -364,6 +365,16 @@ bool QStepSolver::Step(std::span<const double> rho, std::span<const double> u,
     result->numerical_failure = true;
     result->message =
         "non-finite objective or constraint values at every trial point";
+    return false;
+  }
+  if (trials == 0) {
+    // Every factorisation was CHOLMOD_NOT_POSDEF: no step was ever tried,
+    // so nothing says the point is stationary (finding A3).
+    result->numerical_failure = true;
+    result->message =
+        "the q-step's normal matrix stayed not positive definite "
+        "(CHOLMOD_NOT_POSDEF) after " +
+        std::to_string(options_.max_damping_retries) + " damping raises";
     return false;
   }
   result->stationary = true;  // no decrease found even with large damping
