@@ -62,14 +62,23 @@ struct SolverOptions {
   // small, do not jump into zones or other basins.  It vanishes at a fixed
   // point, so it does not change the solutions; 0 turns it off.
   double proximal_weight = 0.1;
+  // Initial repair (2-D): before ADMM starts, each run of an agent's
+  // segments through a forbidden zone is rerouted along the shortest way
+  // round it (docs/algorithm.md, "Initial repair"), so that the solve does
+  // not start with a path whose halves are pushed out through opposite
+  // faces.  Not applied when a warm SolverState is passed.
+  bool route_around_zones = true;
 
   // Penalty of the augmented Lagrangian.  rho_c starts at
-  // rho_0 = initial_rho / L^2 for every constraint c, L the agents' mean
-  // travel bound (problem length unit; 1 when unbounded), so that the
-  // objective, not the constraints, shapes the first iterates
-  // (continuation).  Every 2 iterations rho_c is multiplied by rho_tau
-  // where c's violation did not halve since the last check, and divided by
-  // it, down to rho_0, where c is satisfied (docs/algorithm.md,
+  // rho_0 = clamp(max(initial_rho / L^2, c_bar), min_rho, max_rho) for
+  // every constraint c, L the agents' mean travel bound (problem length
+  // unit; 1 when unbounded), c_bar the mean diagonal of J_r^T J_r of the
+  // least-squares objective terms at the initial guess (0 without any), so
+  // that the objective, not the constraints, shapes the first iterates
+  // (continuation).  At every check (every 2 of the iterations at which
+  // the rule is called, see rho_update_interval) rho_c is multiplied by
+  // rho_tau where c's violation did not halve since the last check, and
+  // divided by it, down to rho_0, where c is satisfied (docs/algorithm.md,
   // "Penalty").  Paper tests (L = 0.5 m): rho_0 = 1e-3.
   double initial_rho = 2.5e-4;
   bool adaptive_rho = true;
@@ -78,7 +87,9 @@ struct SolverOptions {
   double min_rho = 1e-6;
   double max_rho = 1e8;
   bool per_constraint_rho = true;  // adapt each constraint's rho on its own
-  int rho_update_interval = 1;     // call the rule every this many iterations
+  // Call the rule at every this many iterations; it acts at every 2nd
+  // call, so 3 means a check every 6 iterations.
+  int rho_update_interval = 1;
 
   // Stopping (see docs/algorithm.md).  Per constraint c with m_c rows:
   //   |r_c| <= primal_tolerance_abs sqrt(m_c) + primal_tolerance_rel
@@ -190,6 +201,7 @@ struct SolverSummary {
   int inner_iterations = 0;       // accepted Levenberg-Marquardt steps in total
   bool acceptable_level = false;  // converged at the acceptable level
   std::string warm_start;         // "used", "ignored: ..." or "" (cold start)
+  int initial_detours = 0;        // runs rerouted by the initial repair
 
   // Time per phase, seconds.
   double total_seconds = 0.0, objective_seconds = 0.0, jacobian_seconds = 0.0,

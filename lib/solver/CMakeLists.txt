@@ -4,6 +4,7 @@ target_sources(vigil PRIVATE
   admm.cc
   admm_constraints.cc
   infeasibility_detector.cc
+  initial_repair.cc
   normal_matrix.cc
   penalty.cc
   polish.cc

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <ostream>
 
+#include "solver/initial_repair.h"
 #include "solver/penalty.h"
 #include "solver/polish.h"
 #include "vigil/memory_estimate.h"
@@ -274,6 +275,9 @@ void Admm::Run() {
     summary_.status = SolverStatus::kInvalidInput;
     summary_.message = "the initial trajectory has non-finite values";
     return;
+  }
+  if (options_.route_around_zones && (state_ == nullptr || state_->empty())) {
+    summary_.initial_detours = RouteAroundZones(problem_, &q_);
   }
   if (options_.presolve) {
     reachability_ = Reachability(problem_, options_.feasibility_tolerance);

@@ -15,12 +15,10 @@ namespace vigil::internal {
 // Every 2 iterations (a "check"), for each constraint c with primal
 // residual r_c = |w_c - z_c| and its tolerance:
 //   r_c above tolerance and r_c > r_c(previous check) / 2  ->  rho *= tau;
-//   r_c within tolerance at this check and the last one, verifier sees c
-//   feasible                                 ->  rho /= tau, not below
-//   rho_floor; r_c within tolerance now only                           ->
-//   unchanged; r_c within tolerance, verifier sees c violated          ->  rho
-//   *= tau; otherwise (violated but halving)                        ->
-//   unchanged,
+//   r_c above tolerance and halving                        ->  unchanged;
+//   r_c within tolerance, verifier sees c feasible          ->  rho /= tau,
+//                                                   not below rho_floor;
+//   r_c within tolerance, verifier sees c violated          ->  rho *= tau,
 // clamped to [min_rho, max_rho].  `violation` holds the verifier's
 // violation of each constraint (empty: treated as feasible), passed after
 // a failed polish: the ADMM tolerance is far looser than

@@ -1,6 +1,7 @@
 // SolverOptions::Validate and ToString(SolverStatus).
 #include <cmath>
 #include <sstream>
+#include <string>
 
 #include "vigil/solver.h"
 
@@ -111,7 +112,9 @@ std::string SolverOptions::Validate() const {
             "must be finite and >= 0 (0 = no limit)");
   c.Require(num_threads >= 1, "num_threads", num_threads, "must be >= 1");
   for (size_t i = 0; i < callbacks.size(); ++i) {
-    c.Require(static_cast<bool>(callbacks[i]), "callbacks[i]", i,
+    const std::string field =
+        std::string("callbacks[").append(std::to_string(i)).append("]");
+    c.Require(static_cast<bool>(callbacks[i]), field.c_str(), "empty",
               "must not be empty");
   }
   return c.message();

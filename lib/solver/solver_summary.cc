@@ -46,6 +46,7 @@ std::string SolverSummary::FullReport() const {
                 presolve_excluded_terms);
   out += Format("%-28s%16s\n", "Warm start",
                 warm_start.empty() ? "no" : warm_start.substr(0, 16).c_str());
+  out += Format("%-28s%16d\n", "Initial detours", initial_detours);
   out += "\n";
   out += Format("%-28s%16.6e\n", "Initial objective", initial_objective);
   out += Format("%-28s%16.6e\n", "Final objective", final_objective);

@@ -1,4 +1,5 @@
 vigil_add_test(solver_unit_test sparse_assembly_test.cc reachability_test.cc
+               initial_repair_test.cc
                q_step_test.cc)
 vigil_add_test(solver_behaviour_test solver_behaviour_test.cc
                infeasibility_test.cc)

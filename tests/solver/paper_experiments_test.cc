@@ -70,9 +70,12 @@ TEST(PaperExperiments, Test2BoxesAndMeetingFromTest1) {
   std::cout << "  authors' test 2: min 1.46 max 7.26 (objective 1.7963)\n";
   ExpectFeasible(problem, out);
   // At most the authors' saved objective (their plan is 0.019 m over the
-  // travel bound, and zones were checked at positions only; Vigil reaches
-  // 1.7163, 1.7809 with the 0.1.x penalty rule).
+  // travel bound, and zones were checked at positions only).  Vigil
+  // reaches 1.6813 since the initial repair routes test 1's plan round
+  // box1 (1.7163 without it, 1.7809 with the 0.1.x penalty rule); the
+  // bound fails if the solve falls back to those.
   EXPECT_LE(out.summary.final_objective, 1.7963);
+  EXPECT_LE(out.summary.final_objective, 1.70);
 }
 
 TEST(PaperExperiments, Test3WaypointAndSecondMeetingFromTest2) {
@@ -82,6 +85,9 @@ TEST(PaperExperiments, Test3WaypointAndSecondMeetingFromTest2) {
   const Outcome out = SolvePaper(&problem, test2.q);
   std::cout << "  authors' test 3: min 1.3 max 10.0 (78-step horizon)\n";
   ExpectFeasible(problem, out);
+  // Vigil reaches 2.1373 (2.1415 before the initial repair; the CLI chain
+  // 2.3971 before, 2.1336 after).  No published objective to compare.
+  EXPECT_LE(out.summary.final_objective, 2.20);
 }
 
 }  // namespace

@@ -36,8 +36,11 @@ TEST(QualityGuard, Generated3x40WithinReachOfIpopt) {
   // The straight line costs 3.918; with initial_rho = 0.1 (0.1.x) the solve
   // converged to the local optimum next to it, 3.77 = 1.31 x IPOPT's.  The
   // penalty continuation (rho_0 = initial_rho / L^2, docs/algorithm.md)
-  // reaches 3.20 = 1.115 x; the bound fails if the solve falls back into
-  // that basin.
+  // reaches 3.2036 = 1.115 x (unchanged by the initial repair: no zones);
+  // the bound fails if the solve falls back into that basin.  Smaller
+  // proximal weights reach 2.90 here but break the paper chain
+  // (docs/algorithm.md, "Measured").  10 x 100 still ends MAX_ITERATIONS
+  // (no convergence guard).
   EXPECT_LE(summary.final_objective, 1.15 * kIpoptObjective3x40);
 }
 

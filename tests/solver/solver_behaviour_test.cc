@@ -2,6 +2,7 @@
 // starts, numerical failure and the reports.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -49,8 +50,10 @@ TEST(SolverOptions, MessagesNameFieldValueAndRule) {
   options.num_threads = 0;
   EXPECT_EQ(options.Validate(), "num_threads = 0: must be >= 1");
   options = SolverOptions();
+  options.callbacks.push_back(
+      [](const IterationSummary&) { return CallbackResult::kContinue; });
   options.callbacks.push_back(nullptr);
-  EXPECT_NE(options.Validate(), "");
+  EXPECT_EQ(options.Validate(), "callbacks[1] = empty: must not be empty");
 }
 
 TEST(Solve, InvalidOptionsLeaveTheTrajectoryAlone) {
@@ -325,6 +328,59 @@ TEST(Solve, SkipsReanalysisWhenAppendedTermsKeepThePattern) {
   EXPECT_GT(box.num_terms(), 0);
   EXPECT_EQ(summary.num_analyses, 1);
   EXPECT_LE(Verify(problem, q).worst, 1e-6);
+}
+
+// A box centred on the straight line (the tunnel of docs/algorithm.md,
+// "Known limitations"): the initial repair reroutes the guess round it
+// before ADMM starts; without a proximal drag nothing else keeps the two
+// halves of the path from being pushed out through opposite faces.
+Problem TunnelProblem() {
+  Problem problem(2, 20, 0.8);
+  problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(10, 0)));
+  problem.AddZone(
+      "box", ConvexZone::Box(Eigen::Vector2d(4, -1), Eigen::Vector2d(6, 1)));
+  testing::AddPathEnergy(&problem);
+  return problem;
+}
+
+TEST(Solve, RoutesAGuessThroughAZoneRoundItFirst) {
+  Problem problem = TunnelProblem();
+  Trajectory q = problem.StraightLine();
+  SolverOptions options;
+  options.proximal_weight = 0.0;
+  SolverSummary summary;
+  Solve(options, &problem, &q, &summary);
+  EXPECT_EQ(summary.initial_detours, 1);
+  EXPECT_EQ(summary.status, SolverStatus::kConverged) << summary.FullReport();
+  EXPECT_LE(Verify(problem, q).worst, 1e-6);
+  // One side for the whole path: no position below y = 0 and one above.
+  double lowest = 0.0, highest = 0.0;
+  for (int j = 0; j <= 20; ++j) {
+    lowest = std::min(lowest, q.position(0, j).y());
+    highest = std::max(highest, q.position(0, j).y());
+  }
+  EXPECT_LT(std::min(-lowest, highest), 1e-6) << lowest << " " << highest;
+}
+
+TEST(Solve, InitialRepairCanBeTurnedOffAndSkipsWarmStates) {
+  Problem problem = TunnelProblem();
+  SolverOptions options;
+  options.route_around_zones = false;
+  options.max_iterations = 1;
+  Trajectory q = problem.StraightLine();
+  SolverSummary summary;
+  Solve(options, &problem, &q, &summary);
+  EXPECT_EQ(summary.initial_detours, 0);
+  // A warm state belongs to the guess as given: no repair either.
+  SolverState state;
+  options.route_around_zones = true;
+  Trajectory straight = problem.StraightLine();
+  Solve(options, &problem, &straight, &summary, &state);
+  EXPECT_EQ(summary.initial_detours, 1);
+  ASSERT_FALSE(state.empty());
+  Trajectory again = problem.StraightLine();
+  Solve(options, &problem, &again, &summary, &state);
+  EXPECT_EQ(summary.initial_detours, 0);
 }
 
 TEST(ToString, NamesEveryStatus) {
