@@ -23,6 +23,7 @@ const std::vector<Field>& Fields() {
       {"time_limit_seconds", &SolverOptions::time_limit_seconds},
       {"max_inner_iterations", &SolverOptions::max_inner_iterations},
       {"proximal_weight", &SolverOptions::proximal_weight},
+      {"route_around_zones", &SolverOptions::route_around_zones},
       {"initial_rho", &SolverOptions::initial_rho},
       {"adaptive_rho", &SolverOptions::adaptive_rho},
       {"rho_mu", &SolverOptions::rho_mu},

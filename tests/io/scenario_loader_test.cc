@@ -361,5 +361,21 @@ solver: {presolve: false, polish_margin: 2.0e-5, max_polish_iterations: 7,
   EXPECT_EQ(s.solver.rho_update_interval, 3);
 }
 
+TEST(SolverOptionsFields, ReadsRouteAroundZones) {
+  const std::string text = R"(format: vigil-scenario/1
+dimension: 2
+horizon: 4
+max_step: 1
+agents: [{name: a, start: [0, 0], goal: [1, 0]}]
+)";
+  EXPECT_TRUE(ParseScenario(text, "default.yaml").solver.route_around_zones);
+  EXPECT_FALSE(
+      ParseScenario(text + "solver: {route_around_zones: false}\n", "off.yaml")
+          .solver.route_around_zones);
+  EXPECT_THROW(
+      ParseScenario(text + "solver: {route_around_zones: 2}\n", "bad.yaml"),
+      ScenarioError);
+}
+
 }  // namespace
 }  // namespace vigil
