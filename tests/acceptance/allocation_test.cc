@@ -88,16 +88,16 @@ TEST(AcceptanceAllocation, AssemblyDoesNotAllocateOnOneThread) {
 
 // DISABLED: finding A2 (/work/notes/findings.md).  With num_threads > 1
 // every ParallelFor (lib/common/parallel_for.h) creates its std::threads
-// and their vector: 2 allocations per Jacobian evaluation at 2 threads.
+// and their vector: 2 allocations per Jacobian evaluation at 2 threads
+// (docs/algorithm.md says so since 9cef99c; the issue asks for none).
 TEST(AcceptanceAllocation, DISABLED_AssemblyDoesNotAllocateOnTwoThreads) {
   Fixture f(2);
   EXPECT_EQ(AllocationsOf([&] { f.Assemble(); }), 0);
 }
 
-// DISABLED: finding A1.  docs/algorithm.md says cholmod_solve2 runs with
-// reused workspaces, "no allocation per iteration"; measured with CHOLMOD
-// 5 (Debian 12): cholmod_factorize allocates 8 blocks per call (the
-// permuted copy of the matrix) and cholmod_solve2 2.
+// DISABLED: finding A1.  Measured with Debian 12's CHOLMOD:
+// cholmod_factorize allocates 8 blocks per call and cholmod_solve2 2
+// (docs/algorithm.md says so since 9cef99c; the issue asks for none).
 TEST(AcceptanceAllocation, DISABLED_FactorizeAndSolveDoNotAllocate) {
   Fixture f(1);
   f.Assemble();

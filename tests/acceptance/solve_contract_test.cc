@@ -229,7 +229,7 @@ TEST(AcceptanceWarmStart, StateSuppliesZUAndRho) {
   Problem problem = DetourProblem();
   Trajectory q = problem.StraightLine();
   SolverOptions first;
-  first.max_iterations = 30;
+  first.max_iterations = 10;
   SolverState state;
   SolverSummary part;
   Solve(first, &problem, &q, &part, &state);
@@ -239,7 +239,7 @@ TEST(AcceptanceWarmStart, StateSuppliesZUAndRho) {
   for (const double r : state.rho) log_sum += std::log(r);
   const double saved_mean =
       std::exp(log_sum / static_cast<double>(state.rho.size()));
-  // The penalties moved away from their common start in 30 iterations.
+  // The penalties moved away from their common start in 10 iterations.
   ASSERT_NE(*std::min_element(state.rho.begin(), state.rho.end()),
             *std::max_element(state.rho.begin(), state.rho.end()));
 
@@ -443,12 +443,11 @@ TEST(AcceptanceTunnel, ZoneOnSegmentsCentredOnTheInitialPathIsPassedRound) {
   ExpectPassedRound(/*segments=*/true);
 }
 
-// DISABLED: finding A4.  With the zone on positions only (the issue's
-// tunnel) this feasible problem ends INFEASIBLE with the travel bound
-// violated by 0.5 m: the two halves of the path are pushed out through
-// opposite faces.
-TEST(AcceptanceTunnel,
-     DISABLED_ZoneOnPositionsCentredOnTheInitialPathIsPassedRound) {
+// The tunnel proper: the zone on positions only.  Finding A4: at
+// fe85895 this feasible problem ended INFEASIBLE with the travel bound
+// violated by 0.5 m (the halves of the path pushed out through opposite
+// faces); the initial repair of 9cef99c routes the guess round the zone.
+TEST(AcceptanceTunnel, ZoneOnPositionsCentredOnTheInitialPathIsPassedRound) {
   ExpectPassedRound(/*segments=*/false);
 }
 
@@ -550,19 +549,24 @@ TEST(AcceptanceDamping, RetriesAreBoundedByMaxDampingRetries) {
 
 // A q-step whose every factorisation failed took no step: the start was
 // never shown to be stationary, so the solve must not end kConverged with
-// the objective's gradient still large.  DISABLED: finding A3 (it ends
-// CONVERGED after 1 iteration at the straight line; the curvature here
-// breaks AddCurvature's PSD contract, which is what makes every
-// factorisation fail).
-TEST(AcceptanceDamping, DISABLED_FailedFactorisationsAreNotStationarity) {
+// the objective's gradient still large (finding A3, fixed in fbf7944: it
+// ended CONVERGED after 1 iteration).  The curvature here breaks
+// AddCurvature's PSD contract, which is what makes every factorisation fail.
+TEST(AcceptanceDamping, FailedFactorisationsAreNotStationarity) {
   Problem problem = IndefiniteProblem(1e14);
   Trajectory q = problem.StraightLine();
+  const Trajectory start = q;
   SolverOptions options;
   options.max_iterations = 4;
   options.max_damping_retries = 2;
   SolverSummary summary;
   Solve(options, &problem, &q, &summary);
   EXPECT_NE(summary.status, SolverStatus::kConverged) << summary.FullReport();
+  EXPECT_EQ(summary.status, SolverStatus::kNumericalFailure)
+      << summary.FullReport();
+  EXPECT_NE(summary.message.find("NOT_POSDEF"), std::string::npos)
+      << summary.message;
+  EXPECT_EQ(q.data(), start.data());  // the last finite iterate: the start
 }
 
 // num_threads reaches the objective (its own parallelism) and the
@@ -711,6 +715,12 @@ TEST(AcceptanceOptions, EveryRuleNamesFieldValueAndRule) {
     c.set(&options);
     EXPECT_EQ(options.Validate(), c.expected) << c.field;
   }
+  // The field of an empty callback is its index (finding A10).
+  SolverOptions options;
+  options.callbacks.push_back(
+      [](const IterationSummary&) { return CallbackResult::kContinue; });
+  options.callbacks.push_back(nullptr);
+  EXPECT_EQ(options.Validate(), "callbacks[1] = empty: must not be empty");
 }
 
 // The defaults are the documented ones (the paper's tau; feasibility to
