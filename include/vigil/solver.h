@@ -75,11 +75,11 @@ struct SolverOptions {
   // unit; 1 when unbounded), c_bar the mean diagonal of J_r^T J_r of the
   // least-squares objective terms at the initial guess (0 without any), so
   // that the objective, not the constraints, shapes the first iterates
-  // (continuation).  At every check (every 2 of the iterations at which
-  // the rule is called, see rho_update_interval) rho_c is multiplied by
-  // rho_tau where c's violation did not halve since the last check, and
-  // divided by it, down to rho_0, where c is satisfied (docs/algorithm.md,
-  // "Penalty").  Paper tests (L = 0.5 m): rho_0 = 1e-3.
+  // (continuation).  At every check (every 2 iterations by default, see
+  // rho_update_interval) rho_c is multiplied by rho_tau where c's
+  // violation did not halve since the last check, and divided by it, down
+  // to rho_0, where c is satisfied (docs/algorithm.md, "Penalty").  Paper
+  // tests (L = 0.5 m): rho_0 = 1e-3.
   double initial_rho = 2.5e-4;
   bool adaptive_rho = true;
   double rho_mu = 2.0;   // unused since the q-step minimises over z too
@@ -87,8 +87,9 @@ struct SolverOptions {
   double min_rho = 1e-6;
   double max_rho = 1e8;
   bool per_constraint_rho = true;  // adapt each constraint's rho on its own
-  // Call the rule at every this many iterations; it acts at every 2nd
-  // call, so 3 means a check every 6 iterations.
+  // The rule is called at the iterations that are multiples of this and
+  // acts at the even ones, i.e. every lcm(2, rho_update_interval)
+  // iterations: 1 or 2 -> every 2, 3 -> every 6.
   int rho_update_interval = 1;
 
   // Stopping (see docs/algorithm.md).  Per constraint c with m_c rows:
