@@ -1,5 +1,5 @@
-// Static partition of an index range over std::threads, shared by the
-// objective and the solver.
+// Static partition of an index range over threads, shared by the objective
+// and the solver.
 #ifndef VIGIL_COMMON_PARALLEL_FOR_H_
 #define VIGIL_COMMON_PARALLEL_FOR_H_
 
@@ -7,7 +7,10 @@
 #include <cstdint>
 #include <system_error>
 #include <thread>
+#include <type_traits>
 #include <vector>
+
+#include "common/worker_pool.h"
 
 namespace vigil::internal {
 
@@ -23,7 +26,9 @@ inline int NumChunks(int num_threads, int64_t n,
 // chunk 0 on the calling thread.  Callers make each item's result
 // independent of the partition (outputs owned by items, or per-chunk
 // scratch), which is what keeps results bit-identical for any thread count.
-// f must not throw.
+// f must not throw.  The chunks run on the process's WorkerPool (no thread
+// started, nothing allocated once it has enough workers); when the pool is
+// busy (concurrent or nested loops) on threads started for this call.
 template <class F>
 void ParallelFor(int num_threads, int64_t n, F&& f,
                  int64_t min_items_per_chunk = 1) {
@@ -33,6 +38,15 @@ void ParallelFor(int num_threads, int64_t n, F&& f,
     f(int64_t{0}, n, 0);
     return;
   }
+  struct Loop {
+    std::remove_reference_t<F>* f;
+    int64_t n, chunks;
+  } loop{&f, n, chunks};
+  const WorkerPool::Task run_chunk = [](void* context, int64_t c) {
+    const Loop& l = *static_cast<const Loop*>(context);
+    (*l.f)(l.n * c / l.chunks, l.n * (c + 1) / l.chunks, static_cast<int>(c));
+  };
+  if (WorkerPool::Instance().TryRun(chunks, run_chunk, &loop)) return;
   std::vector<std::thread> pool;
   pool.reserve(chunks - 1);
   for (int64_t c = 1; c < chunks; ++c) {

@@ -86,11 +86,10 @@ TEST(AcceptanceAllocation, AssemblyDoesNotAllocateOnOneThread) {
   EXPECT_EQ(AllocationsOf([&] { f.Assemble(); }), 0);
 }
 
-// DISABLED: finding A2 (/work/notes/findings.md).  With num_threads > 1
-// every ParallelFor (lib/common/parallel_for.h) creates its std::threads
-// and their vector: 2 allocations per Jacobian evaluation at 2 threads
-// (docs/algorithm.md says so since 9cef99c; the issue asks for none).
-TEST(AcceptanceAllocation, DISABLED_AssemblyDoesNotAllocateOnTwoThreads) {
+// Finding A2: ParallelFor started its std::threads on every call (2
+// allocations per Jacobian evaluation at 2 threads); it now runs on the
+// process's worker pool (lib/common/worker_pool.h).
+TEST(AcceptanceAllocation, AssemblyDoesNotAllocateOnTwoThreads) {
   Fixture f(2);
   EXPECT_EQ(AllocationsOf([&] { f.Assemble(); }), 0);
 }
