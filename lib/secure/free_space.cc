@@ -6,32 +6,13 @@
 #include <limits>
 #include <utility>
 
+#include "constraints/segment_zone_clip.h"
 #include "vigil/constraints.h"
 
 namespace vigil::internal {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-// Does the segment a + s (b - a), s in [0, 1], meet the open zone
-// {n_k . x < c_k}?  Clips [0, 1] against every face (Cyrus-Beck).
-bool SegmentMeets(const ConvexZone& zone, const FreeSpace::Point& a,
-                  const FreeSpace::Point& b) {
-  double lo = 0.0, hi = 1.0;
-  for (int k = 0; k < zone.num_faces(); ++k) {
-    const Eigen::VectorXd& n = zone.normals()[k];
-    const double nd = n.dot(b - a), r = zone.offsets()[k] - n.dot(a);
-    if (nd == 0.0) {
-      if (r <= 0.0) return false;
-    } else if (nd > 0.0) {
-      hi = std::min(hi, r / nd);
-    } else {
-      lo = std::max(lo, r / nd);
-    }
-    if (!(lo < hi)) return false;
-  }
-  return true;
-}
 
 // x is in the open zone: n_k . x < b_k for every face.
 bool Inside(const ConvexZone& zone, const FreeSpace::Point& x) {
@@ -102,7 +83,7 @@ bool FreeSpace::Free(const Point& x) const {
 
 bool FreeSpace::SegmentFree(const Point& a, const Point& b) const {
   for (const ConvexZone& zone : zones_) {
-    if (SegmentMeets(zone, a, b)) return false;
+    if (SegmentMeetsOpenZone(zone, a, b)) return false;
   }
   return true;
 }

@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "constraints/segment_zone_clip.h"
 #include "vigil/constraints.h"
 
 namespace vigil::internal {
@@ -25,25 +26,6 @@ using Polyline = std::vector<Point>;
 struct Box {
   Point lo, hi;
 };
-
-// Does the segment a + s (b - a), s in [0, 1], meet the open zone
-// {n_k . x < c_k}?  Cyrus-Beck clipping of [0, 1] against every face.
-bool SegmentMeets(const ConvexZone& zone, const Point& a, const Point& b) {
-  double lo = 0.0, hi = 1.0;
-  for (int k = 0; k < zone.num_faces(); ++k) {
-    const Point n = zone.normals()[k].head<2>();
-    const double nd = n.dot(b - a), r = zone.offsets()[k] - n.dot(a);
-    if (nd == 0.0) {
-      if (r <= 0.0) return false;
-    } else if (nd > 0.0) {
-      hi = std::min(hi, r / nd);
-    } else {
-      lo = std::max(lo, r / nd);
-    }
-    if (!(lo < hi)) return false;
-  }
-  return true;
-}
 
 bool InsideAll(const std::vector<Box>& boxes, const Point& p) {
   for (const Box& box : boxes) {
@@ -76,7 +58,7 @@ Polyline Detour(const ConvexZone& zone, const std::vector<Point>& corners,
     if (i < 0 || distance[i] == kInfinity || i == 1) break;
     done[i] = true;
     for (int k = 0; k < n; ++k) {
-      if (done[k] || SegmentMeets(zone, nodes[i], nodes[k])) continue;
+      if (done[k] || SegmentMeetsOpenZone(zone, nodes[i], nodes[k])) continue;
       const double d = distance[i] + (nodes[k] - nodes[i]).norm();
       if (d < distance[k]) distance[k] = d, previous[k] = i;
     }
@@ -134,13 +116,13 @@ class ZoneRouter {
     const int horizon = q->horizon();
     int rerouted = 0;
     for (int j = 0; j < horizon; ++j) {
-      if (!SegmentMeets(zone_, Position(*q, agent, j),
-                        Position(*q, agent, j + 1))) {
+      if (!SegmentMeetsOpenZone(zone_, Position(*q, agent, j),
+                                Position(*q, agent, j + 1))) {
         continue;
       }
       int b = j + 1;
-      while (b < horizon && SegmentMeets(zone_, Position(*q, agent, b),
-                                         Position(*q, agent, b + 1))) {
+      while (b < horizon && SegmentMeetsOpenZone(zone_, Position(*q, agent, b),
+                                                 Position(*q, agent, b + 1))) {
         ++b;
       }
       rerouted += Reroute(agent, j, b, bounded ? bound : kInfinity, corners, q);
