@@ -10,6 +10,7 @@
 #include <memory>
 #include <random>
 
+#include "support/path_energy.h"
 #include "vigil/autodiff_objective.h"
 #include "vigil/problem.h"
 #include "vigil/solver.h"
@@ -35,28 +36,6 @@ inline Trajectory RandomWalks(int agents, int horizon, int dim, double side,
     }
   }
   return q;
-}
-
-// r = q_{j+1} - q_j in 2-D.
-struct StepResidual {
-  template <typename T>
-  void operator()(const T* x, T* r) const {
-    r[0] = x[2] - x[0];
-    r[1] = x[3] - x[1];
-  }
-};
-
-// Adds the path energy sum_a sum_j |q_{a,j+1} - q_{a,j}|^2 of every agent of
-// a 2-D problem.
-inline void AddPathEnergy(Problem* problem) {
-  auto energy = std::make_unique<AutoDiffObjectiveTerm<StepResidual, 2, 2, 2>>(
-      "energy", StepResidual{}, 1.0);
-  for (int a = 0; a < problem->num_agents(); ++a) {
-    for (int j = 1; j <= problem->horizon(); ++j) {
-      energy->AddStencil({PositionRef{a, j - 1}, PositionRef{a, j}});
-    }
-  }
-  problem->AddObjectiveTerm(std::move(energy));
 }
 
 // Minimises the path energy from straight lines (one thread, so that the
