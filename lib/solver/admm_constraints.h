@@ -58,6 +58,16 @@ class AdmmConstraints {
   // out += scale * J~_c^T w, w indexed by ADMM row; `values` transformed.
   void TransposeMultiplyAdd(const StackedValues& values, int c, double scale,
                             const double* w, double* out) const;
+  // f(column) for every free column that constraint c's rows touch (the
+  // entries TransposeMultiplyAdd can change; a column may repeat), so that
+  // per-constraint work costs c's size, not the number of variables.
+  template <class F>
+  void ForEachColumn(int c, F&& f) const {
+    for (int g = jacobian_.function_term_begin(c);
+         g < jacobian_.function_term_end(c); ++g) {
+      for (const int column : jacobian_.term_columns(g)) f(column);
+    }
+  }
 
  private:
   const Problem& problem_;

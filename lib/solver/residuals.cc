@@ -14,6 +14,25 @@ double SquaredNorm(const std::vector<double>& v) {
 
 }  // namespace
 
+// Adds one_ into *sum over constraint c's columns, zeroes them again and
+// returns |one_|^2.  Touching only c's columns keeps Compute linear in the
+// problem's size (it zeroed and summed all n entries per constraint: at
+// 1000 agents x 1000 steps, 3 700 constraints x 2 M variables per
+// iteration).  The sums get the same additions in the same constraint
+// order as before, so they are the same bits.
+double ResidualMeter::Drain(const AdmmConstraints& admm, int c,
+                            std::vector<double>* sum) {
+  double squared = 0.0;
+  admm.ForEachColumn(c, [&](int column) {
+    const double v = one_[column];
+    if (v == 0.0) return;  // untouched, or a repeat already drained
+    squared += v * v;
+    (*sum)[column] += v;
+    one_[column] = 0.0;
+  });
+  return squared;
+}
+
 void ResidualMeter::Compute(
     const AdmmConstraints& admm, const StackedValues& values,
     std::span<const double> w, int n, std::span<const double> z,
@@ -27,6 +46,7 @@ void ResidualMeter::Compute(
   for (int r = 0; r < m; ++r) dz_[r] = z[r] - z_prev[r];
   dual_sum_.assign(n, 0.0);
   scale_sum_.assign(n, 0.0);
+  one_.assign(n, 0.0);  // kept zero between constraints by Drain
   double primal_sq = 0.0, d_sq = 0.0, z_sq = 0.0;
   for (int c = 0; c < num_constraints; ++c) {
     ConstraintResidual& out = constraints_[c];
@@ -47,16 +67,12 @@ void ResidualMeter::Compute(
         options.primal_tolerance_abs *
             std::sqrt(static_cast<double>(end - begin)) +
         options.primal_tolerance_rel * std::sqrt(std::max(dc, zc));
-    one_.assign(n, 0.0);
     admm.TransposeMultiplyAdd(values, c, rho[c], dz_.data(), one_.data());
-    out.dual = std::sqrt(SquaredNorm(one_));
-    for (int i = 0; i < n; ++i) dual_sum_[i] += one_[i];
-    one_.assign(n, 0.0);
+    out.dual = std::sqrt(Drain(admm, c, &dual_sum_));
     admm.TransposeMultiplyAdd(values, c, rho[c], u.data(), one_.data());
     out.dual_tolerance =
         options.dual_tolerance_abs * sqrt_n +
-        options.dual_tolerance_rel * std::sqrt(SquaredNorm(one_));
-    for (int i = 0; i < n; ++i) scale_sum_[i] += one_[i];
+        options.dual_tolerance_rel * std::sqrt(Drain(admm, c, &scale_sum_));
   }
   primal_ = std::sqrt(primal_sq);
   dual_ = std::sqrt(SquaredNorm(dual_sum_));

@@ -43,6 +43,8 @@ class ResidualMeter {
   }
 
  private:
+  double Drain(const AdmmConstraints& admm, int c, std::vector<double>* sum);
+
   double primal_ = 0.0, dual_ = 0.0;
   double primal_tolerance_ = 0.0, dual_tolerance_ = 0.0;
   std::vector<ConstraintResidual> constraints_;
