@@ -82,8 +82,15 @@ struct SolverOptions {
   // tests (L = 0.5 m): rho_0 = 1e-3.
   double initial_rho = 2.5e-4;
   bool adaptive_rho = true;
-  double rho_mu = 2.0;   // unused since the q-step minimises over z too
   double rho_tau = 1.4;  // factor of each change (paper)
+  // Residual balancing instead of the rule above (Boyd et al. 2011,
+  // section 3.4.1, on residuals relative to their tolerances as in OSQP):
+  // at each check rho_c *= rho_tau when r_c / eps_pri,c > rho_mu
+  // s_c / eps_dual,c, rho_c /= rho_tau (down to rho_0) when s_c /
+  // eps_dual,c > rho_mu r_c / eps_pri,c.  Off by default: measured worse
+  // on the paper tests (docs/algorithm.md, "Penalty").
+  bool residual_balancing = false;
+  double rho_mu = 2.0;  // residual balancing's margin (paper)
   double min_rho = 1e-6;
   double max_rho = 1e8;
   bool per_constraint_rho = true;  // adapt each constraint's rho on its own

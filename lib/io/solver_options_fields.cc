@@ -26,6 +26,7 @@ const std::vector<Field>& Fields() {
       {"route_around_zones", &SolverOptions::route_around_zones},
       {"initial_rho", &SolverOptions::initial_rho},
       {"adaptive_rho", &SolverOptions::adaptive_rho},
+      {"residual_balancing", &SolverOptions::residual_balancing},
       {"rho_mu", &SolverOptions::rho_mu},
       {"rho_tau", &SolverOptions::rho_tau},
       {"min_rho", &SolverOptions::min_rho},

@@ -19,6 +19,29 @@ double Factor(const SolverOptions& options, double r, double r_prev,
   return r > 0.5 * r_prev ? options.rho_tau : 1.0;
 }
 
+// Residual balancing on residuals relative to their tolerances (unit-free:
+// r is in metres, s in the objective's units per metre).
+double BalanceFactor(const SolverOptions& options, double r, double r_tol,
+                     double s, double s_tol, bool feasible) {
+  constexpr double kTiny = 1e-300;
+  if (r <= r_tol && !feasible) return options.rho_tau;  // failed polish
+  const double rn = r / std::max(r_tol, kTiny);
+  const double sn = s / std::max(s_tol, kTiny);
+  if (rn > options.rho_mu * sn) return options.rho_tau;
+  if (sn > options.rho_mu * rn) return 1.0 / options.rho_tau;
+  return 1.0;
+}
+
+// The factor for one constraint's residuals (or the totals').
+double RuleFactor(const SolverOptions& options, const ConstraintResidual& rc,
+                  double r_prev, bool feasible) {
+  if (options.residual_balancing) {
+    return BalanceFactor(options, rc.primal, rc.primal_tolerance, rc.dual,
+                         rc.dual_tolerance, feasible);
+  }
+  return Factor(options, rc.primal, r_prev, rc.primal_tolerance, feasible);
+}
+
 }  // namespace
 
 bool AdaptPenalty(const SolverOptions& options, const ResidualMeter& residuals,
@@ -36,17 +59,20 @@ bool AdaptPenalty(const SolverOptions& options, const ResidualMeter& residuals,
   // Slot n holds the total's previous value.
   previous_primal->resize(n + 1, 0.0);
   if (!options.adaptive_rho || iteration % kCheckInterval != 0) return false;
+  ConstraintResidual total;
+  total.primal = residuals.primal();
+  total.dual = residuals.dual();
+  total.primal_tolerance = residuals.primal_tolerance();
+  total.dual_tolerance = residuals.dual_tolerance();
   const double shared =
-      Factor(options, residuals.primal(), (*previous_primal)[n],
-             residuals.primal_tolerance(), all_feasible);
+      RuleFactor(options, total, (*previous_primal)[n], all_feasible);
   (*previous_primal)[n] = residuals.primal();
   bool changed = false;
   for (size_t c = 0; c < n; ++c) {
     const ConstraintResidual& rc = residuals.constraints()[c];
     const double factor =
         options.per_constraint_rho
-            ? Factor(options, rc.primal, (*previous_primal)[c],
-                     rc.primal_tolerance, feasible(c))
+            ? RuleFactor(options, rc, (*previous_primal)[c], feasible(c))
             : shared;
     (*previous_primal)[c] = rc.primal;
     const double old_rho = (*rho)[c];

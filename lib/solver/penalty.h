@@ -26,9 +26,10 @@ namespace vigil::internal {
 // `previous_primal` holds r_c of the last check (updated here).  With
 // per_constraint_rho = false every constraint takes the decision made on the
 // totals.  The scaled duals u are multiplied by rho_old / rho_new so that rho u
-// is unchanged.  (The q-step minimises over z too, so there is no ADMM dual
-// residual to balance: Boyd's residual-balancing rule does not apply, and
-// rho_mu is unused.) Returns true when some rho changed.
+// is unchanged.  With options.residual_balancing the factor is instead
+// rho_tau when r_c / eps_pri > rho_mu s_c / eps_dual, 1 / rho_tau when
+// s_c / eps_dual > rho_mu r_c / eps_pri, else 1 (same floor, clamp,
+// rescaling and failed-polish raise).  Returns true when some rho changed.
 bool AdaptPenalty(const SolverOptions& options, const ResidualMeter& residuals,
                   const AdmmConstraints& admm, double rho_floor,
                   std::span<const double> violation, std::vector<double>* rho,

@@ -102,12 +102,18 @@ TEST(AcceptanceResiduals, MatchTheDocumentedFormulas) {
 // w - offsets[c] on its first row.
 struct PenaltyFixture {
   explicit PenaltyFixture(Problem* problem) : s(problem) {}
-  void Measure(const std::vector<double>& offsets) {
+  // offsets: w - z on each constraint's first row (the primal residual);
+  // moves: z - z_prev there (its dual residual is rho_c |J_c^T moves|).
+  void Measure(const std::vector<double>& offsets,
+               const std::vector<double>& moves = {}) {
     z = s.w;
     for (int c = 0; c < s.problem.num_constraints(); ++c) {
       z[s.rows->row_begin(c)] -= offsets[c];
     }
     z_prev = z;
+    for (size_t c = 0; c < moves.size(); ++c) {
+      z_prev[s.rows->row_begin(static_cast<int>(c))] -= moves[c];
+    }
     meter.Compute(*s.rows, s.values, s.w, s.layout.num_variables(), z, z_prev,
                   u, rho, options);
   }
@@ -197,6 +203,45 @@ TEST(AcceptancePenalty, RuleDirectionRescalingAndPerBlockRho) {
   EXPECT_FALSE(
       AdaptPenalty(fixed, f.meter, *f.s.rows, 0.1, {}, &rho, &u, &previous, 2));
   EXPECT_EQ(rho, std::vector<double>(4, 0.5));
+}
+
+// residual_balancing: per constraint, rho <- tau rho when r_c / eps_pri >
+// mu s_c / eps_dual, rho <- max(rho / tau, rho0) when s_c / eps_dual >
+// mu r_c / eps_pri, else unchanged; judged from the meter's own figures.
+TEST(AcceptancePenalty, ResidualBalancingFollowsTheNormalisedResiduals) {
+  Problem problem = SeparableProblem();
+  PenaltyFixture f(&problem);
+  f.options.residual_balancing = true;
+  f.rho = {0.5, 0.5, 0.5, 0.5};
+  f.u.assign(f.s.rows->num_rows(), 0.01);
+  // c0: primal only (raise); c1: dual only (lower); c2: neither (keep);
+  // c3: both, comparable (keep unless one dominates by mu).
+  f.Measure({1.0, 0.0, 0.0, 1e-3}, {0.0, 1.0, 0.0, 1e-3});
+  const auto& residuals = f.meter.constraints();
+  ASSERT_GT(residuals[0].primal, 0.0);
+  ASSERT_EQ(residuals[0].dual, 0.0);
+  ASSERT_EQ(residuals[1].primal, 0.0);
+  ASSERT_GT(residuals[1].dual, 0.0);
+  std::vector<double> rho = f.rho, u = f.u;
+  std::vector<double> previous(5, 1.0);
+  const double floor = 0.1, tau = f.options.rho_tau, mu = f.options.rho_mu;
+  EXPECT_TRUE(AdaptPenalty(f.options, f.meter, *f.s.rows, floor, {}, &rho, &u,
+                           &previous, 2));
+  for (int c = 0; c < 4; ++c) {
+    const double r = residuals[c].primal / residuals[c].primal_tolerance;
+    const double s = residuals[c].dual / residuals[c].dual_tolerance;
+    const double expected = r > mu * s   ? 0.5 * tau
+                            : s > mu * r ? std::max(0.5 / tau, floor)
+                                         : 0.5;
+    EXPECT_DOUBLE_EQ(rho[c], expected) << c << ": r " << r << ", s " << s;
+  }
+  EXPECT_DOUBLE_EQ(rho[0], 0.5 * tau);
+  EXPECT_DOUBLE_EQ(rho[1], 0.5 / tau);
+  EXPECT_DOUBLE_EQ(rho[2], 0.5);
+  // rho u is continuous across the changes.
+  for (int r = f.s.rows->row_begin(1); r < f.s.rows->row_end(1); ++r) {
+    EXPECT_NEAR(rho[1] * u[r], 0.5 * f.u[r], 1e-15);
+  }
 }
 
 // per_constraint_rho = false: one decision, made on the totals, for every
