@@ -4,6 +4,8 @@
 #ifndef VIGIL_COMMON_WORKER_POOL_H_
 #define VIGIL_COMMON_WORKER_POOL_H_
 
+#include <unistd.h>
+
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
@@ -19,8 +21,9 @@ class WorkerPool {
   // Runs task(context, c) for c = 1 .. chunks - 1 on pool workers and
   // chunk 0 on the calling thread, and returns when all are done.  Returns
   // false without running anything when the pool is busy (another
-  // caller's loop, or a loop nested inside one) or cannot start its
-  // threads: the caller then runs the chunks some other way.
+  // caller's loop, or a loop nested inside one), cannot start its
+  // threads, or lives in a child of the process that started them (fork
+  // copies no thread): the caller then runs the chunks some other way.
   using Task = void (*)(void* context, int64_t chunk);
   bool TryRun(int64_t chunks, Task task, void* context);
 
@@ -38,6 +41,7 @@ class WorkerPool {
   void WorkerLoop(int64_t chunk, uint64_t seen);
 
   std::atomic<bool> busy_{false};  // a loop is running
+  const pid_t owner_ = getpid();   // the process whose threads these are
   std::mutex mutex_;
   std::condition_variable start_, done_;
   std::vector<std::thread> workers_;
@@ -49,6 +53,7 @@ class WorkerPool {
 };
 
 inline bool WorkerPool::TryRun(int64_t chunks, Task task, void* context) {
+  if (getpid() != owner_) return false;
   if (busy_.exchange(true, std::memory_order_acquire)) return false;
   if (!EnsureWorkers(chunks - 1)) {
     busy_.store(false, std::memory_order_release);
@@ -109,6 +114,7 @@ inline void WorkerPool::WorkerLoop(int64_t chunk, uint64_t seen) {
 }
 
 inline WorkerPool::~WorkerPool() {
+  if (getpid() != owner_) return;  // a forked child: no thread to join
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;

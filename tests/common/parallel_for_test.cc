@@ -3,6 +3,8 @@
 #include "common/parallel_for.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cstdint>
@@ -75,6 +77,23 @@ TEST(ParallelFor, ConcurrentCallersEachGetTheirOwnResult) {
     const int64_t n = 100 + c;
     EXPECT_EQ(sums[c], kLoops * n * (n - 1) / 2) << "caller " << c;
   }
+}
+
+// A child of fork() has none of the pool's threads: its loops must not wait
+// for them (they would hang; the alarm ends the child then).
+TEST(ParallelFor, ForkedChildRunsItsLoops) {
+  EXPECT_EQ(VisitCounts(2, 100), std::vector<int>(100, 1));  // pool started
+  const pid_t child = fork();
+  ASSERT_NE(child, -1);
+  if (child == 0) {
+    alarm(20);
+    const bool ok = VisitCounts(2, 100) == std::vector<int>(100, 1);
+    _exit(ok ? 0 : 1);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "the child hung or crashed";
+  EXPECT_EQ(WEXITSTATUS(status), 0);
 }
 
 TEST(ParallelFor, WarmLoopsAllocateNothing) {
