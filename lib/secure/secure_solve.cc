@@ -151,8 +151,8 @@ double MeetingDistance(const Problem& problem,
 // the mean travel bound (1 when not finite), as the solver does for the
 // information objective, so appended constraints start as they would
 // alone.  The solver's own start also takes the objective's curvature
-// term and clamps to [min_rho, max_rho] (lib/solver/admm.cc StartingRho;
-// not exposed, finding V21).
+// term and clamps to [min_rho, max_rho] (lib/solver/admm.cc StartingRho),
+// a value the solver does not expose.
 double ColdStartRho(const SolverOptions& options, const Problem& problem) {
   double sum = 0.0;
   for (int a = 0; a < problem.num_agents(); ++a) sum += problem.max_step(a);

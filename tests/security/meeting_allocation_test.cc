@@ -1,5 +1,5 @@
 // The meeting search allocates per agent, not per (candidate step,
-// observer) pair (finding V10): its inner loop works on stack vectors.
+// observer) pair: its inner loop works on stack vectors.
 #include <gtest/gtest.h>
 
 // GCC 12 reports a false -Wrestrict in an inlined std::string operator+
@@ -46,7 +46,7 @@ TEST(MeetingAllocation, ChooseMeetingAllocatesPerAgentNotPerPair) {
 
 // SecureSolve tries the insecure gaps in turn until one can be split; the
 // zones' visibility graph (O(V^3) to build) is shared by all of them
-// instead of being rebuilt per gap (finding V14).
+// instead of being rebuilt per gap.
 TEST(MeetingAllocation, OneVisibilityGraphServesEveryGap) {
   // 30 agents on lanes 100 m apart (nobody can observe anybody), 100 box
   // zones between the lanes: 400 graph vertices.

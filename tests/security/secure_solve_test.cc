@@ -174,7 +174,7 @@ TEST(SecureSolve, ReachWithScheduledMeetingsIsSecureInOneSolve) {
   EXPECT_TRUE(Verify(problem, q).Feasible(1e-6));
 }
 
-// Finding V1: with a separation s close to the observation distance D, the
+// With a separation s close to the observation distance D, the
 // meetings ask for s + 0.9 (D - s), not 0.9 D < s (which is infeasible).
 TEST(SecureSolve, MeetingsRespectTheSeparation) {
   for (SecureMethod method : {SecureMethod::kMeetings, SecureMethod::kBoth}) {
@@ -197,7 +197,7 @@ TEST(SecureSolve, MeetingsRespectTheSeparation) {
   }
 }
 
-// Finding V2: when no solve gave a usable trajectory there is no audit,
+// When no solve gave a usable trajectory there is no audit,
 // and the report does not claim one.
 TEST(SecureSolve, NoAuditWhenTheSolveIsRefused) {
   std::vector<ProtectedZone> zones;
