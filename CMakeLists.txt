@@ -19,6 +19,7 @@ option(VIGIL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(VIGIL_BUILD_EXAMPLES "Build the example programs" ON)
 option(VIGIL_WERROR "Treat warnings as errors" OFF)
 option(VIGIL_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+include(cmake/VigilPython.cmake)  # VIGIL_BUILD_PYTHON
 
 include(GNUInstallDirs)
 if(VIGIL_BUILD_TESTS)
@@ -60,6 +61,9 @@ if(VIGIL_BUILD_EXAMPLES)
 endif()
 if(VIGIL_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(VIGIL_BUILD_PYTHON)
+  add_subdirectory(python)  # before tests/, which run it
 endif()
 if(VIGIL_BUILD_TESTS)
   add_subdirectory(tests)

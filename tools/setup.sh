@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages that Vigil's build, tests and figures need.
 # Idempotent: prints nothing and touches nothing when all are present.
-# Usage: tools/setup.sh [--bench]   (--bench: also matplotlib and IPOPT, for
-# the benchmark figures and the IPOPT peer)
+# Usage: tools/setup.sh [--bench]   (--bench: also IPOPT, for the IPOPT peer)
 set -euo pipefail
 
 packages=(
@@ -12,9 +11,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   librsvg2-bin clang-format
   clang libclang-rt-14-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
 )
 if [[ "${1:-}" == "--bench" ]]; then
-  packages+=(python3-matplotlib coinor-libipopt-dev)
+  packages+=(coinor-libipopt-dev)
 fi
 
 missing=()

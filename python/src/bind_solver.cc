@@ -1,0 +1,325 @@
+// SolverOptions, SolverSummary, SolverState and solve(): the GIL is released
+// while the solver runs; the iteration callback takes it back to call
+// Python and to check for Ctrl-C.
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <utility>
+
+#include "bindings.h"
+#include "python_objective.h"
+#include "solve_bridge.h"
+#include "trajectory_array.h"
+#include "vigil/plan.h"
+#include "vigil/solver.h"
+
+namespace vigil::python {
+namespace {
+
+// An iteration as the Python callback sees it (the trajectory is a copy).
+struct Iteration {
+  IterationSummary figures;
+  py::array_t<double> trajectory;
+};
+
+struct SolveResult {
+  py::array_t<double> trajectory;
+  SolverSummary summary;
+  SolverState state;
+};
+
+void BindStatus(py::module_& m) {
+  py::enum_<SolverStatus>(m, "SolverStatus", "How a solve ended.")
+      .value("CONVERGED", SolverStatus::kConverged,
+             "residuals small and the trajectory itself feasible")
+      .value("INFEASIBLE", SolverStatus::kInfeasible,
+             "duals grow linearly: the constraints at fault are listed")
+      .value("MAX_ITERATIONS", SolverStatus::kMaxIterations)
+      .value("TIME_LIMIT", SolverStatus::kTimeLimit)
+      .value("USER_STOP", SolverStatus::kUserStop,
+             "a callback (or Ctrl-C) stopped the solve")
+      .value("NUMERICAL_FAILURE", SolverStatus::kNumericalFailure)
+      .value("INVALID_INPUT", SolverStatus::kInvalidInput)
+      .value("MEMORY_LIMIT", SolverStatus::kMemoryLimit);
+}
+
+void BindOptions(py::module_& m) {
+  py::class_<SolverOptions>(
+      m, "SolverOptions",
+      "Solver options with the C++ defaults (vigil/solver.h documents each "
+      "field). Keyword arguments set fields; invalid values raise ValueError "
+      "with the library's message ('field = value: rule').")
+      .def(py::init(&FromKeywords<SolverOptions>))
+      .def_readwrite("max_iterations", &SolverOptions::max_iterations)
+      .def_readwrite("time_limit_seconds", &SolverOptions::time_limit_seconds)
+      .def_readwrite("max_inner_iterations",
+                     &SolverOptions::max_inner_iterations)
+      .def_readwrite("proximal_weight", &SolverOptions::proximal_weight)
+      .def_readwrite("route_around_zones", &SolverOptions::route_around_zones)
+      .def_readwrite("initial_rho", &SolverOptions::initial_rho)
+      .def_readwrite("adaptive_rho", &SolverOptions::adaptive_rho)
+      .def_readwrite("rho_tau", &SolverOptions::rho_tau)
+      .def_readwrite("residual_balancing", &SolverOptions::residual_balancing)
+      .def_readwrite("rho_mu", &SolverOptions::rho_mu)
+      .def_readwrite("min_rho", &SolverOptions::min_rho)
+      .def_readwrite("max_rho", &SolverOptions::max_rho)
+      .def_readwrite("per_constraint_rho", &SolverOptions::per_constraint_rho)
+      .def_readwrite("rho_update_interval", &SolverOptions::rho_update_interval)
+      .def_readwrite("primal_tolerance_abs",
+                     &SolverOptions::primal_tolerance_abs)
+      .def_readwrite("primal_tolerance_rel",
+                     &SolverOptions::primal_tolerance_rel)
+      .def_readwrite("dual_tolerance_abs", &SolverOptions::dual_tolerance_abs)
+      .def_readwrite("dual_tolerance_rel", &SolverOptions::dual_tolerance_rel)
+      .def_readwrite("feasibility_tolerance",
+                     &SolverOptions::feasibility_tolerance)
+      .def_readwrite("acceptable_residual_factor",
+                     &SolverOptions::acceptable_residual_factor)
+      .def_readwrite("acceptable_iterations",
+                     &SolverOptions::acceptable_iterations)
+      .def_readwrite("polish", &SolverOptions::polish)
+      .def_readwrite("polish_margin", &SolverOptions::polish_margin)
+      .def_readwrite("max_polish_iterations",
+                     &SolverOptions::max_polish_iterations)
+      .def_readwrite("presolve", &SolverOptions::presolve)
+      .def_readwrite("detect_infeasibility",
+                     &SolverOptions::detect_infeasibility)
+      .def_readwrite("infeasibility_window",
+                     &SolverOptions::infeasibility_window)
+      .def_readwrite("infeasibility_threshold",
+                     &SolverOptions::infeasibility_threshold)
+      .def_readwrite("initial_damping", &SolverOptions::initial_damping)
+      .def_readwrite("max_damping_retries", &SolverOptions::max_damping_retries)
+      .def_readwrite("max_memory_bytes", &SolverOptions::max_memory_bytes)
+      .def_readwrite("num_threads", &SolverOptions::num_threads)
+      .def(
+          "validate",
+          [](const SolverOptions& o) { RaiseIfInvalid(o.Validate()); },
+          "Raises ValueError with the library's message when invalid.")
+      .def("__copy__", [](const SolverOptions& o) { return SolverOptions(o); });
+}
+
+void BindSummary(py::module_& m) {
+  py::class_<ConstraintReport>(m, "ConstraintReport",
+                               "One constraint at the end of a solve.")
+      .def_readonly("name", &ConstraintReport::name)
+      .def_readonly("type", &ConstraintReport::type)
+      .def_readonly("violation", &ConstraintReport::violation,
+                    "verifier, metres")
+      .def_readonly("dual_growth", &ConstraintReport::dual_growth)
+      .def_readonly("rho", &ConstraintReport::rho)
+      .def_readonly("primal_residual", &ConstraintReport::primal_residual)
+      .def_readonly("presolve_note", &ConstraintReport::presolve_note);
+
+  auto history = [](std::vector<double> SolverSummary::*field) {
+    return [field](const SolverSummary& s) { return ToArray(s.*field); };
+  };
+  py::class_<SolverSummary>(m, "SolverSummary",
+                            "What a solve did (vigil/solver.h).")
+      .def_readonly("status", &SolverSummary::status)
+      .def_readonly("message", &SolverSummary::message)
+      .def_readonly("iterations", &SolverSummary::iterations)
+      .def_readonly("initial_objective", &SolverSummary::initial_objective)
+      .def_readonly("final_objective", &SolverSummary::final_objective)
+      .def_readonly("worst_violation", &SolverSummary::worst_violation,
+                    "verifier, metres, on the returned trajectory")
+      .def_readonly("constraints", &SolverSummary::constraints)
+      .def_readonly("infeasible_constraints",
+                    &SolverSummary::infeasible_constraints)
+      .def_readonly("presolve_excluded_terms",
+                    &SolverSummary::presolve_excluded_terms)
+      .def_property_readonly("objective_history",
+                             history(&SolverSummary::objective_history))
+      .def_property_readonly("primal_residual_history",
+                             history(&SolverSummary::primal_residual_history))
+      .def_property_readonly("dual_residual_history",
+                             history(&SolverSummary::dual_residual_history))
+      .def_property_readonly("rho_history",
+                             history(&SolverSummary::rho_history))
+      .def_property_readonly("violation_history",
+                             history(&SolverSummary::violation_history))
+      .def_readonly("polish_ran", &SolverSummary::polish_ran)
+      .def_readonly("polish_succeeded", &SolverSummary::polish_succeeded)
+      .def_readonly("polish_iterations", &SolverSummary::polish_iterations)
+      .def_readonly("polish_objective_change",
+                    &SolverSummary::polish_objective_change)
+      .def_readonly("polish_max_displacement",
+                    &SolverSummary::polish_max_displacement)
+      .def_readonly("inner_iterations", &SolverSummary::inner_iterations)
+      .def_readonly("acceptable_level", &SolverSummary::acceptable_level)
+      .def_readonly("warm_start", &SolverSummary::warm_start)
+      .def_readonly("initial_detours", &SolverSummary::initial_detours)
+      .def_readonly("total_seconds", &SolverSummary::total_seconds)
+      .def_readonly("objective_seconds", &SolverSummary::objective_seconds)
+      .def_readonly("jacobian_seconds", &SolverSummary::jacobian_seconds)
+      .def_readonly("factorization_seconds",
+                    &SolverSummary::factorization_seconds)
+      .def_readonly("projection_seconds", &SolverSummary::projection_seconds)
+      .def_readonly("analysis_seconds", &SolverSummary::analysis_seconds)
+      .def_readonly("num_factorizations", &SolverSummary::num_factorizations)
+      .def_readonly("num_analyses", &SolverSummary::num_analyses)
+      .def_readonly("num_variables", &SolverSummary::num_variables)
+      .def_readonly("num_constraint_rows", &SolverSummary::num_constraint_rows)
+      .def_readonly("num_constraints", &SolverSummary::num_constraints)
+      .def_readonly("num_terms", &SolverSummary::num_terms)
+      .def_readonly("jacobian_nonzeros", &SolverSummary::jacobian_nonzeros)
+      .def_readonly("normal_nonzeros", &SolverSummary::normal_nonzeros)
+      .def_readonly("final_primal_residual",
+                    &SolverSummary::final_primal_residual)
+      .def_readonly("final_dual_residual", &SolverSummary::final_dual_residual)
+      .def("is_solution_usable", &SolverSummary::IsSolutionUsable,
+           "True when the trajectory is a finite iterate (feasible only when "
+           "CONVERGED).")
+      .def("brief_report", &SolverSummary::BriefReport, "One line.")
+      .def("full_report", &SolverSummary::FullReport, "A table.")
+      .def("__repr__", &SolverSummary::BriefReport);
+
+  py::class_<SolverState>(m, "SolverState",
+                          "ADMM state (z, u per row, rho per constraint), "
+                          "to warm-start a solve of the same problem.")
+      .def(py::init<>())
+      .def_property_readonly("z",
+                             [](const SolverState& s) { return ToArray(s.z); })
+      .def_property_readonly("u",
+                             [](const SolverState& s) { return ToArray(s.u); })
+      .def_property_readonly(
+          "rho", [](const SolverState& s) { return ToArray(s.rho); })
+      .def("empty", &SolverState::empty);
+}
+
+void BindIteration(py::module_& m) {
+  py::class_<Iteration>(m, "Iteration",
+                        "What the solve callback sees after an iteration.")
+      .def_property_readonly(
+          "iteration", [](const Iteration& i) { return i.figures.iteration; })
+      .def_property_readonly(
+          "objective", [](const Iteration& i) { return i.figures.objective; })
+      .def_property_readonly(
+          "primal_residual",
+          [](const Iteration& i) { return i.figures.primal_residual; })
+      .def_property_readonly(
+          "dual_residual",
+          [](const Iteration& i) { return i.figures.dual_residual; })
+      .def_property_readonly("rho",
+                             [](const Iteration& i) { return i.figures.rho; })
+      .def_property_readonly(
+          "worst_violation",
+          [](const Iteration& i) { return i.figures.worst_violation; })
+      .def_property_readonly(
+          "seconds", [](const Iteration& i) { return i.figures.seconds; })
+      .def_readonly("trajectory", &Iteration::trajectory,
+                    "The current iterate (a copy).");
+
+  py::class_<SolveResult>(m, "SolveResult",
+                          "trajectory (agents, T + 1, dimension), summary "
+                          "and the final ADMM state.")
+      .def_readonly("trajectory", &SolveResult::trajectory)
+      .def_readonly("summary", &SolveResult::summary)
+      .def_readonly("state", &SolveResult::state)
+      .def("__repr__", [](const SolveResult& r) {
+        return "<vigil.SolveResult " + r.summary.BriefReport() + ">";
+      });
+}
+
+}  // namespace
+
+SolveBridge::SolveBridge(py::object callback)
+    : callback_(std::move(callback)) {}
+
+CallbackResult SolveBridge::operator()(const IterationSummary& figures) {
+  py::gil_scoped_acquire gil;
+  try {
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    if (callback_.is_none()) return CallbackResult::kContinue;
+    Iteration iteration{figures, figures.trajectory != nullptr
+                                     ? ToArray(*figures.trajectory)
+                                     : py::array_t<double>()};
+    const py::object answer = callback_(iteration);
+    if (py::isinstance<CallbackResult>(answer)) {
+      return answer.cast<CallbackResult>();
+    }
+    return answer.is_none() || !py::bool_(answer) ? CallbackResult::kContinue
+                                                  : CallbackResult::kStop;
+  } catch (py::error_already_set& error) {
+    // Ctrl-C stops the solve with USER_STOP; any other error is raised
+    // again once the solve has returned.
+    if (!error.matches(PyExc_KeyboardInterrupt)) error_ = std::move(error);
+    return CallbackResult::kStop;
+  }
+}
+
+void SolveBridge::RaisePending() {
+  if (error_) {
+    py::error_already_set error = std::move(*error_);
+    error_.reset();
+    throw error;
+  }
+}
+
+void SolveBridge::Install(SolverOptions* options) {
+  options->callbacks.push_back(
+      [this](const IterationSummary& figures) { return (*this)(figures); });
+}
+
+Trajectory InitialGuess(Problem* problem, py::handle initial,
+                        SolverState* state) {
+  if (initial.is_none()) return problem->StraightLine();
+  if (py::isinstance<Plan>(initial)) {
+    const Plan& plan = initial.cast<const Plan&>();
+    Trajectory q = PlanTrajectoryFor(plan, *problem, true, "initial plan");
+    if (state->empty()) *state = PlanStateFor(plan, problem, q);
+    return q;
+  }
+  return FromArray(initial, *problem);
+}
+
+void BindSolver(py::module_& m) {
+  BindStatus(m);
+  py::enum_<CallbackResult>(m, "CallbackResult",
+                            "What a solve callback may return.")
+      .value("CONTINUE", CallbackResult::kContinue)
+      .value("STOP", CallbackResult::kStop);
+  BindOptions(m);
+  BindSummary(m);
+  BindIteration(m);
+
+  m.def(
+      "solve",
+      [](Problem& problem, std::optional<SolverOptions> options,
+         py::object initial, py::object callback,
+         std::optional<SolverState> state) {
+        SolverOptions run = options.value_or(SolverOptions());
+        RaiseIfInvalid(run.Validate());
+        SolverState warm = state.value_or(SolverState());
+        Trajectory q = InitialGuess(&problem, initial, &warm);
+        SolveBridge bridge(std::move(callback));
+        bridge.Install(&run);
+        SolveResult result;
+        {
+          py::gil_scoped_release release;
+          Solve(run, &problem, &q, &result.summary, &warm);
+        }
+        bridge.RaisePending();
+        RaisePythonObjectiveErrors(problem);
+        result.trajectory = ToArray(q);
+        result.state = std::move(warm);
+        return result;
+      },
+      py::arg("problem"), py::arg("options") = py::none(),
+      py::arg("initial") = py::none(), py::arg("callback") = py::none(),
+      py::arg("state") = py::none(),
+      R"(Solves `problem` and returns a SolveResult.
+
+options: SolverOptions (None: the defaults); invalid ones raise ValueError.
+initial: None (straight lines), an array (agents, T + 1, dimension) or a
+  Plan (positions, resampled to this horizon, and its solver state when the
+  constraint layout matches).
+callback: called with an Iteration after every ADMM iteration; returning
+  True or CallbackResult.STOP stops the solve (USER_STOP). An exception in it
+  stops the solve and is raised again. Ctrl-C stops it with USER_STOP.
+state: a SolverState to resume from.
+The GIL is released while the solver runs. Infeasibility is a status
+(SolverStatus.INFEASIBLE), not an exception.)");
+}
+
+}  // namespace vigil::python

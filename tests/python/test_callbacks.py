@@ -1,0 +1,87 @@
+"""Callbacks see every iteration and can stop the solve; Ctrl-C stops it
+with USER_STOP; a callback's exception is raised again."""
+
+import os
+import signal
+
+import numpy as np
+import pytest
+
+import vigil
+
+
+def test_callback_sees_each_iteration_and_its_trajectory(small):
+    seen = []
+
+    def record(iteration):
+        seen.append(iteration.iteration)
+        assert iteration.trajectory.shape == (2, 13, 2)
+        assert np.isfinite(iteration.objective)
+
+    result = vigil.solve(small.problem, small.solver, callback=record)
+    # Every iteration but the one that converges (it ends the solve first).
+    assert seen == list(range(1, result.summary.iterations))
+
+
+@pytest.mark.parametrize("stop", [True, vigil.CallbackResult.STOP])
+def test_callback_stops_the_solve(small, stop):
+    result = vigil.solve(small.problem, small.solver,
+                         callback=lambda it: stop if it.iteration == 5 else None)
+    assert result.summary.status == vigil.SolverStatus.USER_STOP
+    assert result.summary.iterations == 5
+
+
+def test_callback_returning_continue_does_not_stop(small):
+    result = vigil.solve(small.problem, small.solver,
+                         callback=lambda it: vigil.CallbackResult.CONTINUE)
+    assert result.summary.status == vigil.SolverStatus.CONVERGED
+
+
+def test_exception_in_callback_stops_and_is_raised(small):
+    def fail(iteration):
+        if iteration.iteration == 3:
+            raise RuntimeError("from the callback")
+
+    with pytest.raises(RuntimeError, match="from the callback"):
+        vigil.solve(small.problem, small.solver, callback=fail)
+
+
+def test_ctrl_c_stops_with_user_stop(small):
+    def interrupt(iteration):
+        if iteration.iteration == 4:
+            os.kill(os.getpid(), signal.SIGINT)
+
+    result = vigil.solve(small.problem, small.solver, callback=interrupt)
+    assert result.summary.status == vigil.SolverStatus.USER_STOP
+    assert result.summary.iterations <= 5
+    assert np.isfinite(result.trajectory).all()
+
+
+def test_python_objective_gets_value_and_gradient(small):
+    """A cost on agent a's last free position pulls it towards (6, 0)."""
+    calls = []
+
+    def pull(q):
+        calls.append(q.shape)
+        target = np.array([6.0, 0.0])
+        d = q[0, -2] - target
+        gradient = np.zeros_like(q)
+        gradient[0, -2] = 10 * d
+        return 5 * d @ d, gradient
+
+    before = vigil.solve(small.problem, small.solver).trajectory[0, -2]
+    small.problem.add_objective("pull", pull)
+    after = vigil.solve(small.problem, small.solver)
+    assert calls and calls[0] == (2, 13, 2)
+    target = np.array([6.0, 0.0])
+    assert (np.linalg.norm(after.trajectory[0, -2] - target) <
+            np.linalg.norm(before - target))
+
+
+def test_exception_in_python_objective_is_raised(small):
+    def broken(q):
+        raise KeyError("no cost")
+
+    small.problem.add_objective("broken", broken)
+    with pytest.raises(KeyError):
+        vigil.solve(small.problem, small.solver)
