@@ -3,6 +3,7 @@ target_sources(vigil PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/axis_ticks.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/colormap.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/heat_field.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/label_layout.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/reach_ellipse.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/render_svg.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/svg_writer.cc

@@ -8,7 +8,10 @@ namespace vigil::internal {
 
 Ticks NiceTicks(double low, double high, int target) {
   Ticks ticks;
-  if (!(std::isfinite(low) && std::isfinite(high)) || high < low) return ticks;
+  if (!(std::isfinite(low) && std::isfinite(high)) || high < low ||
+      !std::isfinite(high - low)) {
+    return ticks;
+  }
   if (high == low) {
     ticks.values = {low};
     return ticks;
@@ -33,7 +36,32 @@ Ticks NiceTicks(double low, double high, int target) {
   return ticks;
 }
 
+namespace {
+
+// "1.5e7" for 1.5e+07: no plus sign, no leading zeros in the exponent.
+std::string Scientific(double value, int decimals) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.*e", decimals, value);
+  std::string label = text;
+  const size_t e = label.find('e');
+  std::string exponent = label.substr(e + 1);
+  const bool negative = exponent[0] == '-';
+  exponent = exponent.substr(exponent.find_first_not_of("+-0"));
+  return label.substr(0, e + 1) + (negative ? "-" : "") + exponent;
+}
+
+}  // namespace
+
 std::string TickLabel(double value, double step) {
+  if (!(std::isfinite(value) && std::isfinite(step) && step > 0)) return "?";
+  // Steps beyond 1e-4 .. 1e5 (and values beyond 1e9) in scientific
+  // notation, with the decimals that tell consecutive ticks apart.
+  if (value != 0.0 && (step < 1e-4 || step >= 1e5 || std::abs(value) >= 1e9)) {
+    const int digits =
+        static_cast<int>(std::floor(std::log10(std::abs(value)))) -
+        static_cast<int>(std::floor(std::log10(step) + 1e-9));
+    return Scientific(value, std::clamp(digits, 0, 16));
+  }
   const int decimals =
       std::clamp(static_cast<int>(std::ceil(-std::log10(step) - 1e-9)), 0, 6);
   char text[64];

@@ -15,7 +15,9 @@ struct Ticks {
 };
 Ticks NiceTicks(double low, double high, int target);
 
-// A tick label with just enough decimals for `step` ("2.5", "10", "0.05").
+// A tick label with just enough decimals for `step` ("2.5", "10", "0.05"),
+// in scientific notation for steps outside 1e-4 .. 1e5 or values of 1e9
+// and more ("1.5e7", "2e300", "2.5e-8").
 std::string TickLabel(double value, double step);
 
 }  // namespace vigil::internal

@@ -32,14 +32,18 @@ Rgb Viridis(double t) {
 }
 
 Rgb AgentColor(int i) {
-  static const std::array<unsigned, 7> kPalette = {
-      0xe6194b,  // red
-      0xff8c00,  // orange
-      0xffffff,  // white
+  // Saturated magenta, orange, brown and reds: hues that viridis (purple,
+  // blue, green, yellow) never takes, at CIELAB distance >= 35 from all of
+  // it, and pairwise >= 16 apart also as seen with deuteranopia, protanopia
+  // or tritanopia (>= 33 among the first three; tests/io/render_test.cc
+  // measures both).  No white or black: they match the map's two ends.
+  static const std::array<unsigned, 6> kPalette = {
       0xf032e6,  // magenta
+      0xe69f00,  // orange (Okabe-Ito)
       0x8b4513,  // brown
-      0xffb6c1,  // light pink
-      0x000000,  // black
+      0xd55e00,  // vermillion (Okabe-Ito)
+      0xcc79a7,  // reddish purple (Okabe-Ito)
+      0xe6194b,  // red
   };
   return FromHex(kPalette[static_cast<size_t>(i) % kPalette.size()]);
 }

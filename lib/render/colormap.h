@@ -15,8 +15,9 @@ struct Rgb {
 // (clamped), interpolated linearly between 9 stops of the reference map.
 Rgb Viridis(double t);
 
-// The i-th agent colour: warm hues and white, absent from viridis (which
-// runs purple-blue-green-yellow); cycles after the palette ends.
+// The i-th agent colour: saturated warm hues absent from viridis (which
+// runs purple-blue-green-yellow), distinct from each other with common
+// colour-vision deficiencies; cycles after the palette's 6 colours.
 Rgb AgentColor(int i);
 
 // "#rrggbb".

@@ -10,6 +10,7 @@
 #include "render/axis_ticks.h"
 #include "render/colormap.h"
 #include "render/heat_field.h"
+#include "render/label_layout.h"
 #include "render/reach_ellipse.h"
 #include "render/svg_writer.h"
 #include "render/zone_outline.h"
@@ -326,14 +327,23 @@ void DrawAxes(const Frame& frame, SvgWriter* svg) {
       "y [m]");
 }
 
+// A label to place once every mark is drawn: `text` near the pixel (x, y),
+// at least `offset` away; `centred` labels (zones) prefer the point itself.
+struct LabelRequest {
+  double x, y, offset;
+  std::string text;
+  bool centred = false;
+};
+
 // Text with a light halo so that it reads over the heat map.
-void Label(SvgWriter* svg, double x, double y, const std::string& text,
-           const char* anchor = "start") {
+void Label(SvgWriter* svg, const internal::LabelPlacement& at,
+           const std::string& text) {
   svg->Element("text",
-               {{"x", SvgNumber(x)},
-                {"y", SvgNumber(y)},
+               {{"class", "label"},
+                {"x", SvgNumber(at.x)},
+                {"y", SvgNumber(at.y)},
                 {"font-size", "11"},
-                {"text-anchor", anchor},
+                {"text-anchor", at.anchor},
                 {"fill", kInk},
                 {"stroke", "#ffffff"},
                 {"stroke-width", "3"},
@@ -342,23 +352,72 @@ void Label(SvgWriter* svg, double x, double y, const std::string& text,
                text);
 }
 
-// A label beside a marker at (x, y): to its right when it fits inside the
-// plot, else to its left (so that it stays off the colour bar).
-void SideLabel(SvgWriter* svg, const Frame& frame, double x, double y,
-               double offset, const std::string& text) {
-  const double width = 6.5 * static_cast<double>(text.size());  // 11 px font
-  if (x + offset + width <= frame.left + frame.width()) {
-    Label(svg, x + offset, y, text);
-  } else {
-    Label(svg, x - offset, y, text, "end");
+// The plot in pixels, with every path segment and marker as an obstacle.
+internal::LabelLayout LayoutFor(const Scene& scene, const Trajectory& q,
+                                const Frame& frame) {
+  internal::LabelLayout layout({frame.left, frame.top,
+                                frame.left + frame.width(),
+                                frame.top + frame.height()});
+  auto pixel = [&](const double* p) {
+    return Vec2(frame.X(p[0]), frame.Y(p[1]));
+  };
+  auto marker = [&](const Vec2& p, double r) {
+    layout.AddObstacle({p.x() - r, p.y() - r, p.x() + r, p.y() + r});
+  };
+  for (int a = 0; a < q.num_agents(); ++a) {
+    for (int j = 1; j <= q.horizon(); ++j) {
+      layout.AddSegment(pixel(q.at(a, j - 1)), pixel(q.at(a, j)));
+    }
+    marker(pixel(q.at(a, 0)), 7);
+    marker(pixel(q.at(a, q.horizon())), 6.5);
   }
+  for (const WaypointConstraint* w : scene.waypoints) {
+    marker({frame.X(w->point()[0]), frame.Y(w->point()[1])}, 4);
+  }
+  return layout;
 }
 
-void DrawZones(const Scene& scene, const Frame& frame, SvgWriter* svg) {
+// Places the labels in order (each avoiding the ones before) and draws them
+// above everything else.
+void DrawLabels(const std::vector<LabelRequest>& requests,
+                internal::LabelLayout* layout, SvgWriter* svg) {
+  svg->Open("g", {{"id", "labels"}});
+  for (const LabelRequest& r : requests) {
+    Label(svg,
+          layout->Place(r.x, r.y, r.offset, internal::LabelWidth(r.text),
+                        r.centred),
+          r.text);
+  }
+  svg->Close();
+}
+
+double PolygonArea(const std::vector<Vec2>& polygon) {
+  double twice = 0.0;
+  for (size_t i = 0; i < polygon.size(); ++i) {
+    const Vec2& a = polygon[i];
+    const Vec2& b = polygon[(i + 1) % polygon.size()];
+    twice += a.x() * b.y() - a.y() * b.x();
+  }
+  return 0.5 * std::abs(twice);
+}
+
+// Zones whose x-y outline covers the whole plot (in 3-D, a floor or a
+// ceiling: a zone that bounds z only) are not drawn, since hatching the
+// whole plot hides everything; the legend names them.  Returns their names.
+std::vector<std::string> DrawZones(const Scene& scene, const Frame& frame,
+                                   std::vector<LabelRequest>* labels,
+                                   SvgWriter* svg) {
+  std::vector<std::string> everywhere;
+  const double plot_area =
+      (frame.high.x() - frame.low.x()) * (frame.high.y() - frame.low.y());
   for (const ZoneConstraint* zone : scene.zones) {
     const auto outline =
         internal::ZoneOutline(zone->zone(), frame.low, frame.high);
     if (outline.empty()) continue;
+    if (PolygonArea(outline) >= (1 - 1e-9) * plot_area) {
+      everywhere.push_back(zone->name());
+      continue;
+    }
     const std::string points = frame.Points(outline);
     const bool guarded = scene.IsProtected(zone->name());
     svg->Element("polygon", {{"points", points},
@@ -372,9 +431,11 @@ void DrawZones(const Scene& scene, const Frame& frame, SvgWriter* svg) {
     Vec2 centre = Vec2::Zero();
     for (const Vec2& p : outline) centre += p;
     centre /= static_cast<double>(outline.size());
-    Label(svg, frame.X(centre.x()), frame.Y(centre.y()) + 4,
-          guarded ? zone->name() + " (protected)" : zone->name(), "middle");
+    labels->push_back({frame.X(centre.x()), frame.Y(centre.y()), 8,
+                       guarded ? zone->name() + " (protected)" : zone->name(),
+                       true});
   }
+  return everywhere;
 }
 
 void DrawBounds(const Scene& scene, const Frame& frame, SvgWriter* svg) {
@@ -392,7 +453,8 @@ void DrawBounds(const Scene& scene, const Frame& frame, SvgWriter* svg) {
 }
 
 void DrawWaypoints(const Problem& problem, const Scene& scene,
-                   const Frame& frame, SvgWriter* svg) {
+                   const Frame& frame, std::vector<LabelRequest>* labels,
+                   SvgWriter* svg) {
   for (const WaypointConstraint* w : scene.waypoints) {
     const double x = frame.X(w->point()[0]), y = frame.Y(w->point()[1]);
     const double r = std::max(w->radius() * frame.scale, 4.0);
@@ -409,42 +471,16 @@ void DrawWaypoints(const Problem& problem, const Scene& scene,
                                 SvgNumber(x), ",", SvgNumber(y - 3), "v6"})},
                  {"stroke", kInk},
                  {"stroke-width", "1.2"}});
-    SideLabel(svg, frame, x, y - r - 2, r + 3,
-              w->name() + AgentLabel(problem, w->agents()));
+    labels->push_back(
+        {x, y, r + 3, w->name() + AgentLabel(problem, w->agents())});
   }
-}
-
-// Label rows (pixels, 11 px font) already taken, so that the labels of
-// nearby meetings stack instead of overprinting each other.
-struct LabelBox {
-  double x0, x1, y;
-};
-
-// The first y at or below `y` (in 14 px rows) where a label spanning
-// [x0, x1] clears every box in `taken`; records it.
-double FreeLabelRow(double x0, double x1, double y,
-                    std::vector<LabelBox>* taken) {
-  for (int row = 0; row < 8; ++row, y += 14) {
-    const bool clear =
-        std::none_of(taken->begin(), taken->end(), [&](const LabelBox& box) {
-          return std::abs(box.y - y) < 13 && x0 < box.x1 && box.x0 < x1;
-        });
-    if (clear) break;
-  }
-  taken->push_back({x0, x1, y});
-  return y;
 }
 
 // Meetings are marked at the step of closest approach within the window;
 // labels go where they overprint neither markers nor other labels.
 void DrawMeetings(const Scene& scene, const Trajectory& q, const Frame& frame,
-                  double dt, SvgWriter* svg) {
-  struct Mark {
-    double x, y;
-    std::string text;
-  };
-  std::vector<Mark> marks;
-  std::vector<LabelBox> taken;
+                  double dt, std::vector<LabelRequest>* labels,
+                  internal::LabelLayout* layout, SvgWriter* svg) {
   for (const MeetingConstraint* m : scene.meetings) {
     const StepWindow window = m->window();
     int best = window.first;
@@ -470,18 +506,11 @@ void DrawMeetings(const Scene& scene, const Trajectory& q, const Frame& frame,
                   {"fill", "#ffffff"},
                   {"stroke", kInk},
                   {"stroke-width", "1.5"}});
-    // The diamond (y - 7 .. y + 7) blocks label baselines y - 9 .. y + 17.
-    taken.push_back({x - 8, x + 8, y + 4});
-    marks.push_back({x, y,
-                     SvgJoin({m->name(), " @ t=", Format("%g", best * dt),
-                              " s (", Format("%.2g", best_distance), " m)"})});
-  }
-  for (const Mark& mark : marks) {
-    const double width = 6.5 * static_cast<double>(mark.text.size());
-    const bool right = mark.x + 10 + width <= frame.left + frame.width();
-    const double x0 = right ? mark.x + 10 : mark.x - 10 - width;
-    SideLabel(svg, frame, mark.x,
-              FreeLabelRow(x0, x0 + width, mark.y - 8, &taken), 10, mark.text);
+    layout->AddObstacle({x - 7, y - 7, x + 7, y + 7});  // the diamond
+    labels->push_back(
+        {x, y, 10,
+         SvgJoin({m->name(), " @ t=", Format("%g", best * dt), " s (",
+                  Format("%.2g", best_distance), " m)"})});
   }
 }
 
@@ -550,7 +579,7 @@ void DrawReachSets(const Problem& problem, const Trajectory& q,
 }
 
 void DrawAgents(const Problem& problem, const Trajectory& q, const Frame& frame,
-                SvgWriter* svg) {
+                std::vector<LabelRequest>* labels, SvgWriter* svg) {
   for (int a = 0; a < q.num_agents(); ++a) {
     const Rgb colour = internal::AgentColor(a);
     const std::string fill = Hex(colour);
@@ -594,8 +623,8 @@ void DrawAgents(const Problem& problem, const Trajectory& q, const Frame& frame,
                           {"fill", fixed ? fill : "none"},
                           {"stroke", kInk},
                           {"stroke-width", fixed ? "1.5" : "2.5"}});
-    SideLabel(svg, frame, frame.X(s.x()), frame.Y(s.y()) - 8, 9,
-              problem.agent(a).name);
+    labels->push_back(
+        {frame.X(s.x()), frame.Y(s.y()), 9, problem.agent(a).name});
     svg->Close();
   }
 }
@@ -638,7 +667,8 @@ double DrawLegendRow(SvgWriter* svg, double x, double y,
   return y + 20;
 }
 
-void DrawLegend(const Problem& problem, const Scene& scene, double x, double y,
+void DrawLegend(const Problem& problem, const Scene& scene,
+                const std::vector<std::string>& everywhere, double x, double y,
                 SvgWriter* svg) {
   svg->Element("text",
                {{"x", SvgNumber(x)},
@@ -745,7 +775,16 @@ void DrawLegend(const Problem& problem, const Scene& scene, double x, double y,
                           {"fill", "none"},
                           {"stroke", kInk},
                           {"stroke-dasharray", "6 4"}});
-    DrawLegendRow(svg, x, y, "keep-in bounds");
+    y = DrawLegendRow(svg, x, y, "keep-in bounds");
+  }
+  for (const std::string& zone : everywhere) {
+    svg->Element("text",
+                 {{"class", "zone-everywhere"},
+                  {"x", SvgNumber(x)},
+                  {"y", SvgNumber(y + 4)},
+                  {"font-size", "11"}},
+                 zone + " (over all x-y)");
+    y += 16;
   }
 }
 
@@ -788,7 +827,8 @@ std::string RenderSvg(const Problem& problem, const Trajectory& q,
         std::string(title.empty() ? "" : " ") + "(3-D, projected onto x-y)";
   }
   frame.top = title.empty() ? 20 : 48;
-  const double legend_rows = problem.num_agents() + 9;
+  const double legend_rows =
+      problem.num_agents() + 9 + static_cast<double>(scene.zones.size());
   const double bar = scene.heat ? kBarGap + kBarWidth + kBarLabels : 0;
   const double legend_x = frame.left + frame.width() + bar + 24;
   const double width = legend_x + kLegendWidth + kRight;
@@ -797,7 +837,7 @@ std::string RenderSvg(const Problem& problem, const Trajectory& q,
 
   SvgWriter svg(width, height);
   svg.Comment(SvgJoin({"vigil plan figure: x right, y up, 1 m = ",
-                       SvgNumber(frame.scale), " px"}));
+                       Format("%.6g", frame.scale), " px"}));
   Definitions(frame, &svg);
   svg.Element("rect",
               {{"width", "100%"}, {"height", "100%"}, {"fill", "#ffffff"}});
@@ -814,14 +854,20 @@ std::string RenderSvg(const Problem& problem, const Trajectory& q,
     DrawColourBar(*scene.heat, frame, &svg);
   }
   DrawBounds(scene, frame, &svg);
-  DrawZones(scene, frame, &svg);
-  DrawWaypoints(problem, scene, frame, &svg);
+  internal::LabelLayout layout = LayoutFor(scene, q, frame);
+  std::vector<LabelRequest> labels, zone_labels;
+  const std::vector<std::string> everywhere =
+      DrawZones(scene, frame, &zone_labels, &svg);
+  DrawWaypoints(problem, scene, frame, &labels, &svg);
   DrawReachSets(problem, q, scene, frame, &svg);
-  DrawAgents(problem, q, frame, &svg);  // inside the extent: no clipping
-  DrawMeetings(scene, q, frame, options.dt, &svg);
+  DrawAgents(problem, q, frame, &labels, &svg);  // inside the extent
+  DrawMeetings(scene, q, frame, options.dt, &labels, &layout, &svg);
+  // Zone names last: they may sit over their own zone's paths.
+  labels.insert(labels.end(), zone_labels.begin(), zone_labels.end());
+  DrawLabels(labels, &layout, &svg);
   if (options.animate) DrawAnimation(q, frame, options, &svg);
   DrawAxes(frame, &svg);
-  DrawLegend(problem, scene, legend_x, frame.top + 12, &svg);
+  DrawLegend(problem, scene, everywhere, legend_x, frame.top + 12, &svg);
   return svg.Finish();
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -187,17 +188,25 @@ TEST(RenderAudit, NothingExtraWithoutAuditOrProtectedZones) {
   EXPECT_EQ(Count(svg, "class=\"zone\""), 2);
 }
 
-// The label baselines (y) of texts that start with `prefix`.
-std::vector<double> LabelRows(const std::string& svg,
-                              const std::string& prefix) {
-  std::vector<double> rows;
+// The box (x0, y0, x1, y1 in pixels, 11 px font) of the one label that
+// starts with `prefix`.
+std::vector<std::array<double, 4>> LabelBoxes(const std::string& svg,
+                                              const std::string& prefix) {
+  std::vector<std::array<double, 4>> boxes;
   for (size_t at = svg.find(">" + prefix); at != std::string::npos;
        at = svg.find(">" + prefix, at + 1)) {
     const size_t open = svg.rfind("<text", at);
-    const size_t y = svg.find(" y=\"", open);
-    rows.push_back(std::stod(svg.substr(y + 4)));
+    const double x = std::stod(svg.substr(svg.find(" x=\"", open) + 4));
+    const double y = std::stod(svg.substr(svg.find(" y=\"", open) + 4));
+    const size_t anchor = svg.find("text-anchor=\"", open) + 13;
+    const double width =
+        6.5 * static_cast<double>(svg.find("</text>", at) - (at + 1));
+    const double x0 = svg.compare(anchor, 5, "start") == 0 ? x
+                      : svg.compare(anchor, 3, "end") == 0 ? x - width
+                                                           : x - width / 2;
+    boxes.push_back({x0, y - 9, x0 + width, y + 3});
   }
-  return rows;
+  return boxes;
 }
 
 TEST(RenderAudit, LabelsOfNearbyMeetingsDoNotOverprint) {
@@ -207,15 +216,18 @@ TEST(RenderAudit, LabelsOfNearbyMeetingsDoNotOverprint) {
     problem.AddMeeting(name, 0, 1, {4, 6}, 0.5);
   }
   const std::string svg = RenderSvg(problem, problem.StraightLine(), {});
-  std::vector<double> rows;
+  std::vector<std::array<double, 4>> boxes;
   for (const char* label : {"m1 @", "m2 @", "m3 @"}) {
-    const std::vector<double> found = LabelRows(svg, label);
+    const auto found = LabelBoxes(svg, label);
     ASSERT_EQ(found.size(), 1u) << label;
-    rows.push_back(found[0]);
+    boxes.push_back(found[0]);
   }
-  for (size_t i = 0; i < rows.size(); ++i) {
+  for (size_t i = 0; i < boxes.size(); ++i) {
     for (size_t j = 0; j < i; ++j) {
-      EXPECT_GE(std::abs(rows[i] - rows[j]), 13.0) << i << " " << j;
+      const bool apart =
+          boxes[i][2] <= boxes[j][0] || boxes[j][2] <= boxes[i][0] ||
+          boxes[i][3] <= boxes[j][1] || boxes[j][3] <= boxes[i][1];
+      EXPECT_TRUE(apart) << i << " " << j;
     }
   }
 }
