@@ -178,26 +178,20 @@ void BindSecureSolve(py::module_& m) {
       "secure_solve",
       [](Problem& problem, const ObservationModel& observation,
          const std::vector<ProtectedZone>& zones,
-         std::optional<SolverOptions> options,
+         const std::optional<SolverOptions>& options,
          std::optional<SecureSolveOptions> secure, py::object initial,
-         py::object callback, std::optional<SolverState> state) {
-        SolverOptions run = options.value_or(SolverOptions());
-        RaiseIfInvalid(run.Validate());
+         py::object callback, const std::optional<SolverState>& state) {
         const SecureSolveOptions method = secure.value_or(SecureSolveOptions());
         RaiseIfInvalid(method.Validate());
-        SolverState warm = state.value_or(SolverState());
-        Trajectory q = InitialGuess(&problem, initial, &warm);
-        SolveBridge bridge(std::move(callback));
-        bridge.Install(&run);
         SecureSolveResult result;
-        {
-          py::gil_scoped_release release;
-          SecureSolve(run, observation, zones, method, &problem, &q,
-                      &result.summary, &warm);
-        }
-        bridge.RaisePending();
-        result.trajectory = ToArray(q);
-        result.state = std::move(warm);
+        SolveRun run = RunWithoutGil(
+            &problem, options, initial, std::move(callback), state,
+            [&](const SolverOptions& o, Trajectory* q, SolverState* s) {
+              SecureSolve(o, observation, zones, method, &problem, q,
+                          &result.summary, s);
+            });
+        result.trajectory = ToArray(run.trajectory);
+        result.state = std::move(run.state);
         return result;
       },
       py::arg("problem"), py::arg("observation"), py::arg("zones"),

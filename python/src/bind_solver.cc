@@ -261,6 +261,8 @@ void SolveBridge::Install(SolverOptions* options) {
       [this](const IterationSummary& figures) { return (*this)(figures); });
 }
 
+namespace {
+
 Trajectory InitialGuess(Problem* problem, py::handle initial,
                         SolverState* state) {
   if (initial.is_none()) return problem->StraightLine();
@@ -271,6 +273,28 @@ Trajectory InitialGuess(Problem* problem, py::handle initial,
     return q;
   }
   return FromArray(initial, *problem);
+}
+
+}  // namespace
+
+SolveRun RunWithoutGil(Problem* problem,
+                       const std::optional<SolverOptions>& options,
+                       py::handle initial, py::object callback,
+                       const std::optional<SolverState>& state,
+                       const SolveFunction& solve) {
+  SolverOptions run = options.value_or(SolverOptions());
+  RaiseIfInvalid(run.Validate());
+  SolveRun result{Trajectory(), state.value_or(SolverState())};
+  result.trajectory = InitialGuess(problem, initial, &result.state);
+  SolveBridge bridge(std::move(callback));
+  bridge.Install(&run);
+  {
+    py::gil_scoped_release release;
+    solve(run, &result.trajectory, &result.state);
+  }
+  bridge.RaisePending();
+  RaisePythonObjectiveErrors(*problem);
+  return result;
 }
 
 void BindSolver(py::module_& m) {
@@ -285,24 +309,17 @@ void BindSolver(py::module_& m) {
 
   m.def(
       "solve",
-      [](Problem& problem, std::optional<SolverOptions> options,
+      [](Problem& problem, const std::optional<SolverOptions>& options,
          py::object initial, py::object callback,
-         std::optional<SolverState> state) {
-        SolverOptions run = options.value_or(SolverOptions());
-        RaiseIfInvalid(run.Validate());
-        SolverState warm = state.value_or(SolverState());
-        Trajectory q = InitialGuess(&problem, initial, &warm);
-        SolveBridge bridge(std::move(callback));
-        bridge.Install(&run);
+         const std::optional<SolverState>& state) {
         SolveResult result;
-        {
-          py::gil_scoped_release release;
-          Solve(run, &problem, &q, &result.summary, &warm);
-        }
-        bridge.RaisePending();
-        RaisePythonObjectiveErrors(problem);
-        result.trajectory = ToArray(q);
-        result.state = std::move(warm);
+        SolveRun run = RunWithoutGil(
+            &problem, options, initial, std::move(callback), state,
+            [&](const SolverOptions& o, Trajectory* q, SolverState* s) {
+              Solve(o, &problem, q, &result.summary, s);
+            });
+        result.trajectory = ToArray(run.trajectory);
+        result.state = std::move(run.state);
         return result;
       },
       py::arg("problem"), py::arg("options") = py::none(),

@@ -5,6 +5,7 @@
 
 #include <pybind11/pybind11.h>
 
+#include <functional>
 #include <optional>
 
 #include "vigil/problem.h"
@@ -29,10 +30,22 @@ class SolveBridge {
   std::optional<py::error_already_set> error_;
 };
 
-// The initial guess of a solve: straight lines (None), a Plan (resampled;
-// its state too when *state is empty and the layout matches) or an array.
-Trajectory InitialGuess(Problem* problem, py::handle initial,
-                        SolverState* state);
+// The frame that solve() and secure_solve() share: validates the options
+// (ValueError), starts from `initial` (None: straight lines; a Plan:
+// resampled, with its state when `state` is None and the layout matches;
+// else an array), installs the bridge, calls `solve` with the GIL
+// released, then raises what the callback or a Python objective raised.
+struct SolveRun {
+  Trajectory trajectory;
+  SolverState state;
+};
+using SolveFunction = std::function<void(const SolverOptions& options,
+                                         Trajectory* q, SolverState* state)>;
+SolveRun RunWithoutGil(Problem* problem,
+                       const std::optional<SolverOptions>& options,
+                       py::handle initial, py::object callback,
+                       const std::optional<SolverState>& state,
+                       const SolveFunction& solve);
 
 }  // namespace vigil::python
 
