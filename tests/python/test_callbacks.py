@@ -3,6 +3,8 @@ with USER_STOP; a callback's exception is raised again."""
 
 import os
 import signal
+import sys
+import threading
 
 import numpy as np
 import pytest
@@ -55,6 +57,33 @@ def test_ctrl_c_stops_with_user_stop(small):
     assert result.summary.status == vigil.SolverStatus.USER_STOP
     assert result.summary.iterations <= 5
     assert np.isfinite(result.trajectory).all()
+
+
+def test_ctrl_c_during_the_solver_stops_without_a_python_callback(small):
+    # The signal arrives while the solver runs C++ (GIL released): the
+    # check the binding makes at each iteration turns it into USER_STOP.
+    # With a switch interval of 1000 s the helper thread can only run once
+    # the solve has released the GIL.
+    unstopped = vigil.solve(small.problem, small.solver).summary
+    gate = threading.Lock()
+    gate.acquire()
+
+    def interrupt_when_solving():
+        with gate:
+            os.kill(os.getpid(), signal.SIGINT)
+
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1000.0)
+    try:
+        helper = threading.Thread(target=interrupt_when_solving)
+        helper.start()
+        gate.release()
+        result = vigil.solve(small.problem, small.solver)
+        helper.join()
+    finally:
+        sys.setswitchinterval(interval)
+    assert result.summary.status == vigil.SolverStatus.USER_STOP
+    assert result.summary.iterations < unstopped.iterations
 
 
 def test_python_objective_gets_value_and_gradient(small):
