@@ -30,19 +30,25 @@ struct SecureSolveResult {
 void BindVerify(py::module_& m) {
   py::class_<ConstraintViolation>(m, "ConstraintViolation",
                                   "One row of a verification report.")
-      .def_readonly("name", &ConstraintViolation::name)
-      .def_readonly("type", &ConstraintViolation::type)
+      .def_readonly("name", &ConstraintViolation::name,
+                    "Constraint name (start/<agent>, goal/<agent> too).")
+      .def_readonly("type", &ConstraintViolation::type, "Kind of constraint.")
       .def_readonly("violation", &ConstraintViolation::violation,
                     "metres; 0 when satisfied")
       .def_readonly("agent", &ConstraintViolation::agent, "-1: n/a")
       .def_readonly("step", &ConstraintViolation::step, "-1: n/a")
-      .def_readonly("detail", &ConstraintViolation::detail);
+      .def_readonly("detail", &ConstraintViolation::detail,
+                    "Where and how, in words.");
   py::class_<VerificationReport>(m, "VerificationReport",
                                  "Violations measured by the independent "
                                  "verifier.")
-      .def_readonly("constraints", &VerificationReport::constraints)
-      .def_readonly("worst", &VerificationReport::worst)
-      .def_readonly("worst_name", &VerificationReport::worst_name)
+      .def_readonly(
+          "constraints", &VerificationReport::constraints,
+          "ConstraintViolation rows: starts and goals first, then constraints.")
+      .def_readonly("worst", &VerificationReport::worst,
+                    "Largest violation (m).")
+      .def_readonly("worst_name", &VerificationReport::worst_name,
+                    "First row attaining it; empty when 0.")
       .def("feasible", &VerificationReport::Feasible,
            py::arg("tolerance") = 1e-6)
       .def("table", &VerificationReport::Table, py::arg("tolerance") = 1e-6,
@@ -65,30 +71,40 @@ void BindAudit(py::module_& m) {
            }),
            py::arg("distance"), py::arg("start_checkpoint") = false,
            py::arg("goal_checkpoint") = false)
-      .def_readwrite("distance", &ObservationModel::distance)
-      .def_readwrite("start_checkpoint", &ObservationModel::start_checkpoint)
-      .def_readwrite("goal_checkpoint", &ObservationModel::goal_checkpoint);
+      .def_readwrite("distance", &ObservationModel::distance,
+                     "Another agent within this distance observes (m).")
+      .def_readwrite("start_checkpoint", &ObservationModel::start_checkpoint,
+                     "Observed at step 0.")
+      .def_readwrite("goal_checkpoint", &ObservationModel::goal_checkpoint,
+                     "Observed at step T.");
   py::class_<ProtectedZone>(m, "ProtectedZone",
                             "A zone a robot must not reach unseen.")
       .def(py::init([](std::string name, ConvexZone zone) {
              return ProtectedZone{std::move(name), std::move(zone)};
            }),
            py::arg("name"), py::arg("zone"))
-      .def_readwrite("name", &ProtectedZone::name)
-      .def_readwrite("zone", &ProtectedZone::zone);
+      .def_readwrite("name", &ProtectedZone::name, "Zone name.")
+      .def_readwrite("zone", &ProtectedZone::zone, "ConvexZone.");
   py::class_<AuditBreach>(m, "AuditBreach",
                           "An unobserved gap whose reach set meets a zone.")
-      .def_readonly("agent", &AuditBreach::agent)
+      .def_readonly("agent", &AuditBreach::agent, "Agent index.")
       .def_readonly("step_from", &AuditBreach::step_from, "-1: open")
       .def_readonly("step_to", &AuditBreach::step_to, "-1: open")
-      .def_readonly("zone", &AuditBreach::zone)
+      .def_readonly("zone", &AuditBreach::zone, "The protected zone reached.")
       .def_readonly("depth", &AuditBreach::depth, "metres of path");
   py::class_<AuditReport>(m, "AuditReport", "The security audit of a plan.")
-      .def_readonly("secure", &AuditReport::secure)
-      .def_readonly("observed_steps", &AuditReport::observed_steps)
-      .def_readonly("breaches", &AuditReport::breaches)
-      .def_readonly("never_observed", &AuditReport::never_observed)
-      .def_readonly("closest", &AuditReport::closest)
+      .def_readonly(
+          "secure", &AuditReport::secure,
+          "No gap reaches a protected zone and every agent is observed.")
+      .def_readonly("observed_steps", &AuditReport::observed_steps,
+                    "Per agent, the steps at which it is observed.")
+      .def_readonly("breaches", &AuditReport::breaches,
+                    "AuditBreach list, deepest first.")
+      .def_readonly("never_observed", &AuditReport::never_observed,
+                    "Agents never observed while protected zones exist.")
+      .def_readonly(
+          "closest", &AuditReport::closest,
+          "The deepest (gap, zone) pair, breach or not; None without gaps.")
       .def("brief_report", &AuditReport::BriefReport, py::arg("problem"))
       .def("full_report", &AuditReport::FullReport, py::arg("problem"));
   m.def(
@@ -129,47 +145,63 @@ void BindSecureTypes(py::module_& m) {
                                  "arguments set fields; ValueError when "
                                  "invalid).")
       .def(py::init(&FromKeywords<SecureSolveOptions>))
-      .def_readwrite("method", &SecureSolveOptions::method)
-      .def_readwrite("budget", &SecureSolveOptions::budget)
-      .def_readwrite("distance_factor", &SecureSolveOptions::distance_factor)
+      .def_readwrite("method", &SecureSolveOptions::method, "SecureMethod.")
+      .def_readwrite("budget", &SecureSolveOptions::budget,
+                     "Meetings it may add in total.")
+      .def_readwrite("distance_factor", &SecureSolveOptions::distance_factor,
+                     "Meeting distance = s + factor (D - s).")
       .def_readwrite("window_half_width",
-                     &SecureSolveOptions::window_half_width)
-      .def_readwrite("reach_margin", &SecureSolveOptions::reach_margin)
-      .def_readwrite("carry_duals", &SecureSolveOptions::carry_duals)
+                     &SecureSolveOptions::window_half_width,
+                     "Meeting window half width (steps).")
+      .def_readwrite("reach_margin", &SecureSolveOptions::reach_margin,
+                     "Margin of the reach-set constraints (m).")
+      .def_readwrite("carry_duals", &SecureSolveOptions::carry_duals,
+                     "Re-solves resume the ADMM state.")
       .def("validate",
            [](const SecureSolveOptions& o) { RaiseIfInvalid(o.Validate()); });
   py::class_<SecureMeeting>(m, "SecureMeeting", "A meeting secure_solve added.")
-      .def_readonly("name", &SecureMeeting::name)
-      .def_readonly("agent_a", &SecureMeeting::agent_a)
-      .def_readonly("agent_b", &SecureMeeting::agent_b)
-      .def_property_readonly("window",
-                             [](const SecureMeeting& s) {
-                               return py::make_tuple(s.window.first,
-                                                     s.window.last);
-                             })
-      .def_readonly("distance", &SecureMeeting::distance)
-      .def_readonly("gap_from", &SecureMeeting::gap_from)
-      .def_readonly("gap_to", &SecureMeeting::gap_to)
-      .def_readonly("zone", &SecureMeeting::zone);
+      .def_readonly("name", &SecureMeeting::name, "'secure/1', 'secure/2', ...")
+      .def_readonly("agent_a", &SecureMeeting::agent_a, "The agent of the gap.")
+      .def_readonly("agent_b", &SecureMeeting::agent_b, "Its observer.")
+      .def_property_readonly(
+          "window",
+          [](const SecureMeeting& s) {
+            return py::make_tuple(s.window.first, s.window.last);
+          },
+          "(first, last) steps.")
+      .def_readonly("distance", &SecureMeeting::distance,
+                    "Meeting distance (m).")
+      .def_readonly("gap_from", &SecureMeeting::gap_from,
+                    "Gap start step (-1: open).")
+      .def_readonly("gap_to", &SecureMeeting::gap_to,
+                    "Gap end step (-1: open).")
+      .def_readonly("zone", &SecureMeeting::zone, "The zone the gap reached.");
   py::class_<SecureSolveSummary>(m, "SecureSolveSummary",
                                  "What secure_solve did.")
       .def_readonly("solver", &SecureSolveSummary::solver,
                     "SolverSummary of the last solve.")
-      .def_readonly("audit", &SecureSolveSummary::audit)
-      .def_readonly("meetings", &SecureSolveSummary::meetings)
-      .def_readonly("reach_constraints", &SecureSolveSummary::reach_constraints)
-      .def_readonly("solves", &SecureSolveSummary::solves)
-      .def_readonly("solve_iterations", &SecureSolveSummary::solve_iterations)
-      .def_readonly("message", &SecureSolveSummary::message)
+      .def_readonly("audit", &SecureSolveSummary::audit,
+                    "AuditReport of the result, or None.")
+      .def_readonly("meetings", &SecureSolveSummary::meetings,
+                    "SecureMeeting list, in order.")
+      .def_readonly("reach_constraints", &SecureSolveSummary::reach_constraints,
+                    "Names of the reach-set constraints added.")
+      .def_readonly("solves", &SecureSolveSummary::solves, "Solves run.")
+      .def_readonly("solve_iterations", &SecureSolveSummary::solve_iterations,
+                    "ADMM iterations of each solve.")
+      .def_readonly("message", &SecureSolveSummary::message, "Why it stopped.")
       .def("succeeded", &SecureSolveSummary::Succeeded)
       .def("brief_report", &SecureSolveSummary::BriefReport, py::arg("problem"))
       .def("meetings_report", &SecureSolveSummary::MeetingsReport,
            py::arg("problem"));
   py::class_<SecureSolveResult>(m, "SecureSolveResult",
                                 "trajectory, summary and final ADMM state.")
-      .def_readonly("trajectory", &SecureSolveResult::trajectory)
-      .def_readonly("summary", &SecureSolveResult::summary)
-      .def_readonly("state", &SecureSolveResult::state);
+      .def_readonly("trajectory", &SecureSolveResult::trajectory,
+                    "The result, (agents, T + 1, dimension).")
+      .def_readonly("summary", &SecureSolveResult::summary,
+                    "SecureSolveSummary.")
+      .def_readonly("state", &SecureSolveResult::state,
+                    "SolverState of the last solve.");
 }
 
 void BindSecureSolve(py::module_& m) {
@@ -208,20 +240,29 @@ void BindGenerate(py::module_& m) {
                                "Options of generate_scenario (keyword "
                                "arguments set fields).")
       .def(py::init(&FromKeywords<GeneratorOptions>))
-      .def_readwrite("agents", &GeneratorOptions::agents)
-      .def_readwrite("steps", &GeneratorOptions::steps)
-      .def_readwrite("seed", &GeneratorOptions::seed)
-      .def_readwrite("area_per_agent", &GeneratorOptions::area_per_agent)
-      .def_readwrite("grid_spacing", &GeneratorOptions::grid_spacing)
-      .def_readwrite("sigma", &GeneratorOptions::sigma)
-      .def_readwrite("sensor_range", &GeneratorOptions::sensor_range)
-      .def_readwrite("speed_slack", &GeneratorOptions::speed_slack)
-      .def_readwrite("zones", &GeneratorOptions::zones)
-      .def_readwrite("meetings", &GeneratorOptions::meetings)
-      .def_readwrite("waypoints", &GeneratorOptions::waypoints)
-      .def_readwrite("map", &GeneratorOptions::map)
-      .def_readwrite("meeting_distance", &GeneratorOptions::meeting_distance)
-      .def_readwrite("waypoint_radius", &GeneratorOptions::waypoint_radius)
+      .def_readwrite("agents", &GeneratorOptions::agents, "Number of agents.")
+      .def_readwrite("steps", &GeneratorOptions::steps, "Horizon T.")
+      .def_readwrite("seed", &GeneratorOptions::seed,
+                     "Same seed, same scenario.")
+      .def_readwrite("area_per_agent", &GeneratorOptions::area_per_agent,
+                     "m^2; the square map grows with agents.")
+      .def_readwrite("grid_spacing", &GeneratorOptions::grid_spacing,
+                     "Map location spacing (m).")
+      .def_readwrite("sigma", &GeneratorOptions::sigma, "Sensor width.")
+      .def_readwrite("sensor_range", &GeneratorOptions::sensor_range,
+                     "Sensor range (m).")
+      .def_readwrite(
+          "speed_slack", &GeneratorOptions::speed_slack,
+          "Travel bound over the longest start-goal distance per step.")
+      .def_readwrite("zones", &GeneratorOptions::zones, "Add zones.")
+      .def_readwrite("meetings", &GeneratorOptions::meetings, "Add meetings.")
+      .def_readwrite("waypoints", &GeneratorOptions::waypoints,
+                     "Add waypoints.")
+      .def_readwrite("map", &GeneratorOptions::map,
+                     "Add the information objective.")
+      .def_readwrite("meeting_distance", &GeneratorOptions::meeting_distance,
+                     "m")
+      .def_readwrite("waypoint_radius", &GeneratorOptions::waypoint_radius, "m")
       .def("validate",
            [](const GeneratorOptions& o) { RaiseIfInvalid(o.Validate()); });
   py::class_<GeneratedScenario>(m, "GeneratedScenario",
@@ -232,9 +273,12 @@ void BindGenerate(py::module_& m) {
           "reference",
           [](const GeneratedScenario& g) { return ToArray(g.reference); },
           "A trajectory that satisfies every constraint.")
-      .def_readonly("num_zones", &GeneratedScenario::num_zones)
-      .def_readonly("num_meetings", &GeneratedScenario::num_meetings)
-      .def_readonly("num_waypoints", &GeneratedScenario::num_waypoints);
+      .def_readonly("num_zones", &GeneratedScenario::num_zones,
+                    "Zones generated.")
+      .def_readonly("num_meetings", &GeneratedScenario::num_meetings,
+                    "Meetings generated.")
+      .def_readonly("num_waypoints", &GeneratedScenario::num_waypoints,
+                    "Waypoints generated.");
   m.def(
       "generate_scenario",
       [](std::optional<GeneratorOptions> options) {
@@ -251,13 +295,21 @@ void BindRender(py::module_& m) {
                             "Options of render_svg (keyword arguments set "
                             "fields).")
       .def(py::init(&FromKeywords<RenderOptions>))
-      .def_readwrite("title", &RenderOptions::title)
-      .def_readwrite("dt", &RenderOptions::dt)
-      .def_readwrite("animate", &RenderOptions::animate)
-      .def_readwrite("seconds_per_step", &RenderOptions::seconds_per_step)
-      .def_readwrite("plot_size", &RenderOptions::plot_size)
-      .def_readwrite("protected_zones", &RenderOptions::protected_zones)
-      .def_readwrite("audit", &RenderOptions::audit);
+      .def_readwrite("title", &RenderOptions::title,
+                     "Shown above the plot ("
+                     " = none).")
+      .def_readwrite("dt", &RenderOptions::dt,
+                     "Seconds per step, for meeting labels.")
+      .def_readwrite("animate", &RenderOptions::animate,
+                     "Animate the agents (SMIL).")
+      .def_readwrite("seconds_per_step", &RenderOptions::seconds_per_step,
+                     "Animation speed.")
+      .def_readwrite("plot_size", &RenderOptions::plot_size,
+                     "Pixels of the longer side of the plot.")
+      .def_readwrite("protected_zones", &RenderOptions::protected_zones,
+                     "Zone names drawn as protected.")
+      .def_readwrite("audit", &RenderOptions::audit,
+                     "AuditReport whose breaching gaps are drawn, or None.");
   m.def(
       "render_svg",
       [](const Problem& problem, py::handle q,

@@ -19,13 +19,14 @@ void BindScenario(py::module_& m) {
   py::class_<Scenario>(m, "Scenario",
                        "A loaded scenario: the problem, its solver options "
                        "and how to start (docs/scenario-format.md).")
-      .def_readonly("name", &Scenario::name)
-      .def_readonly("description", &Scenario::description)
+      .def_readonly("name", &Scenario::name, "`name`, or the file's stem.")
+      .def_readonly("description", &Scenario::description, "Free text.")
       .def_readonly("source", &Scenario::source, "The file it was read from.")
       .def_readonly("dt", &Scenario::dt, "Seconds per step.")
       .def_property_readonly(
           "problem", [](Scenario& s) -> Problem& { return s.problem; },
-          py::return_value_policy::reference_internal)
+          py::return_value_policy::reference_internal,
+          "The Problem (it keeps the scenario alive).")
       .def_readwrite("solver", &Scenario::solver,
                      "SolverOptions: the defaults with the file's `solver:` "
                      "overrides.")
@@ -34,7 +35,8 @@ void BindScenario(py::module_& m) {
                     "or None.")
       .def_readonly("observation", &Scenario::observation,
                     "ObservationModel, or None without a security model.")
-      .def_readonly("protected_zones", &Scenario::protected_zones)
+      .def_readonly("protected_zones", &Scenario::protected_zones,
+                    "ProtectedZone list (with an observation model).")
       .def("__repr__",
            [](const Scenario& s) { return "<vigil.Scenario " + s.name + ">"; });
 
@@ -69,11 +71,11 @@ void BindPlan(py::module_& m) {
                    "A plan file's content (vigil-plan/1, "
                    "docs/scenario-format.md).")
       .def(py::init<>())
-      .def_readwrite("scenario", &Plan::scenario)
-      .def_readwrite("horizon", &Plan::horizon)
-      .def_readwrite("dimension", &Plan::dimension)
-      .def_readwrite("dt", &Plan::dt)
-      .def_readwrite("agent_names", &Plan::agent_names)
+      .def_readwrite("scenario", &Plan::scenario, "The scenario's name.")
+      .def_readwrite("horizon", &Plan::horizon, "T")
+      .def_readwrite("dimension", &Plan::dimension, "2 or 3")
+      .def_readwrite("dt", &Plan::dt, "Seconds per step.")
+      .def_readwrite("agent_names", &Plan::agent_names, "In trajectory order.")
       .def_property(
           "trajectory", [](const Plan& p) { return ToArray(p.trajectory); },
           [](Plan& p, py::handle q) {
@@ -83,17 +85,22 @@ void BindPlan(py::module_& m) {
           },
           "Positions (agents, T + 1, dimension); setting it sets horizon and "
           "dimension too.")
-      .def_readwrite("status", &Plan::status)
-      .def_readwrite("message", &Plan::message)
-      .def_readwrite("iterations", &Plan::iterations)
-      .def_readwrite("objective", &Plan::objective)
-      .def_readwrite("information", &Plan::information)
-      .def_readwrite("violations", &Plan::violations)
-      .def_readwrite("infeasible", &Plan::infeasible)
-      .def_readwrite("timing", &Plan::timing)
-      .def_readwrite("audit", &Plan::audit)
-      .def_readwrite("secure_meetings", &Plan::secure_meetings)
-      .def_readwrite("state", &Plan::state)
+      .def_readwrite("status", &Plan::status,
+                     "The solve's status name ('' when not solved).")
+      .def_readwrite("message", &Plan::message, "The solve's message.")
+      .def_readwrite("iterations", &Plan::iterations, "ADMM iterations.")
+      .def_readwrite("objective", &Plan::objective, "Objective value.")
+      .def_readwrite("information", &Plan::information,
+                     "InformationStatistics, or None without a map.")
+      .def_readwrite("violations", &Plan::violations,
+                     "VerificationReport of the trajectory.")
+      .def_readwrite("infeasible", &Plan::infeasible, "Constraints at fault.")
+      .def_readwrite("timing", &Plan::timing, "Seconds per phase, and total.")
+      .def_readwrite("audit", &Plan::audit, "AuditReport, or None.")
+      .def_readwrite("secure_meetings", &Plan::secure_meetings,
+                     "Meetings secure_solve added.")
+      .def_readwrite("state", &Plan::state,
+                     "SolverState for a full warm start (may be empty).")
       .def("to_json", &PlanToJson, "The plan file's text.")
       .def("to_csv", &PlanToCsv, "'agent,step,t,x,y[,z]' rows.")
       .def_static("from_json", &PlanFromJson, py::arg("text"),

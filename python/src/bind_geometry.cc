@@ -18,8 +18,9 @@ void BindGeometry(py::module_& m) {
       .def_static("halfspaces", &ConvexZone::Halfspaces, py::arg("normals"),
                   py::arg("offsets"),
                   "Intersection of the half-spaces n_k . p < b_k.")
-      .def_property_readonly("dimension", &ConvexZone::dimension)
-      .def_property_readonly("num_faces", &ConvexZone::num_faces)
+      .def_property_readonly("dimension", &ConvexZone::dimension, "2 or 3")
+      .def_property_readonly("num_faces", &ConvexZone::num_faces,
+                             "Half-spaces.")
       .def_property_readonly("normals", &ConvexZone::normals,
                              "Unit face normals.")
       .def_property_readonly("offsets", &ConvexZone::offsets,

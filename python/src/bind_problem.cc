@@ -51,9 +51,9 @@ void BindInformationOptions(py::module_& m) {
                  return MapGrid{std::move(min), std::move(max), spacing};
                }),
            py::arg("min"), py::arg("max"), py::arg("spacing") = 1.0)
-      .def_readwrite("min", &MapGrid::min)
-      .def_readwrite("max", &MapGrid::max)
-      .def_readwrite("spacing", &MapGrid::spacing);
+      .def_readwrite("min", &MapGrid::min, "Lower corner (inclusive).")
+      .def_readwrite("max", &MapGrid::max, "Upper corner (inclusive).")
+      .def_readwrite("spacing", &MapGrid::spacing, "Grid spacing (m).");
 
   py::class_<InformationOptions>(
       m, "InformationOptions",
@@ -69,13 +69,16 @@ void BindInformationOptions(py::module_& m) {
       .def_readwrite("gain", &InformationOptions::gain, "Sensor gain K.")
       .def_readwrite("process_noise", &InformationOptions::process_noise,
                      "Random-walk variance q per step.")
-      .def_readwrite("fusion", &InformationOptions::fusion)
+      .def_readwrite("fusion", &InformationOptions::fusion,
+                     "Fusion.JOINT or Fusion.PER_AGENT.")
       .def_readwrite("softmin_temperature",
                      &InformationOptions::softmin_temperature, "beta.")
       .def_readwrite("sensor_range", &InformationOptions::sensor_range,
                      "Range-limited sensor (m), or None for the exact model.")
-      .def_readwrite("measure_start", &InformationOptions::measure_start)
-      .def_readwrite("measure_goal", &InformationOptions::measure_goal)
+      .def_readwrite("measure_start", &InformationOptions::measure_start,
+                     "Step 0 measures.")
+      .def_readwrite("measure_goal", &InformationOptions::measure_goal,
+                     "Step T measures.")
       .def_readwrite("weight", &InformationOptions::weight,
                      "cost = -weight * softmin(Y_T)")
       .def(
@@ -87,21 +90,26 @@ void BindInformationOptions(py::module_& m) {
 
   py::class_<InformationStatistics>(m, "InformationStatistics",
                                     "Final information over the map.")
-      .def_readonly("min", &InformationStatistics::min)
-      .def_readonly("max", &InformationStatistics::max)
-      .def_readonly("mean", &InformationStatistics::mean)
-      .def_readonly("softmin", &InformationStatistics::softmin);
+      .def_readonly("min", &InformationStatistics::min,
+                    "Smallest final information.")
+      .def_readonly("max", &InformationStatistics::max,
+                    "Largest final information.")
+      .def_readonly("mean", &InformationStatistics::mean,
+                    "Mean final information.")
+      .def_readonly("softmin", &InformationStatistics::softmin,
+                    "-(1/beta) log sum exp(-beta Y_T)");
 }
 
 void BindConstraintView(py::module_& m) {
   py::class_<Constraint>(m, "Constraint",
                          "A constraint of a problem (read-only view).")
-      .def_property_readonly("name", &Constraint::name)
+      .def_property_readonly("name", &Constraint::name, "Unique name.")
       .def_property_readonly("type", &Constraint::type,
                              "'travel', 'zone', 'waypoint', 'meeting', "
                              "'bounds', 'separation', ...")
-      .def_property_readonly("num_terms", &Constraint::num_terms)
-      .def_property_readonly("num_rows", &Constraint::num_rows)
+      .def_property_readonly("num_terms", &Constraint::num_terms,
+                             "Terms (stencil instances).")
+      .def_property_readonly("num_rows", &Constraint::num_rows, "Rows of D.")
       .def("__repr__", [](const Constraint& c) {
         return "<vigil.Constraint " + c.name() + " (" + c.type() + ")>";
       });
@@ -117,8 +125,8 @@ void BindAgent(py::module_& m) {
            }),
            py::arg("name"), py::arg("start"), py::arg("goal") = py::none(),
            py::arg("max_step") = py::none())
-      .def_readwrite("name", &Agent::name)
-      .def_readwrite("start", &Agent::start)
+      .def_readwrite("name", &Agent::name, "Unique name.")
+      .def_readwrite("start", &Agent::start, "Fixed position at step 0.")
       .def_readwrite("goal", &Agent::goal, "None: free end position.")
       .def_readwrite("max_step", &Agent::max_step,
                      "None: the problem's travel bound.")
@@ -142,12 +150,14 @@ void BindProblem(py::module_& m) {
   problem_class
       .def(py::init<int, int, double>(), py::arg("dimension"),
            py::arg("horizon"), py::arg("max_step"))
-      .def_property_readonly("dimension", &Problem::dimension)
+      .def_property_readonly("dimension", &Problem::dimension, "2 or 3")
       .def_property_readonly("horizon", &Problem::horizon, "T")
-      .def_property_readonly("default_max_step", &Problem::default_max_step)
-      .def_property_readonly("num_agents", &Problem::num_agents)
+      .def_property_readonly("default_max_step", &Problem::default_max_step,
+                             "Travel bound per step (m).")
+      .def_property_readonly("num_agents", &Problem::num_agents, "Agents.")
       .def_property_readonly("agents", &Problem::agents, "Copies.")
-      .def_property_readonly("num_variables", &Problem::num_variables)
+      .def_property_readonly("num_variables", &Problem::num_variables,
+                             "Free coordinates.")
       .def("find_agent", &Problem::FindAgent, py::arg("name"),
            "Index of the agent, -1 when absent.")
       .def("max_step", &Problem::max_step, py::arg("agent"))

@@ -31,3 +31,17 @@ def test_every_public_function_and_class_has_a_docstring():
     undocumented = [name for name in public_names()
                     if not (getattr(vigil, name).__doc__ or "").strip()]
     assert undocumented == []
+
+
+def test_every_attribute_has_a_docstring():
+    undocumented = []
+    for name in public_names():
+        cls = getattr(vigil, name)
+        if (not isinstance(cls, type) or issubclass(cls, BaseException) or
+                hasattr(cls, "__members__")):  # pybind11's enums
+            continue
+        for attribute, value in vars(cls).items():
+            if (isinstance(value, property) and not attribute.startswith("_")
+                    and not (value.__doc__ or "").strip()):
+                undocumented.append(f"{name}.{attribute}")
+    assert undocumented == []
