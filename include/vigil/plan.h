@@ -4,6 +4,7 @@
 #ifndef VIGIL_PLAN_H_
 #define VIGIL_PLAN_H_
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -23,6 +24,10 @@
 namespace vigil {
 
 inline constexpr const char kPlanFormat[] = "vigil-plan/1";
+
+// Largest plan file ReadPlan() reads (1 GiB: a plan of 1000 agents x 1000
+// steps with its solver state is about 100 MB).
+inline constexpr std::uintmax_t kMaxPlanFileBytes = 1u << 30;
 
 // Thrown for a plan file that cannot be read or does not fit a problem.
 // what() is one line naming the file and the field.
@@ -118,9 +123,16 @@ SolverState PlanStateFor(const Plan& plan, Problem* problem,
 // "agent,step,t,x,y[,z]" rows, t = step * dt.
 std::string PlanToCsv(const Plan& plan);
 
+// The output rule (docs/robustness.md): an output may be a new file or an
+// existing regular file; never a symbolic link, device, FIFO, socket or
+// directory, which the rename would replace.  Throws OutputError.
+void CheckOutputTarget(const std::filesystem::path& path);
+
 // Writes `contents` to a temporary file in the same folder, flushes it to
-// disk and renames it over `path`.  On any failure the temporary file is
-// removed and OutputError is thrown: `path` is either untouched or whole.
+// disk and renames it over `path` (CheckOutputTarget first).  On any
+// failure the temporary file is removed and OutputError is thrown: `path`
+// is either untouched or whole.  Termination signals wait until the rename
+// is done.
 void WriteFileAtomically(const std::filesystem::path& path,
                          std::string_view contents);
 

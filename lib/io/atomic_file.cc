@@ -1,5 +1,7 @@
 // WriteFileAtomically: temp file in the target's folder, fsync, rename.
 #include <fcntl.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -31,11 +33,57 @@ bool WriteAll(int fd, std::string_view contents) {
   return true;
 }
 
+// Termination signals are held from the temporary file's creation to the
+// rename, so that a signal (a second Ctrl-C) cannot end the process between
+// them and leave the temporary file behind: a held signal is delivered when
+// the write is done, whole or cleaned up.
+class HoldTerminationSignals {
+ public:
+  HoldTerminationSignals() {
+    sigset_t held;
+    sigemptyset(&held);
+    for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE})
+      sigaddset(&held, s);
+    pthread_sigmask(SIG_BLOCK, &held, &previous_);
+  }
+  ~HoldTerminationSignals() {
+    pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
+  }
+  HoldTerminationSignals(const HoldTerminationSignals&) = delete;
+  HoldTerminationSignals& operator=(const HoldTerminationSignals&) = delete;
+
+ private:
+  sigset_t previous_;
+};
+
 }  // namespace
+
+void CheckOutputTarget(const std::filesystem::path& path) {
+  if (path.empty()) Fail(path, "empty file name", ENOENT);
+  if (path.filename().empty() || path.filename() == "." ||
+      path.filename() == "..") {
+    Fail(path, "not a file name", EISDIR);
+  }
+  struct stat info {};
+  if (::lstat(path.c_str(), &info) != 0) {
+    if (errno == ENOENT) return;  // a new file
+    Fail(path, "inspect the target", errno);
+  }
+  if (S_ISREG(info.st_mode)) return;
+  const char* what = S_ISLNK(info.st_mode)    ? "a symbolic link"
+                     : S_ISDIR(info.st_mode)  ? "a directory"
+                     : S_ISFIFO(info.st_mode) ? "a FIFO"
+                     : S_ISCHR(info.st_mode) || S_ISBLK(info.st_mode)
+                         ? "a device"
+                         : "not a regular file";
+  throw OutputError(path.string() + ": cannot write (it is " +
+                    std::string(what) +
+                    "; outputs replace regular files only)");
+}
 
 void WriteFileAtomically(const std::filesystem::path& path,
                          std::string_view contents) {
-  if (path.filename().empty()) Fail(path, "not a file name", EISDIR);
+  CheckOutputTarget(path);
   const std::filesystem::path folder =
       path.has_parent_path() ? path.parent_path() : ".";
   // Hidden temporary name next to the target (append, not operator+:
@@ -45,6 +93,7 @@ void WriteFileAtomically(const std::filesystem::path& path,
   const std::string pattern = (folder / base).string();
   std::vector<char> name(pattern.begin(), pattern.end());
   name.push_back('\0');
+  const HoldTerminationSignals hold;
   const int fd = ::mkstemp(name.data());
   if (fd < 0)
     Fail(path, "create a temporary file in " + folder.string(), errno);
