@@ -72,6 +72,19 @@ inline constexpr double kCholeskyFillBound = 4.0;
 MemoryEstimate EstimateMemory(const Problem& problem,
                               const SolverOptions& options);
 
+// A lower bound of EstimateMemory() from the sizes alone, before a problem
+// is built: the trajectory part for `agents` x (horizon + 1) free positions,
+// the travel rows' ADMM vectors, and `map_locations` locations.  For
+// refusing a file that claims a huge size before allocating for it.
+std::int64_t MinimumSolveBytes(std::int64_t agents, std::int64_t horizon,
+                               int dimension, std::int64_t map_locations);
+
+// "1.2 GiB", "512 B".
+std::string DescribeBytes(std::int64_t bytes);
+
+// The machine's physical memory in bytes (sysconf), or 0 when unknown.
+std::int64_t MachineMemoryBytes();
+
 }  // namespace vigil
 
 #endif  // VIGIL_MEMORY_ESTIMATE_H_

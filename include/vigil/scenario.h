@@ -7,6 +7,7 @@
 #ifndef VIGIL_SCENARIO_H_
 #define VIGIL_SCENARIO_H_
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -22,6 +23,15 @@ namespace vigil {
 // The scenario format this library reads.
 inline constexpr const char kScenarioFormat[] = "vigil-scenario/1";
 
+// Sizes a scenario may ask for (docs/robustness.md).  Within them, the
+// loader also refuses a scenario whose solve would need more memory than
+// LoadOptions allows, before it allocates anything proportional to it.
+inline constexpr std::uintmax_t kMaxScenarioFileBytes = 64u << 20;  // 64 MiB
+inline constexpr int kMaxAgents = 100000;
+inline constexpr int kMaxHorizon = 1000000;
+inline constexpr std::int64_t kMaxPositions = 100000000;  // agents x (T + 1)
+inline constexpr int kMaxThreads = 256;  // solver.num_threads, --threads
+
 // Thrown for a scenario that cannot be used.  what() is ONE line:
 //   "<file>:<line>:<column>: <field path>: <what was expected>"
 // (line and column when known), e.g.
@@ -31,6 +41,7 @@ class ScenarioError : public std::runtime_error {
   enum class Kind {
     kBadData,      // the file exists but its content is wrong
     kMissingFile,  // the scenario (or a file it names) does not exist
+    kMemoryLimit,  // solving it would need more memory than allowed
   };
   ScenarioError(Kind kind, const std::string& message)
       : std::runtime_error(message), kind_(kind) {}
@@ -58,13 +69,23 @@ struct Scenario {
   std::vector<ProtectedZone> protected_zones;
 };
 
-// Reads and checks a scenario file.  Throws ScenarioError.
-Scenario LoadScenario(const std::filesystem::path& path);
+struct LoadOptions {
+  // Bytes the solve may use: the loader refuses (kMemoryLimit) a scenario
+  // whose sizes alone (agents x steps, map locations) need more.  0 = the
+  // file's solver.max_memory_bytes when set, else the machine's memory.
+  double max_memory_bytes = 0.0;
+};
+
+// Reads and checks a scenario file: a regular file of at most
+// kMaxScenarioFileBytes.  Throws ScenarioError.
+Scenario LoadScenario(const std::filesystem::path& path,
+                      const LoadOptions& options = {});
 
 // Parses scenario text; `source` names it in messages and anchors relative
 // paths (initial.plan).  Throws ScenarioError.
 Scenario ParseScenario(const std::string& text,
-                       const std::filesystem::path& source);
+                       const std::filesystem::path& source,
+                       const LoadOptions& options = {});
 
 }  // namespace vigil
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "vigil/generator.h"
+#include "vigil/scenario.h"
 
 namespace vigil {
 namespace {
@@ -405,7 +407,7 @@ class Generator {
   std::vector<Box> zones_;
 };
 
-std::string Field(const char* name, double value, const char* rule) {
+std::string Field(const char* name, double value, const std::string& rule) {
   std::ostringstream out;
   out << name << " = " << value << ": " << rule;
   return out.str();
@@ -414,8 +416,20 @@ std::string Field(const char* name, double value, const char* rule) {
 }  // namespace
 
 std::string GeneratorOptions::Validate() const {
-  if (agents < 1) return Field("agents", agents, "must be >= 1");
-  if (steps < 2) return Field("steps", steps, "must be >= 2");
+  // The loader's limits, checked before anything is allocated for them.
+  if (agents < 1 || agents > kMaxAgents) {
+    return Field("agents", agents,
+                 "must be from 1 to " + std::to_string(kMaxAgents));
+  }
+  if (steps < 2 || steps > kMaxHorizon) {
+    return Field("steps", steps,
+                 "must be from 2 to " + std::to_string(kMaxHorizon));
+  }
+  if (static_cast<std::int64_t>(agents) * (steps + 1) > kMaxPositions) {
+    return Field("agents", agents,
+                 "x (steps + 1) must be at most " +
+                     std::to_string(kMaxPositions) + " positions");
+  }
   if (!(area_per_agent > 0 && std::isfinite(area_per_agent)))
     return Field("area_per_agent", area_per_agent, "must be > 0");
   if (!(grid_spacing > 0 && std::isfinite(grid_spacing)))

@@ -1,6 +1,7 @@
 # Sources of the io part of libvigil: scenario loader, plan files, output.
 target_sources(vigil PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/atomic_file.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/input_file.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/plan.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/plan_csv.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/plan_json.cc

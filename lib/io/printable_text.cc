@@ -25,16 +25,15 @@ size_t Utf8Length(const std::string& text, size_t i) {
   return second >= lo && second <= hi ? n : 0;
 }
 
-}  // namespace
-
-std::string PrintableText(const std::string& text) {
+// Escapes like PrintableText; newlines too unless `keep_newlines`.
+std::string Escaped(const std::string& text, bool keep_newlines) {
   std::string out;
   char escaped[8];
   for (size_t i = 0; i < text.size();) {
     const auto c = static_cast<unsigned char>(text[i]);
     const size_t n = c < 0x80 ? 1 : Utf8Length(text, i);
     const unsigned next = n == 2 ? static_cast<unsigned char>(text[i + 1]) : 0;
-    if (n == 1 && c >= 0x20 && c != 0x7f) {
+    if (n == 1 && ((c >= 0x20 && c != 0x7f) || (keep_newlines && c == '\n'))) {
       out += text[i];
     } else if (c == '\n') {
       out += "\\n";
@@ -52,6 +51,51 @@ std::string PrintableText(const std::string& text) {
     i += n == 0 ? 1 : n;
   }
   return out;
+}
+
+}  // namespace
+
+std::string PrintableText(const std::string& text) {
+  return Escaped(text, false);
+}
+
+std::string PrintableLines(const std::string& text) {
+  return Escaped(text, true);
+}
+
+std::string Excerpt(const std::string& text, size_t max_bytes) {
+  if (text.size() <= max_bytes) return text;
+  size_t cut = max_bytes;
+  // Back to the first byte of a UTF-8 sequence.
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xc0) == 0x80) {
+    --cut;
+  }
+  return text.substr(0, cut) + "... (" + std::to_string(text.size()) +
+         " bytes)";
+}
+
+bool IsWellFormedUtf8(const std::string& text) {
+  for (size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const size_t n = c < 0x80 ? 1 : Utf8Length(text, i);
+    if (n == 0) return false;
+    i += n;
+  }
+  return true;
+}
+
+bool HasControlCharacters(const std::string& text, bool allow_newline_and_tab) {
+  for (size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (allow_newline_and_tab && (c == '\n' || c == '\t')) continue;
+    if (c < 0x20 || c == 0x7f) return true;
+    if (c == 0xc2 && i + 1 < text.size() &&
+        static_cast<unsigned char>(text[i + 1]) >= 0x80 &&
+        static_cast<unsigned char>(text[i + 1]) < 0xa0) {
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace vigil::internal

@@ -1,12 +1,18 @@
 // LoadScenario: scenario file -> checked Problem, options and start.
 #include <algorithm>
-#include <fstream>
+#include <cmath>
 #include <memory>
 #include <sstream>
+#include <string_view>
+#include <unordered_map>
 
+#include "io/input_file.h"
+#include "io/printable_text.h"
 #include "io/solver_options_fields.h"
 #include "io/yaml_field.h"
+#include "objective/map_locations.h"
 #include "vigil/information_objective.h"
+#include "vigil/memory_estimate.h"
 #include "vigil/reach_set_constraint.h"
 #include "vigil/scenario.h"
 
@@ -50,13 +56,20 @@ struct ReadZone {
 
 class Loader {
  public:
-  Loader(const YAML::Node& root, const std::filesystem::path& source)
-      : file_(source.string()), source_(source), root_(root, "", &file_) {}
+  Loader(const YAML::Node& root, const std::filesystem::path& source,
+         const LoadOptions& options)
+      : file_(source.string()),
+        source_(source),
+        root_(root, "", &file_),
+        load_options_(options) {}
 
   Scenario Load();
 
  private:
   void ReadHeader();
+  void CheckSizes(const SolverOptions& solver);
+  void CheckMemory(const YamlField& field, std::int64_t map_locations) const;
+  void CheckSeparatedEnds(const YamlField& separation, double distance) const;
   void ReadAgents(Problem* problem);
   void ReadBounds(Problem* problem);
   void ReadObstacles(Problem* problem);
@@ -79,6 +92,9 @@ class Loader {
   std::string file_;
   std::filesystem::path source_;
   YamlField root_;
+  LoadOptions load_options_;
+  double memory_limit_ = 0.0;  // bytes; 0 = unknown
+  int num_agents_ = 0;
   int dimension_ = 2;
   int horizon_ = 1;
   double max_step_ = 1.0;
@@ -114,8 +130,59 @@ void Loader::ReadHeader() {
   if (dimension_ != 2 && dimension_ != 3) dimension.Fail("expected 2 or 3");
   const YamlField horizon = root_.Required("horizon");
   horizon_ = horizon.Integer();
-  if (horizon_ < 1) horizon.Fail("expected an integer >= 1");
+  if (horizon_ < 1 || horizon_ > kMaxHorizon) {
+    horizon.Fail("expected an integer >= 1 and <= " +
+                 std::to_string(kMaxHorizon));
+  }
   max_step_ = root_.Required("max_step").PositiveNumber();
+}
+
+// Sizes before anything proportional to them is allocated: the agents
+// (counted, not read), agents x steps, and the memory their solve needs.
+void Loader::CheckSizes(const SolverOptions& solver) {
+  const YamlField agents = root_.Required("agents");
+  if (agents.size() > kMaxAgents) {
+    agents.Fail(std::to_string(agents.size()) + " agents: at most " +
+                std::to_string(kMaxAgents));
+  }
+  num_agents_ = agents.size();
+  const std::int64_t positions =
+      static_cast<std::int64_t>(num_agents_) * (horizon_ + 1);
+  if (positions > kMaxPositions) {
+    root_["horizon"].Fail(
+        std::to_string(num_agents_) + " agents x " +
+        std::to_string(horizon_ + 1) + " steps = " + std::to_string(positions) +
+        " positions: at most " + std::to_string(kMaxPositions));
+  }
+  memory_limit_ = load_options_.max_memory_bytes > 0.0
+                      ? load_options_.max_memory_bytes
+                  : solver.max_memory_bytes > 0.0
+                      ? solver.max_memory_bytes
+                      : static_cast<double>(MachineMemoryBytes());
+  CheckMemory(root_["horizon"], 0);
+}
+
+void Loader::CheckMemory(const YamlField& field,
+                         std::int64_t map_locations) const {
+  const std::int64_t need =
+      MinimumSolveBytes(num_agents_, horizon_, dimension_, map_locations);
+  if (memory_limit_ <= 0.0 || static_cast<double>(need) <= memory_limit_) {
+    return;
+  }
+  try {
+    field.Fail("solving needs at least " + DescribeBytes(need) + " for " +
+               std::to_string(num_agents_) + " agents x " +
+               std::to_string(horizon_ + 1) + " steps" +
+               (map_locations > 0
+                    ? " and " + std::to_string(map_locations) + " map locations"
+                    : std::string()) +
+               ", more than the " +
+               DescribeBytes(static_cast<std::int64_t>(memory_limit_)) +
+               " allowed (--max-memory, solver.max_memory_bytes or the "
+               "machine's memory)");
+  } catch (const ScenarioError& error) {
+    throw ScenarioError(ScenarioError::Kind::kMemoryLimit, error.what());
+  }
 }
 
 void Loader::ReadAgents(Problem* problem) {
@@ -316,8 +383,52 @@ void Loader::ReadSeparation(Problem* problem) {
   if (!separation.exists()) return;
   const double distance = separation.PositiveNumber();
   separation_ = distance;
+  CheckSeparatedEnds(separation, distance);
   AtField(separation,
           [&] { return &problem->AddSeparation("separation", distance); });
+}
+
+// Starts (and goals, both fixed) closer than the separation make the
+// problem infeasible from the outset.  Points are hashed into cells of the
+// separation's size, so only neighbouring cells are compared.
+void Loader::CheckSeparatedEnds(const YamlField& separation,
+                                double distance) const {
+  for (const char* end : {"start", "goal"}) {
+    std::unordered_map<std::string, std::vector<const FixedPoint*>> cells;
+    auto key = [&](const Eigen::VectorXd& p, const Eigen::Vector3i& shift) {
+      std::string k;
+      for (int d = 0; d < p.size(); ++d) {
+        k +=
+            std::to_string(static_cast<long long>(std::floor(p[d] / distance)) +
+                           shift[d]) +
+            ",";
+      }
+      return k;
+    };
+    const int reach_z = dimension_ == 3 ? 1 : 0;
+    for (const FixedPoint& fixed : fixed_points_) {
+      if (fixed.what.rfind(end, 0) != 0) continue;
+      for (int dx = -1; dx <= 1; ++dx) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dz = -reach_z; dz <= reach_z; ++dz) {
+            const auto it =
+                cells.find(key(fixed.point, Eigen::Vector3i(dx, dy, dz)));
+            if (it == cells.end()) continue;
+            for (const FixedPoint* other : it->second) {
+              const double gap = (other->point - fixed.point).norm();
+              if (gap >= distance) continue;
+              std::ostringstream what;
+              what << "the " << other->what << " and the " << fixed.what
+                   << " are " << gap << " m apart, closer than the separation ("
+                   << distance << " m)";
+              separation.Fail(what.str());
+            }
+          }
+        }
+      }
+      cells[key(fixed.point, Eigen::Vector3i::Zero())].push_back(&fixed);
+    }
+  }
 }
 
 void Loader::ReadMap(Problem* problem) {
@@ -341,15 +452,31 @@ void Loader::ReadMap(Problem* problem) {
                 Describe(g.max));
     }
     g.spacing = grid.Required("spacing").PositiveNumber();
+    double count = 1.0;
+    for (int d = 0; d < dimension_; ++d) {
+      count *= internal::GridPointCount(g.min[d], g.max[d], g.spacing);
+    }
+    if (count > static_cast<double>(kMaxPositions)) {
+      grid.Fail("about " + std::to_string(count) + " grid points: at most " +
+                std::to_string(kMaxPositions));
+    }
+    CheckMemory(grid, static_cast<std::int64_t>(count));
     options.grid = g;
   } else {
     const YamlField locations = map["locations"];
     if (locations.size() == 0) locations.Fail("expected at least one");
+    CheckMemory(locations, locations.size());
     for (int l = 0; l < locations.size(); ++l) {
       options.locations.push_back(locations[l].Point(dimension_));
     }
   }
-  if (map.Has("sigma")) options.sigma = map["sigma"].PositiveNumber();
+  if (map.Has("sigma")) {
+    options.sigma = map["sigma"].PositiveNumber();
+    // 1 / (2 sigma^2) must stay finite and sigma^2 normal.
+    if (!(options.sigma * options.sigma >= 1e-300)) {
+      map["sigma"].Fail("expected a number >= 1e-150 (its square underflows)");
+    }
+  }
   if (map.Has("gain")) options.gain = map["gain"].PositiveNumber();
   if (map.Has("process_noise")) {
     options.process_noise = map["process_noise"].NonNegativeNumber();
@@ -571,6 +698,8 @@ SolverOptions Loader::ReadSolver() const {
 
 Scenario Loader::Load() {
   ReadHeader();
+  SolverOptions solver = ReadSolver();
+  CheckSizes(solver);
   Problem problem =
       AtField(root_, [&] { return Problem(dimension_, horizon_, max_step_); });
   ReadAgents(&problem);
@@ -583,10 +712,12 @@ Scenario Loader::Load() {
   std::string name =
       root_.Has("name") ? root_["name"].String() : source_.stem().string();
   std::string description =
-      root_.Has("description") ? root_["description"].String() : "";
+      root_.Has("description") ? root_["description"].Text() : "";
   const double dt = root_.Has("dt") ? root_["dt"].PositiveNumber() : 1.0;
+  if (!std::isfinite(dt * horizon_)) {
+    root_["dt"].Fail("dt x horizon must be finite (the times of the plan)");
+  }
   std::optional<std::filesystem::path> initial = ReadInitial();
-  SolverOptions solver = ReadSolver();
   std::optional<ObservationModel> observation = ReadObservation();
   CheckProtected(observation);
   if (observation) {
@@ -603,40 +734,151 @@ Scenario Loader::Load() {
                   std::move(protected_zones_)};
 }
 
+// Far more than any scenario needs (about 6 levels), far less than the
+// parser's stack allows.
+constexpr int kMaxNesting = 64;
+
+// The line's last word is a block scalar header: | or > with optional
+// chomping and indentation indicators (|-, >+, |2).
+bool EndsWithBlockIndicator(std::string_view line) {
+  const size_t last = line.find_last_not_of(" \t");
+  if (last == std::string_view::npos) return false;
+  const size_t word = line.find_last_of(" \t", last);
+  const std::string_view header =
+      line.substr(word == std::string_view::npos ? 0 : word + 1,
+                  last - (word == std::string_view::npos ? 0 : word + 1) + 1);
+  return (header[0] == '|' || header[0] == '>') &&
+         header.find_first_not_of("-+0123456789", 1) == std::string_view::npos;
+}
+
+// What the YAML parser cannot be given, found by a scan before parsing:
+// flow collections ([ and {) nested deeper than kMaxNesting (the parser
+// recurses once per level), and a ',' outside any flow collection where a
+// node should start (a document's first token, after a tag or anchor) or
+// right after a quoted scalar or a collection closed at the top level.
+// That is never valid YAML, and it sends yaml-cpp into an endless loop
+// that allocates until the memory is gone.  Block scalars (| and >) are
+// skipped: their lines are text.  Returns the problem, or "" for none.
+std::string UnparsableYaml(const std::string& text) {
+  int depth = 0, block_indent = -1;
+  char quote = 0;
+  bool expect_node = true;  // nothing yet in this document
+  bool after_closed = false;
+  for (size_t start = 0; start < text.size();) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view line(text.data() + start, end - start);
+    start = end + 1;
+    const size_t indent = line.find_first_not_of(' ');
+    if (quote == 0 && block_indent >= 0) {
+      if (indent == std::string_view::npos ||
+          static_cast<int>(indent) > block_indent) {
+        continue;  // a line of a block scalar
+      }
+      block_indent = -1;
+    }
+    if (quote == 0 && line.substr(0, 3) == "---") expect_node = true;
+    size_t content_end = line.size();  // before a comment
+    for (size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (quote != 0) {
+        if (c == '\\' && quote == '"') {
+          ++i;
+        } else if (c == quote) {
+          quote = 0;
+          after_closed = depth == 0;
+        }
+        continue;
+      }
+      if (c == ' ' || c == '\t') continue;
+      if (c == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) {
+        content_end = i;
+        break;
+      }
+      if (c == ',' && depth == 0 && (expect_node || after_closed)) {
+        return "a ',' outside a list or mapping";
+      }
+      if (c == '&' || c == '!') {  // node properties: a node follows
+        while (i + 1 < line.size() && line[i + 1] != ' ') ++i;
+        continue;
+      }
+      if (depth == 0 && c == '-' && line.substr(i, 3) == "---") {
+        i += 2;
+        continue;
+      }
+      expect_node = after_closed = false;
+      if ((c == '"' || c == '\'') &&
+          (i == 0 || std::string_view(" \t[]{},:-?").find(line[i - 1]) !=
+                         std::string_view::npos)) {
+        quote = c;
+      } else if (c == '[' || c == '{') {
+        if (++depth > kMaxNesting) {
+          return "lists or mappings nested more than " +
+                 std::to_string(kMaxNesting) + " levels deep";
+        }
+      } else if ((c == ']' || c == '}') && depth > 0) {
+        after_closed = --depth == 0;
+      }
+    }
+    if (quote == 0 && depth == 0 &&
+        EndsWithBlockIndicator(line.substr(0, content_end))) {
+      block_indent = static_cast<int>(indent);
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 Scenario ParseScenario(const std::string& text,
-                       const std::filesystem::path& source) {
-  YAML::Node root;
+                       const std::filesystem::path& source,
+                       const LoadOptions& options) {
+  const std::string file = source.string();
+  if (text.size() > kMaxScenarioFileBytes) {
+    throw ScenarioError(
+        ScenarioError::Kind::kBadData,
+        file + ": " + std::to_string(text.size()) + " bytes, more than the " +
+            std::to_string(kMaxScenarioFileBytes) + " a scenario may have");
+  }
+  if (const std::string problem = UnparsableYaml(text); !problem.empty()) {
+    throw ScenarioError(
+        ScenarioError::Kind::kBadData,
+        internal::PrintableText(file) + ": YAML syntax error: " + problem);
+  }
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& error) {
     // Through YamlField so that the quoted input is escaped to one line.
-    const std::string file = source.string();
     internal::YamlField(YAML::Node(), "", &file, error.mark)
-        .Fail("YAML syntax error: " + error.msg);
+        .Fail("YAML syntax error: " + internal::Excerpt(error.msg, 200));
   }
-  if (!root.IsDefined() || root.IsNull()) {
+  if (documents.size() > 1) {
+    internal::YamlField(documents[1], "", &file)
+        .Fail("a second YAML document: a scenario file holds one");
+  }
+  if (documents.empty() || !documents[0].IsDefined() || documents[0].IsNull()) {
     throw ScenarioError(ScenarioError::Kind::kBadData,
-                        source.string() + ": empty scenario file");
+                        file + ": empty scenario file");
   }
-  return Loader(root, source).Load();
+  return Loader(documents[0], source, options).Load();
 }
 
-Scenario LoadScenario(const std::filesystem::path& path) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) {
-    throw ScenarioError(ScenarioError::Kind::kMissingFile,
-                        path.string() + ": no such scenario file");
+Scenario LoadScenario(const std::filesystem::path& path,
+                      const LoadOptions& options) {
+  using Status = internal::InputFile::Status;
+  const internal::InputFile file =
+      internal::ReadInputFile(path, kMaxScenarioFileBytes);
+  if (file.status != Status::kOk) {
+    throw ScenarioError(
+        file.status == Status::kTooLarge ? ScenarioError::Kind::kBadData
+                                         : ScenarioError::Kind::kMissingFile,
+        internal::PrintableText(path.string()) + ": " +
+            (file.status == Status::kMissing
+                 ? "no such scenario file"
+                 : "cannot read the scenario (" + file.reason + ")"));
   }
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!in) {
-    throw ScenarioError(ScenarioError::Kind::kMissingFile,
-                        path.string() + ": cannot read the scenario file");
-  }
-  return ParseScenario(text.str(), path);
+  return ParseScenario(file.text, path, options);
 }
 
 }  // namespace vigil

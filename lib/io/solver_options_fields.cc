@@ -5,6 +5,8 @@
 #include <variant>
 #include <vector>
 
+#include "vigil/scenario.h"
+
 namespace vigil::internal {
 namespace {
 
@@ -78,6 +80,10 @@ void ReadSolverOptions(const YamlField& solver, SolverOptions* options) {
           }
         },
         f.member);
+  }
+  if (options->num_threads > kMaxThreads) {
+    solver["num_threads"].Fail("expected at most " +
+                               std::to_string(kMaxThreads) + " threads");
   }
   const std::string invalid = options->Validate();
   if (!invalid.empty()) solver.FailAtNamedChild(invalid);

@@ -1,7 +1,9 @@
 #include "io/yaml_field.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <vector>
 
@@ -40,10 +42,65 @@ std::string TypeName(const YAML::Node& node) {
     case YAML::NodeType::Sequence:
       return "a list";
     case YAML::NodeType::Scalar:
-      return "'" + node.Scalar() + "'";
+      return (node.Tag() == "!" ? "the quoted string '" : "'") +
+             Excerpt(node.Scalar()) + "'";
+    case YAML::NodeType::Null:
+      return "no value (null)";
     default:
       return "nothing";
   }
+}
+
+bool IsDigit(char c) { return c >= '0' && c <= '9'; }
+
+// Digits from text[*i]; false when a multi-digit run starts with 0.
+bool Digits(const std::string& text, size_t* i, size_t* count) {
+  const size_t first = *i;
+  while (*i < text.size() && IsDigit(text[*i])) ++*i;
+  *count = *i - first;
+  return !(*count > 1 && text[first] == '0');
+}
+
+// Plain decimal, as JSON writes numbers: an optional sign, an integer part
+// without leading zeros (YAML 1.1 readers take 010 as octal 8), an
+// optional fraction and exponent.  No hex, octal, underscores or sexagesimal.
+bool IsDecimalNumber(const std::string& text, bool integer) {
+  size_t i = text.empty() || (text[0] != '-' && text[0] != '+') ? 0 : 1;
+  size_t whole = 0, fraction = 0, exponent = 0;
+  if (!Digits(text, &i, &whole)) return false;
+  if (!integer && i < text.size() && text[i] == '.') {
+    ++i;
+    while (i < text.size() && IsDigit(text[i])) ++i, ++fraction;
+  }
+  if (whole + fraction == 0) return false;
+  if (!integer && i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '-' || text[i] == '+')) ++i;
+    while (i < text.size() && IsDigit(text[i])) ++i, ++exponent;
+    if (exponent == 0) return false;
+  }
+  return i == text.size();
+}
+
+// Starts like a number (a digit after an optional sign or point): the
+// message then says which numbers are read.
+bool LooksNumeric(const std::string& text) {
+  size_t i = !text.empty() && (text[0] == '-' || text[0] == '+') ? 1 : 0;
+  if (i < text.size() && text[i] == '.') ++i;
+  return i < text.size() && IsDigit(text[i]);
+}
+
+bool IsYamlNonFinite(std::string text) {
+  if (!text.empty() && (text[0] == '-' || text[0] == '+')) text.erase(0, 1);
+  for (const char* word : {".inf", ".Inf", ".INF", ".nan", ".NaN", ".NAN"}) {
+    if (text == word) return true;
+  }
+  return false;
+}
+
+// from_chars takes no leading '+'.
+const char* NumberStart(const std::string& text) {
+  return text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
 }
 
 }  // namespace
@@ -124,7 +181,10 @@ bool YamlField::Has(const char* key) const { return (*this)[key].exists(); }
 
 YamlField YamlField::operator[](const char* key) const {
   const std::string path = path_.empty() ? key : path_ + "." + key;
-  if (!node_.IsDefined() || !node_.IsMap()) return Child(YAML::Node(), path);
+  // An absent key: an undefined node (YAML::Node() would be a null one).
+  if (!node_.IsDefined() || !node_.IsMap()) {
+    return Child(YAML::Node(YAML::NodeType::Undefined), path);
+  }
   return Child(node_[key], path);
 }
 
@@ -139,6 +199,13 @@ void YamlField::ExpectSequence() const {
   if (!node_.IsSequence()) Fail("expected a list, got " + TypeName(node_));
 }
 
+void YamlField::ExpectPlainScalar(const char* expected) const {
+  if (!exists()) Fail(std::string("missing (expected ") + expected + ")");
+  if (!node_.IsScalar() || node_.Tag() == "!") {
+    Fail(std::string("expected ") + expected + ", got " + TypeName(node_));
+  }
+}
+
 int YamlField::size() const {
   ExpectSequence();
   return static_cast<int>(node_.size());
@@ -151,15 +218,25 @@ YamlField YamlField::operator[](int index) const {
 }
 
 double YamlField::Number() const {
-  if (!exists() || !node_.IsScalar()) {
-    Fail("expected a number, got " + (exists() ? TypeName(node_) : "nothing"));
+  ExpectPlainScalar("a number");
+  const std::string& text = node_.Scalar();
+  if (IsYamlNonFinite(text)) {
+    Fail("expected a finite number, got " + TypeName(node_));
+  }
+  if (!IsDecimalNumber(text, false)) {
+    Fail(std::string(LooksNumeric(text) ? "expected a plain decimal number (no "
+                                          "leading zeros, hex or octal)"
+                                        : "expected a number") +
+         ", got " + TypeName(node_));
   }
   double value = 0.0;
-  if (!YAML::convert<double>::decode(node_, value)) {
-    Fail("expected a number, got " + TypeName(node_));
+  const auto [end, error] =
+      std::from_chars(NumberStart(text), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() ||
+      !std::isfinite(value)) {
+    Fail("expected a finite number within the range of a double, got " +
+         TypeName(node_));
   }
-  if (!std::isfinite(value))
-    Fail("expected a finite number, got " + TypeName(node_));
   return value;
 }
 
@@ -176,34 +253,55 @@ double YamlField::NonNegativeNumber() const {
 }
 
 int YamlField::Integer() const {
-  if (!exists() || !node_.IsScalar()) {
-    Fail("expected an integer, got " +
-         (exists() ? TypeName(node_) : "nothing"));
+  ExpectPlainScalar("an integer");
+  const std::string& text = node_.Scalar();
+  if (!IsDecimalNumber(text, true)) {
+    Fail(std::string(LooksNumeric(text)
+                         ? "expected a plain decimal integer (no "
+                           "leading zeros, hex or octal)"
+                         : "expected an integer") +
+         ", got " + TypeName(node_));
   }
   int value = 0;
-  if (!YAML::convert<int>::decode(node_, value)) {
-    Fail("expected an integer, got " + TypeName(node_));
+  const auto [end, error] =
+      std::from_chars(NumberStart(text), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size()) {
+    Fail("expected an integer from " +
+         std::to_string(std::numeric_limits<int>::min()) + " to " +
+         std::to_string(std::numeric_limits<int>::max()) + ", got " +
+         TypeName(node_));
   }
   return value;
 }
 
 bool YamlField::Boolean() const {
+  ExpectPlainScalar("true or false");
   bool value = false;
-  if (!exists() || !node_.IsScalar() ||
-      !YAML::convert<bool>::decode(node_, value)) {
-    Fail("expected true or false, got " +
-         (exists() ? TypeName(node_) : "nothing"));
+  if (!YAML::convert<bool>::decode(node_, value)) {
+    Fail("expected true or false, got " + TypeName(node_));
   }
   return value;
 }
 
-std::string YamlField::String() const {
+std::string YamlField::CheckedText(bool multiline) const {
   if (!exists() || !node_.IsScalar() || node_.Scalar().empty()) {
     Fail("expected a non-empty string, got " +
          (exists() ? TypeName(node_) : "nothing"));
   }
-  return node_.Scalar();
+  const std::string& text = node_.Scalar();
+  if (!IsWellFormedUtf8(text)) {
+    Fail("expected UTF-8 text, got malformed bytes in " + TypeName(node_));
+  }
+  if (HasControlCharacters(text, multiline)) {
+    Fail(std::string("control characters are not allowed") +
+         (multiline ? " (except newline and tab)" : "") + ", got " +
+         TypeName(node_));
+  }
+  return text;
 }
+
+std::string YamlField::String() const { return CheckedText(false); }
+std::string YamlField::Text() const { return CheckedText(true); }
 
 Eigen::VectorXd YamlField::Point(int dimension) const {
   ExpectSequence();

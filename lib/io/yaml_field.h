@@ -23,10 +23,11 @@ class YamlField {
             YAML::Mark fallback = YAML::Mark::null_mark());
 
   const std::string& path() const { return path_; }
-  // Present and not null.
-  bool exists() const { return node_.IsDefined() && !node_.IsNull(); }
-  // Present without a value ("key:" or "key: null"), which exists() treats
-  // as absent.
+  // Present, with a value or not: "key:" and "key: null" exist, and every
+  // reader below rejects them (the null rule, docs/robustness.md), so that
+  // an empty value is never read as an absent field.
+  bool exists() const { return node_.IsDefined(); }
+  // Present without a value ("key:", "key: null" or "key: ~").
   bool present_but_null() const { return node_.IsDefined() && node_.IsNull(); }
 
   // Throws ScenarioError: "<file>:<line>:<col>: <path>: <what>".
@@ -52,13 +53,15 @@ class YamlField {
   int size() const;
   YamlField operator[](int index) const;
 
-  // Scalars.
+  // Scalars.  Numbers are plain decimal (no leading zeros, octal or hex,
+  // not quoted) and within range; strings are well-formed UTF-8.
   double Number() const;          // finite
   double PositiveNumber() const;  // finite and > 0
   double NonNegativeNumber() const;
   int Integer() const;
   bool Boolean() const;
-  std::string String() const;  // non-empty
+  std::string String() const;  // non-empty, no control characters
+  std::string Text() const;    // as String(), newlines and tabs allowed
   // Exactly `dimension` finite numbers.
   Eigen::VectorXd Point(int dimension) const;
   // [first, last] with 0 <= first <= last <= horizon.
@@ -68,6 +71,9 @@ class YamlField {
   [[noreturn]] void FailAt(const YAML::Mark& mark,
                            const std::string& what) const;
   YamlField Child(YAML::Node node, std::string path) const;
+  // Fails unless the field holds an unquoted scalar; `expected` names it.
+  void ExpectPlainScalar(const char* expected) const;
+  std::string CheckedText(bool multiline) const;
 
   YAML::Node node_;
   YAML::Mark mark_;

@@ -5,6 +5,8 @@
 // (lib/objective/information_filter.h); keep them in step when those change.
 #include "vigil/memory_estimate.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -124,15 +126,17 @@ std::int64_t ObjectiveBytes(const Problem& problem,
          2 * locations * kDouble + curvature;
 }
 
-std::string Bytes(std::int64_t bytes) {
-  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB"};
-  double value = static_cast<double>(bytes);
-  int u = 0;
-  while (value >= 1024.0 && u < 4) value /= 1024.0, ++u;
-  char text[32];
-  std::snprintf(text, sizeof(text), u == 0 ? "%.0f %s" : "%.1f %s", value,
-                units[u]);
-  return text;
+// q, the trial q, the last finite iterate; per variable: the gradients
+// of two evaluations, the trajectory-layout gradient, step, H step, x.
+std::int64_t TrajectoryBytes(std::int64_t positions, std::int64_t m,
+                             std::int64_t n) {
+  return 3 * positions * m * kDouble + (2 * kEvaluations + 4) * n * kDouble;
+}
+
+// Admm: z, z_prev, u, target, previous primal; per evaluation: values,
+// residual, penalty gradient; the detector's and meter's copies.
+std::int64_t AdmmBytes(std::int64_t rows) {
+  return (5 + 3 * kEvaluations + 3) * rows * kDouble;
 }
 
 }  // namespace
@@ -161,13 +165,8 @@ MemoryEstimate EstimateMemory(const Problem& problem,
   e.jacobian_rows = counts.rows;
   e.jacobian_nonzeros = counts.nonzeros;
 
-  // q, the trial q, the last finite iterate; per variable: the gradients
-  // of two evaluations, the trajectory-layout gradient, step, H step, x.
-  e.trajectory =
-      3 * positions * m * kDouble + (2 * kEvaluations + 4) * n * kDouble;
-  // Admm: z, z_prev, u, target, previous primal; per evaluation: values,
-  // residual, penalty gradient; the detector's and meter's copies.
-  e.admm_vectors = (5 + 3 * kEvaluations + 3) * e.admm_rows * kDouble;
+  e.trajectory = TrajectoryBytes(positions, m, n);
+  e.admm_vectors = AdmmBytes(e.admm_rows);
   // Pattern (row_ptr, column_index), values and D per evaluation, terms.
   e.jacobian = (counts.rows + 1) * kInt + counts.nonzeros * kInt +
                kEvaluations * (counts.nonzeros + counts.rows) * kDouble +
@@ -202,12 +201,45 @@ MemoryEstimate EstimateMemory(const Problem& problem,
   return e;
 }
 
+std::string DescribeBytes(std::int64_t bytes) {
+  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB"};
+  double value = static_cast<double>(bytes);
+  int u = 0;
+  while (value >= 1024.0 && u < 4) value /= 1024.0, ++u;
+  char text[32];
+  std::snprintf(text, sizeof(text), u == 0 ? "%.0f %s" : "%.1f %s", value,
+                units[u]);
+  return text;
+}
+
+std::int64_t MinimumSolveBytes(std::int64_t agents, std::int64_t horizon,
+                               int dimension, std::int64_t map_locations) {
+  const std::int64_t positions = agents * (horizon + 1);
+  // Start and goal may be fixed: the free positions are at least the
+  // interior ones.
+  const std::int64_t free = agents * std::max<std::int64_t>(0, horizon - 1);
+  // The map: its locations (coordinates) and the two per-location vectors
+  // of ObjectiveBytes with one thread chunk.
+  const std::int64_t map =
+      map_locations * (dimension * kDouble + 4 * kDouble + 2 * kInt);
+  return TrajectoryBytes(positions, dimension, free * dimension) +
+         AdmmBytes(agents * horizon) + map;
+}
+
+std::int64_t MachineMemoryBytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES);
+  const long page = ::sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page <= 0) return 0;
+  return static_cast<std::int64_t>(pages) * page;
+}
+
 std::string MemoryEstimate::Describe() const {
-  return "about " + Bytes(total) + " (trajectory " + Bytes(trajectory) +
-         ", ADMM vectors " + Bytes(admm_vectors) + ", Jacobian " +
-         Bytes(jacobian) + ", normal matrix " + Bytes(normal_matrix) +
-         ", Cholesky factor " + Bytes(cholesky_factor) + ", objective " +
-         Bytes(objective) + ")";
+  return "about " + DescribeBytes(total) + " (trajectory " +
+         DescribeBytes(trajectory) + ", ADMM vectors " +
+         DescribeBytes(admm_vectors) + ", Jacobian " + DescribeBytes(jacobian) +
+         ", normal matrix " + DescribeBytes(normal_matrix) +
+         ", Cholesky factor " + DescribeBytes(cholesky_factor) +
+         ", objective " + DescribeBytes(objective) + ")";
 }
 
 }  // namespace vigil

@@ -6,6 +6,7 @@ vigil_add_test(io_test
   printable_text_test.cc
   render_audit_test.cc
   render_test.cc
+  scenario_hostile_input_test.cc
   scenario_loader_test.cc
   scenario_rejection_test.cc
   scenario_security_fields_test.cc)

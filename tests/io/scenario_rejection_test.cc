@@ -300,8 +300,7 @@ TEST(ScenarioLoader, MessagesEscapeControlsQuotedFromTheFile) {
     FAIL();
   } catch (const ScenarioError& error) {
     const std::string message = error.what();
-    EXPECT_NE(message.find("unknown agent 'r\\u009b2J\\x1b[1m\\t'"),
-              std::string::npos)
+    EXPECT_NE(message.find("'r\\u009b2J\\x1b[1m\\t'"), std::string::npos)
         << message;
     for (const char c : message) {
       const auto byte = static_cast<unsigned char>(c);
