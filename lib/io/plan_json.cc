@@ -1,11 +1,12 @@
 // Plan <-> JSON ("vigil-plan/1").
 #include <cmath>
 #include <cstdint>
-#include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "io/input_file.h"
 #include "io/printable_text.h"
 #include "vigil/plan.h"
 
@@ -30,7 +31,9 @@ Json ViolationsJson(const VerificationReport& report) {
     rows.push_back(std::move(row));
   }
   Json out = {{"worst", Number(report.worst)}};
-  if (!report.worst_name.empty()) out["worst_name"] = report.worst_name;
+  // Always present: null when nothing is violated (worst == 0).
+  out["worst_name"] =
+      report.worst_name.empty() ? Json(nullptr) : Json(report.worst_name);
   out["constraints"] = std::move(rows);
   return out;
 }
@@ -164,6 +167,26 @@ class Field {
     if (!value_.is_string()) Fail("expected a string");
     return value_.get<std::string>();
   }
+  // Agent names reach terminals, SVG and CSV: no control characters (the
+  // JSON parser has already checked the UTF-8).
+  std::string Name() const {
+    std::string text = String();
+    if (internal::HasControlCharacters(text, false)) {
+      Fail("control characters are not allowed in names");
+    }
+    return text;
+  }
+  // Fails on keys outside `allowed`: a misspelt field is not ignored.
+  void CheckKeys(std::initializer_list<const char*> allowed) const {
+    if (!value_.is_object()) Fail("expected an object");
+    for (const auto& entry : value_.items()) {
+      bool known = false;
+      for (const char* key : allowed) known = known || entry.key() == key;
+      if (!known) {
+        Fail("unknown key '" + internal::Excerpt(entry.key()) + "'");
+      }
+    }
+  }
   std::vector<double> Numbers() const {
     std::vector<double> out(size());
     for (size_t i = 0; i < out.size(); ++i) out[i] = (*this)[i].FiniteNumber();
@@ -196,7 +219,8 @@ void ReadAgents(const Field& agents, Plan* plan) {
   plan->trajectory =
       Trajectory(static_cast<int>(n), plan->horizon, plan->dimension);
   for (size_t a = 0; a < n; ++a) {
-    plan->agent_names.push_back(agents[a]["name"].String());
+    agents[a].CheckKeys({"name", "positions"});
+    plan->agent_names.push_back(agents[a]["name"].Name());
     const Field positions = agents[a]["positions"];
     for (int j = 0; j <= plan->horizon; ++j) {
       const Field p = positions[j];
@@ -212,6 +236,7 @@ void ReadAgents(const Field& agents, Plan* plan) {
 }
 
 void ReadViolations(const Field& violations, VerificationReport* report) {
+  violations.CheckKeys({"worst", "worst_name", "constraints"});
   report->worst = violations["worst"].Number();
   if (violations.Has("worst_name")) {
     report->worst_name = violations["worst_name"].String();
@@ -411,10 +436,15 @@ Plan PlanFromJson(const std::string& text, const std::string& source) {
   try {
     json = Json::parse(text);
   } catch (const Json::exception& error) {  // syntax, number overflow
-    Reject(source + ": JSON syntax error: " + error.what());
+    Reject(source +
+           ": JSON syntax error: " + internal::Excerpt(error.what(), 200));
   }
   const Field root(json, "", &source);
   if (!json.is_object()) root.Fail("expected a JSON object");
+  root.CheckKeys({"format", "scenario", "horizon", "dimension", "dt", "status",
+                  "message", "iterations", "objective", "information",
+                  "violations", "infeasible", "timing", "agents", "audit",
+                  "secure_meetings", "solver_state"});
   const std::string format = root["format"].String();
   if (format != kPlanFormat) {
     root["format"].Fail("expected '" + std::string(kPlanFormat) + "', got '" +
@@ -441,19 +471,19 @@ Plan PlanFromJson(const std::string& text, const std::string& source) {
 }
 
 Plan ReadPlan(const std::filesystem::path& path) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) {
-    throw PlanError(PlanError::Kind::kMissingFile,
-                    path.string() + ": no such plan file");
+  using Status = internal::InputFile::Status;
+  const internal::InputFile file =
+      internal::ReadInputFile(path, kMaxPlanFileBytes);
+  if (file.status != Status::kOk) {
+    throw PlanError(file.status == Status::kTooLarge
+                        ? PlanError::Kind::kBadData
+                        : PlanError::Kind::kMissingFile,
+                    internal::PrintableText(path.string()) + ": " +
+                        (file.status == Status::kMissing
+                             ? "no such plan file"
+                             : "cannot read the plan (" + file.reason + ")"));
   }
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!in) {
-    throw PlanError(PlanError::Kind::kMissingFile,
-                    path.string() + ": cannot read the plan file");
-  }
-  return PlanFromJson(text.str(), path.string());
+  return PlanFromJson(file.text, path.string());
 }
 
 void WritePlan(const Plan& plan, const std::filesystem::path& path) {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -270,25 +271,37 @@ TEST(PlanIo, NonFiniteStateIsNotWritten) {
   EXPECT_TRUE(PlanFromJson(PlanToJson(plan), "p").state.empty());
 }
 
-TEST(PlanCsv, OneRowPerAgentAndStep) {
+// Every number reads back as the same double (the shortest round-trip
+// form; 12 significant digits would not).
+TEST(PlanCsv, OneRowPerAgentAndStepAndNumbersRoundTrip) {
   const Scenario s = MapScenario();
   Plan plan = SamplePlan(s);
-  plan.dt = 0.5;
+  plan.dt = 0.1;
   const std::string csv = PlanToCsv(plan);
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);
   EXPECT_EQ(line, "agent,step,t,x,y");
   int rows = 0;
-  std::string last;
-  while (std::getline(in, line)) ++rows, last = line;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string name, step, t, x, y;
+    std::getline(row, name, ',');
+    std::getline(row, step, ',');
+    std::getline(row, t, ',');
+    std::getline(row, x, ',');
+    std::getline(row, y, ',');
+    const int a = rows / 11, j = rows % 11;
+    EXPECT_EQ(name, plan.agent_names[a]);
+    EXPECT_EQ(std::stoi(step), j);
+    EXPECT_EQ(std::strtod(t.c_str(), nullptr), j * plan.dt) << line;
+    EXPECT_EQ(std::strtod(x.c_str(), nullptr), plan.trajectory.at(a, j)[0])
+        << line;
+    EXPECT_EQ(std::strtod(y.c_str(), nullptr), plan.trajectory.at(a, j)[1])
+        << line;
+    ++rows;
+  }
   EXPECT_EQ(rows, 2 * 11);
-  // Last row: r2 at step 10, t = 5 s, its position (fixed start as no goal).
-  std::ostringstream expected;
-  expected.precision(12);
-  expected << "r2,10,5," << plan.trajectory.at(1, 10)[0] << ","
-           << plan.trajectory.at(1, 10)[1];
-  EXPECT_EQ(last, expected.str());
 }
 
 TEST(PlanCsv, ThreeDimensionsAndQuotedNames) {
