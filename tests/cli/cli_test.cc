@@ -2,6 +2,7 @@
 // written (or not), and a SIGINT during a solve.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -193,11 +194,17 @@ TEST_F(Cli, NotConvergedStillWritesThePlan) {
 
 TEST_F(Cli, MaxMemoryRefusesWithoutWriting) {
   const auto scenario = Write("long.yaml", kLong);
+  // Refused by the loader, from the sizes alone.
   EXPECT_EQ(Run({"solve", scenario.string(), "-o", Path("p.json").string(),
                  "--max-memory", "2kib"}),
             69);
   EXPECT_FALSE(fs::exists(Path("p.json")));
-  EXPECT_NE(err_.find("max_memory_bytes = 2048"), std::string::npos) << err_;
+  // Within the sizes' floor, refused by the solver's whole estimate.
+  EXPECT_EQ(Run({"solve", scenario.string(), "-o", Path("p.json").string(),
+                 "--max-memory", "200kib"}),
+            69);
+  EXPECT_FALSE(fs::exists(Path("p.json")));
+  EXPECT_NE(err_.find("max_memory_bytes = 204800"), std::string::npos) << err_;
   EXPECT_EQ(Run({"solve", scenario.string(), "-o", Path("p.json").string(),
                  "--max-memory", "lots"}),
             64);
@@ -371,6 +378,187 @@ TEST_F(Cli, GenerateWritesAReproducibleLoadableScenario) {
   EXPECT_EQ(Run({"generate", "--agents", "3", "--steps", "30", "-o",
                  Path("no/such/folder/c.yaml").string()}),
             73);
+}
+
+// No output replaces an input, and no two outputs are one file, however
+// the path is spelt: ./x, d/../x, a hard link or a symbolic link.
+TEST_F(Cli, OutputsNeverReplaceInputsOrEachOther) {
+  const auto scenario = Write("s.yaml", kEasy);
+  const std::string original = Read(scenario);
+  ASSERT_EQ(Run({"solve", scenario.string(), "-o", Path("p.json").string()}),
+            0);
+  const std::string plan = Read(Path("p.json"));
+  fs::create_directory(Path("d"));
+  fs::create_hard_link(scenario, Path("hard.yaml"));
+  fs::create_symlink(scenario, Path("soft.yaml"));
+  const std::string s = scenario.string(), p = Path("p.json").string();
+  const std::string spelt_p = (dir_ / "d" / ".." / "p.json").string();
+  const std::vector<std::vector<std::string>> clobbering = {
+      {"solve", s, "-o", s},
+      {"solve", s, "-o", (dir_ / "." / "s.yaml").string()},
+      {"solve", s, "-o", (dir_ / "d" / ".." / "s.yaml").string()},
+      {"solve", s, "-o", Path("hard.yaml").string()},
+      {"solve", Path("soft.yaml").string(), "-o", s},
+      {"solve", s, "-o", Path("q.json").string(), "--svg", s},
+      {"solve", s, "-o", Path("q.json").string(), "--csv", s},
+      {"solve", s, "-o", p, "--svg", spelt_p},
+      {"solve", s, "-o", p, "--csv", p},
+      {"solve", s, "-o", Path("n.json").string(), "--svg",
+       (dir_ / "d" / ".." / "n.json").string()},  // two new files, one path
+      {"solve", s, "-o", p, "--initial", spelt_p},
+      {"render", s, p, "-o", p},
+      {"render", s, p, "-o", spelt_p},
+      {"render", s, p, "-o", s},
+  };
+  for (const auto& args : clobbering) {
+    EXPECT_EQ(Run(args), 73) << args[3] << " " << err_;
+  }
+  EXPECT_EQ(Read(scenario), original);
+  EXPECT_EQ(Read(Path("p.json")), plan);
+  EXPECT_FALSE(fs::exists(Path("q.json")));
+  EXPECT_FALSE(fs::exists(Path("n.json")));
+}
+
+// The output rule: regular files only.  Devices, FIFOs, symbolic links and
+// an empty name are refused before solving; the special file stays.
+TEST_F(Cli, OutputsAreRegularFilesOnly) {
+  const auto scenario = Write("s.yaml", kEasy);
+  ASSERT_EQ(::mkfifo(Path("fifo").c_str(), 0600), 0);
+  Write("real.json", "keep");
+  fs::create_symlink(Path("real.json"), Path("link.json"));
+  std::vector<std::string> targets = {Path("fifo").string(),
+                                      Path("link.json").string(), "", dir_};
+  for (const char* device : {"/dev/null", "/dev/full", "/dev/stdout"}) {
+    if (fs::exists(device)) targets.push_back(device);
+  }
+  for (const std::string& target : targets) {
+    EXPECT_EQ(Run({"solve", scenario.string(), "-o", target}), 73) << target;
+    EXPECT_TRUE(out_.empty()) << target << ": solved anyway";
+    EXPECT_EQ(Run({"solve", scenario.string(), "-o", Path("p.json").string(),
+                   "--svg", target}),
+              73)
+        << target;
+    EXPECT_EQ(Run({"generate", "--agents", "2", "--steps", "5", "-o", target}),
+              73)
+        << target;
+  }
+  EXPECT_TRUE(fs::is_fifo(Path("fifo")));
+  EXPECT_TRUE(fs::is_symlink(Path("link.json")));
+  EXPECT_EQ(Read(Path("real.json")), "keep");
+  if (fs::exists("/dev/null")) {
+    EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  }
+  EXPECT_FALSE(fs::exists(Path("p.json")));
+}
+
+// Inputs that are not regular files are refused (66) without blocking.
+TEST_F(Cli, InputsAreRegularFilesOnly) {
+  ASSERT_EQ(::mkfifo(Path("fifo.yaml").c_str(), 0600), 0);
+  for (const std::string& input : {Path("fifo.yaml").string(), dir_.string()}) {
+    EXPECT_EQ(Run({"solve", input, "-o", Path("p.json").string()}), 66)
+        << input;
+  }
+}
+
+// Numeric options: no wrap-around, no NaN, no unbounded counts; the usage
+// error (64) comes before any work and its message stays short.
+TEST_F(Cli, OptionValuesAreCheckedAndBounded) {
+  const auto s = Write("s.yaml", kEasy).string();
+  const std::string p = Path("p.json").string();
+  const std::vector<std::vector<std::string>> usage = {
+      {"solve", s, "-o", p, "--max-memory", "-1"},
+      {"solve", s, "-o", p, "--max-memory", "-18446744073709551615"},
+      {"solve", s, "-o", p, "--max-memory", "18446744073709551617"},
+      {"solve", s, "-o", p, "--max-memory", "0"},
+      {"solve", s, "-o", p, "--max-memory", "1e400"},
+      {"solve", s, "-o", p, "--threads", "10000"},
+      {"solve", s, "-o", p, "--threads", "-1"},
+      {"solve", s, "-o", p, "--time-limit", "nan"},
+      {"solve", s, "-o", p, "--time-limit", "inf"},
+      {"solve", s, "-o", p, "--time-limit", "-1"},
+      {"solve", s, "-o", p, "--max-iterations", "1e999"},
+      {"verify", s, p, "--tolerance", "nan"},
+      {"verify", s, p, "--tolerance", "-1"},
+      {"generate", "--agents", "1000000000", "--steps", "10", "-o", p},
+      {"generate", "--agents", "10", "--steps", "1000000000", "-o", p},
+  };
+  for (const auto& args : usage) {
+    EXPECT_EQ(Run(args), 64) << args[args.size() - 2] << " " << args.back();
+    EXPECT_LT(err_.size(), 400u) << err_;
+  }
+  EXPECT_FALSE(fs::exists(Path("p.json")));
+  EXPECT_EQ(
+      Run({"solve", s, "-o", p, "--threads", "2", "--max-memory", "1.5GiB"}), 0)
+      << err_;
+}
+
+// Sizes are refused from the file's numbers, before allocating for them:
+// the horizon cap (65) and the memory they need (69), quickly.
+TEST_F(Cli, HugeSizesAreRefusedBeforeAllocation) {
+  const std::string one_agent =
+      "format: vigil-scenario/1\ndimension: 2\nmax_step: 1\n"
+      "agents: [{name: a, start: [0, 0]}]\n";
+  const auto huge = Write("huge.yaml", one_agent + "horizon: 1000000000\n");
+  EXPECT_EQ(Run({"solve", huge.string(), "-o", Path("p.json").string()}), 65);
+  EXPECT_EQ(Run({"solve", huge.string(), "-o", Path("p.json").string(),
+                 "--max-memory", "1GiB"}),
+            65);
+  const auto large = Write("large.yaml", one_agent + "horizon: 1000000\n");
+  EXPECT_EQ(Run({"solve", large.string(), "-o", Path("p.json").string(),
+                 "--max-memory", "100MiB"}),
+            69);
+  const auto grid =
+      Write("grid.yaml",
+            one_agent +
+                "horizon: 10\n"
+                "map: {grid: {min: [0, 0], max: [9999, 9999], spacing: 1}}\n");
+  EXPECT_EQ(Run({"solve", grid.string(), "-o", Path("p.json").string(),
+                 "--max-memory", "1000000000"}),
+            69);
+  EXPECT_FALSE(fs::exists(Path("p.json")));
+}
+
+// A warm start whose solver state cannot be used is said on stderr; the
+// exit code is that of the solve.
+TEST_F(Cli, IgnoredWarmStartStateIsReported) {
+  const auto scenario = Write("s.yaml", kEasy);
+  ASSERT_EQ(
+      Run({"solve", scenario.string(), "-o", Path("first.json").string()}), 0);
+  ASSERT_EQ(Run({"solve", scenario.string(), "-o", Path("warm.json").string(),
+                 "--initial", Path("first.json").string()}),
+            0);
+  EXPECT_EQ(err_.find("warning"), std::string::npos) << err_;
+  // A state the solver refuses (one penalty too many) and a state whose
+  // layout does not match: both are dropped, neither silently.
+  nlohmann::json extra = ReadJson(Path("first.json"));
+  ASSERT_TRUE(extra.contains("solver_state"));
+  extra["solver_state"]["rho"].push_back(1.0);
+  Write("extra.json", extra.dump());
+  nlohmann::json renamed = ReadJson(Path("first.json"));
+  renamed["solver_state"]["layout"][0]["name"] = "other";
+  Write("renamed.json", renamed.dump());
+  for (const char* initial : {"extra.json", "renamed.json"}) {
+    EXPECT_EQ(Run({"solve", scenario.string(), "-o", Path("x.json").string(),
+                   "--initial", Path(initial).string()}),
+              0)
+        << initial;
+    EXPECT_NE(err_.find("warning"), std::string::npos) << initial << err_;
+  }
+}
+
+// Names cannot carry terminal controls into verify's table.
+TEST_F(Cli, VerifyPrintsNoControlCharacters) {
+  const auto scenario = Write("s.yaml", kEasy);
+  ASSERT_EQ(Run({"solve", scenario.string(), "-o", Path("p.json").string()}),
+            0);
+  const auto escape =
+      Write("e.yaml", std::string(kEasy) +
+                          "waypoints: [{name: \"w\\e[2J\", point: "
+                          "[2, 0], radius: 1}]\n");
+  EXPECT_EQ(Run({"verify", escape.string(), Path("p.json").string()}), 65);
+  EXPECT_EQ(err_.find('\x1b'), std::string::npos);
+  EXPECT_EQ(Run({"verify", scenario.string(), Path("p.json").string()}), 0);
+  EXPECT_EQ(out_.find('\x1b'), std::string::npos);
 }
 
 }  // namespace

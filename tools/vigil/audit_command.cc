@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "io/printable_text.h"
 #include "vigil/audit.h"
 #include "vigil/plan.h"
 #include "vigil/scenario.h"
@@ -29,8 +30,10 @@ int RunAudit(const AuditArgs& args) {
   RequireObservationModel(scenario, "audit");
   const Plan plan = ReadPlan(args.plan);
   if (!plan.scenario.empty() && plan.scenario != scenario.name) {
-    std::cerr << "vigil audit: note: " << args.plan << " was written for '"
-              << plan.scenario << "', not '" << scenario.name << "'\n";
+    std::cerr << internal::PrintableText("vigil audit: note: " + args.plan +
+                                         " was written for '" + plan.scenario +
+                                         "', not '" + scenario.name + "'")
+              << "\n";
   }
   const Trajectory q =
       PlanTrajectoryFor(plan, scenario.problem, false, args.plan);
@@ -38,7 +41,8 @@ int RunAudit(const AuditArgs& args) {
   if (args.json) {
     std::cout << AuditToJson(report, AgentNames(scenario.problem));
   } else {
-    std::cout << report.FullReport(scenario.problem);  // opens with the brief
+    // Opens with the brief; names escaped as in verify.
+    std::cout << internal::PrintableLines(report.FullReport(scenario.problem));
   }
   return report.secure ? kExitOk : kExitInsecure;
 }

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <new>
 
 #include "commands.h"
 #include "exit_codes.h"
@@ -17,8 +18,14 @@ int Guarded(const std::string& command, const std::function<int()>& body) {
     return body();
   } catch (const ScenarioError& error) {
     std::cerr << prefix << error.what() << "\n";
-    return error.kind() == ScenarioError::Kind::kMissingFile ? kExitNoInput
-                                                             : kExitDataError;
+    switch (error.kind()) {
+      case ScenarioError::Kind::kMissingFile:
+        return kExitNoInput;
+      case ScenarioError::Kind::kMemoryLimit:
+        return kExitMemoryLimit;
+      default:
+        return kExitDataError;
+    }
   } catch (const PlanError& error) {
     std::cerr << prefix << error.what() << "\n";
     return error.kind() == PlanError::Kind::kMissingFile ? kExitNoInput
@@ -29,6 +36,9 @@ int Guarded(const std::string& command, const std::function<int()>& body) {
   } catch (const OutputError& error) {
     std::cerr << prefix << error.what() << "\n";
     return kExitCannotCreate;
+  } catch (const std::bad_alloc&) {
+    std::cerr << prefix << "out of memory (nothing written)\n";
+    return kExitMemoryLimit;
   } catch (const std::exception& error) {
     std::cerr << prefix << "internal error: " << error.what() << "\n";
     return kExitSoftware;
@@ -36,6 +46,7 @@ int Guarded(const std::string& command, const std::function<int()>& body) {
 }
 
 void CheckWritable(const std::string& path) {
+  CheckOutputTarget(path);
   const std::filesystem::path file(path);
   const std::filesystem::path folder =
       file.has_parent_path() ? file.parent_path() : ".";

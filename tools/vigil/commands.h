@@ -23,8 +23,9 @@ Runner AddAuditCommand(CLI::App* app);
 // matching exit code for ScenarioError, PlanError, OutputError and others.
 int Guarded(const std::string& command, const std::function<int()>& body);
 
-// Fails with OutputError unless the folder of `path` exists and is
-// writable, so a long solve does not end in an unwritable output.
+// Fails with OutputError unless `path` obeys the output rule
+// (CheckOutputTarget) and its folder exists and is writable, so a long
+// solve does not end in an unwritable output.
 void CheckWritable(const std::string& path);
 
 // Fails with ScenarioError (exit 65) when the scenario has no observation

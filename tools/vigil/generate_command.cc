@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "command_files.h"
 #include "commands.h"
 #include "exit_codes.h"
 #include "vigil/generator.h"
@@ -28,7 +29,9 @@ int RunGenerate(GenerateArgs args) {
     std::cerr << "vigil generate: " << error << "\n";
     return kExitUsage;
   }
-  CheckWritable(args.output);
+  CommandFiles files;
+  files.Output("the scenario (-o)", args.output);
+  files.Check();
   WriteFileAtomically(args.output, GenerateScenario(o).yaml);
   return kExitOk;
 }

@@ -2,6 +2,7 @@
 #include <memory>
 #include <optional>
 
+#include "command_files.h"
 #include "commands.h"
 #include "exit_codes.h"
 #include "plan_figure.h"
@@ -29,7 +30,11 @@ void AddSecureMeetings(const Plan& plan, Problem* problem) {
 }
 
 int RunRender(const RenderArgs& args) {
-  CheckWritable(args.output);
+  CommandFiles files;
+  files.Input("the scenario", args.scenario);
+  files.Input("the plan", args.plan);
+  files.Output("the figure (-o)", args.output);
+  files.Check();
   Scenario scenario = LoadScenario(args.scenario);
   const Plan plan = ReadPlan(args.plan);
   if (args.audit) RequireObservationModel(scenario, "render --audit");

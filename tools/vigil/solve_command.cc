@@ -1,13 +1,17 @@
 // `vigil solve SCENARIO -o PLAN`: plan trajectories and write the results.
 #include <cstdint>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 
+#include "command_files.h"
 #include "commands.h"
 #include "exit_codes.h"
+#include "option_checks.h"
 #include "plan_figure.h"
 #include "stop_signal.h"
+#include "vigil/memory_estimate.h"
 #include "vigil/plan.h"
 #include "vigil/scenario.h"
 #include "vigil/secure_solve.h"
@@ -17,7 +21,8 @@ namespace vigil::cli {
 namespace {
 
 struct SolveArgs {
-  std::string scenario, output, svg, csv, initial;
+  std::string scenario, output, initial;
+  std::optional<std::string> svg, csv;  // given, even empty, or not
   bool verbose = false, straight_line = false, animate = false;
   bool secure = false;
   std::optional<int> secure_budget;
@@ -30,14 +35,17 @@ struct SolveArgs {
 // The start: --initial, else the scenario's initial.plan, else straight
 // lines.  A plan of another horizon is resampled; its solver state is used
 // only when the constraint layout is the same.
+std::optional<std::filesystem::path> InitialPlanPath(const SolveArgs& args,
+                                                     const Scenario& scenario) {
+  if (!args.initial.empty()) return args.initial;
+  if (!args.straight_line) return scenario.initial_plan;
+  return std::nullopt;
+}
+
 Trajectory InitialTrajectory(const SolveArgs& args, Scenario* scenario,
                              SolverState* state) {
-  std::optional<std::filesystem::path> path;
-  if (!args.initial.empty()) {
-    path = args.initial;
-  } else if (!args.straight_line) {
-    path = scenario->initial_plan;
-  }
+  const std::optional<std::filesystem::path> path =
+      InitialPlanPath(args, *scenario);
   if (!path) return scenario->problem.StraightLine();
   Plan plan;
   try {
@@ -55,6 +63,12 @@ Trajectory InitialTrajectory(const SolveArgs& args, Scenario* scenario,
   Trajectory q =
       PlanTrajectoryFor(plan, scenario->problem, true, path->string());
   *state = PlanStateFor(plan, &scenario->problem, q);
+  if (!plan.state.empty() && state->empty()) {
+    std::cerr << "vigil solve: warning: " << path->string()
+              << ": its solver state does not fit this scenario's "
+                 "constraints and is ignored (warm start from the positions "
+                 "only)\n";
+  }
   if (args.verbose) {
     std::cerr << "warm start from " << path->string() << " ("
               << (state->empty() ? "positions only"
@@ -113,11 +127,38 @@ int SolveSecure(const SolveArgs& args, const SolverOptions& options,
   return result.audit && result.audit->secure ? kExitOk : kExitInsecure;
 }
 
-int RunSolve(const SolveArgs& args) {
-  for (const std::string& out : {args.output, args.svg, args.csv}) {
-    if (!out.empty()) CheckWritable(out);
+// Every file the solve reads or writes (docs/robustness.md, the output
+// rule); initial.plan is known once the scenario is loaded.
+void CheckFiles(const SolveArgs& args, const Scenario* scenario) {
+  CommandFiles files;
+  files.Input("the scenario", args.scenario);
+  if (scenario != nullptr) {
+    if (const auto initial = InitialPlanPath(args, *scenario)) {
+      files.Input("the initial plan", initial->string());
+    }
+  } else if (!args.initial.empty()) {
+    files.Input("the initial plan", args.initial);
   }
-  Scenario scenario = LoadScenario(args.scenario);
+  files.Output("the plan (-o)", args.output);
+  if (args.svg) files.Output("the figure (--svg)", *args.svg);
+  if (args.csv) files.Output("the CSV (--csv)", *args.csv);
+  files.Check();
+}
+
+// A warm start whose state the solver could not use is said, not hidden.
+void WarnIfWarmStartIgnored(const SolverSummary& summary) {
+  if (summary.warm_start.rfind("ignored", 0) != 0) return;
+  std::cerr << "vigil solve: warning: warm start " << summary.warm_start
+            << " (the solve started from the positions only)\n";
+}
+
+int RunSolve(const SolveArgs& args) {
+  CheckFiles(args, nullptr);
+  LoadOptions load;
+  if (args.max_memory)
+    load.max_memory_bytes = static_cast<double>(*args.max_memory);
+  Scenario scenario = LoadScenario(args.scenario, load);
+  CheckFiles(args, &scenario);
   if (args.secure) RequireObservationModel(scenario, "solve --secure");
   SolverOptions options = scenario.solver;
   if (args.max_iterations) options.max_iterations = *args.max_iterations;
@@ -125,6 +166,10 @@ int RunSolve(const SolveArgs& args) {
   if (args.time_limit) options.time_limit_seconds = *args.time_limit;
   if (args.max_memory) {
     options.max_memory_bytes = static_cast<double>(*args.max_memory);
+  } else if (options.max_memory_bytes == 0.0) {
+    // No limit given: the machine's memory is the limit, so that a solve
+    // too large for it is refused before it allocates.
+    options.max_memory_bytes = static_cast<double>(MachineMemoryBytes());
   }
   if (args.verbose) options.log = &std::cerr;
 
@@ -145,12 +190,13 @@ int RunSolve(const SolveArgs& args) {
               << "\n";
     return code;
   }
+  WarnIfWarmStartIgnored(summary);
   WritePlan(plan, args.output);
-  if (!args.csv.empty()) WriteFileAtomically(args.csv, PlanToCsv(plan));
-  if (!args.svg.empty()) {
+  if (args.csv) WriteFileAtomically(*args.csv, PlanToCsv(plan));
+  if (args.svg) {
     const AuditReport* audit =
         args.secure && plan.audit ? &*plan.audit : nullptr;
-    WritePlanFigure(scenario, plan, q, args.animate, audit, args.svg);
+    WritePlanFigure(scenario, plan, q, args.animate, audit, *args.svg);
   }
   if (stop.requested()) {
     std::cerr << "vigil solve: stopped by signal " << stop.signal()
@@ -180,21 +226,25 @@ Runner AddSolveCommand(CLI::App* app) {
   solve->add_flag("-v,--verbose", args->verbose,
                   "Print the per-iteration table and the full report to "
                   "stderr");
-  solve->add_option("--threads", args->threads, "Threads for the solver")
-      ->check(CLI::PositiveNumber);
+  solve
+      ->add_option("--threads", args->threads,
+                   "Threads for the solver (at most " +
+                       std::to_string(kMaxThreads) + ")")
+      ->check(IntegerIn(1, kMaxThreads));
   solve
       ->add_option("--max-iterations", args->max_iterations,
                    "Override solver.max_iterations")
-      ->check(CLI::PositiveNumber);
+      ->check(IntegerIn(1, std::numeric_limits<int>::max()));
   solve
       ->add_option("--time-limit", args->time_limit,
                    "Stop after this many seconds (status time_limit)")
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteNumber(false));
   solve
       ->add_option("--max-memory", args->max_memory,
                    "Refuse (exit 69, nothing written) when the solve is "
-                   "estimated to need more memory, e.g. 8GiB or 500MB")
-      ->transform(CLI::AsSizeValue(true));
+                   "estimated to need more memory, e.g. 8GiB or 500MB "
+                   "(kb = 1000, kib = 1024); default: the machine's memory")
+      ->transform(ByteSize());
   auto* initial = solve->add_option(
       "--initial", args->initial,
       "Start from this plan instead of the scenario's initial.plan");
@@ -210,7 +260,7 @@ Runner AddSolveCommand(CLI::App* app) {
   solve
       ->add_option("--secure-budget", args->secure_budget,
                    "Most meetings --secure may add (default 8)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(IntegerIn(0, 10000))
       ->needs(secure);
   solve
       ->add_option("--secure-method", args->secure_method,

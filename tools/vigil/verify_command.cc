@@ -5,6 +5,8 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "io/printable_text.h"
+#include "option_checks.h"
 #include "vigil/plan.h"
 #include "vigil/scenario.h"
 #include "vigil/verifier.h"
@@ -21,15 +23,18 @@ int RunVerify(const VerifyArgs& args) {
   const Scenario scenario = LoadScenario(args.scenario);
   const Plan plan = ReadPlan(args.plan);
   if (!plan.scenario.empty() && plan.scenario != scenario.name) {
-    std::cerr << "vigil verify: note: " << args.plan << " was written for '"
-              << plan.scenario << "', not '" << scenario.name << "'\n";
+    std::cerr << internal::PrintableText("vigil verify: note: " + args.plan +
+                                         " was written for '" + plan.scenario +
+                                         "', not '" + scenario.name + "'")
+              << "\n";
   }
   const Trajectory q =
       PlanTrajectoryFor(plan, scenario.problem, false, args.plan);
   const double tolerance =
       args.tolerance.value_or(scenario.solver.feasibility_tolerance);
   const VerificationReport report = Verify(scenario.problem, q);
-  std::cout << report.Table(tolerance);
+  // Names come from the files: escaped so that none can drive the terminal.
+  std::cout << internal::PrintableLines(report.Table(tolerance));
   // The table ends with the verdict line ("worst: ... FEASIBLE").
   return report.Feasible(tolerance) ? kExitOk : kExitViolated;
 }
@@ -48,7 +53,7 @@ Runner AddVerifyCommand(CLI::App* app) {
       ->add_option("--tolerance", args->tolerance,
                    "Metres; default: the scenario's "
                    "solver.feasibility_tolerance (1e-6)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(FiniteNumber(true));
   return [args] { return Guarded("verify", [&] { return RunVerify(*args); }); };
 }
 
