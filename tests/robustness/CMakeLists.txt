@@ -23,3 +23,6 @@ vigil_add_test(infeasibility_matrix_test infeasibility_matrix_test.cc)
 target_link_libraries(infeasibility_matrix_test PRIVATE yaml-cpp)
 
 vigil_add_test(infeasibility_detector_test infeasibility_detector_test.cc)
+
+vigil_add_test(adversarial_harness_test adversarial_harness_test.cc)
+target_link_libraries(adversarial_harness_test PRIVATE yaml-cpp)
