@@ -1,6 +1,8 @@
 // LoadScenario: scenario file -> checked Problem, options and start.
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string_view>
@@ -235,6 +237,65 @@ void Loader::ReadBounds(Problem* problem) {
   AtField(bounds, [&] { return &problem->AddBounds("bounds", min, max); });
 }
 
+// Depth of the deepest point of a halfspace zone (its Chebyshev radius,
+// capped at 1; the normals are unit), within a box of 1e12 m: the largest
+// t with n_k . x + t <= b_k for all faces.  A linear programme in d + 1
+// unknowns, solved by trying every vertex (d + 1 active constraints among
+// the faces, the box and t <= 1); zones have few faces.  <= 0 means the
+// zone has no interior: it forbids nothing.
+double DeepestDepth(const ConvexZone& zone) {
+  const int d = zone.dimension();
+  const double box = 1e12;
+  std::vector<Eigen::VectorXd> rows;  // a . (x, t) <= b
+  std::vector<double> bounds;
+  for (int k = 0; k < zone.num_faces(); ++k) {
+    Eigen::VectorXd a(d + 1);
+    a << zone.normals()[k], 1.0;
+    rows.push_back(a);
+    bounds.push_back(zone.offsets()[k]);
+  }
+  for (int j = 0; j < d; ++j) {
+    for (double sign : {1.0, -1.0}) {
+      Eigen::VectorXd a = Eigen::VectorXd::Zero(d + 1);
+      a[j] = sign;
+      rows.push_back(a);
+      bounds.push_back(box);
+    }
+  }
+  rows.push_back(Eigen::VectorXd::Unit(d + 1, d));
+  bounds.push_back(1.0);
+  const int m = static_cast<int>(rows.size());
+  double best = -std::numeric_limits<double>::infinity();
+  std::vector<int> pick(d + 1);
+  // Every (d + 1)-subset of the rows, in lexicographic order.
+  for (int i = 0; i <= d; ++i) pick[i] = i;
+  while (true) {
+    Eigen::MatrixXd a(d + 1, d + 1);
+    Eigen::VectorXd b(d + 1);
+    for (int i = 0; i <= d; ++i)
+      a.row(i) = rows[pick[i]], b[i] = bounds[pick[i]];
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(a);
+    if (lu.isInvertible()) {
+      const Eigen::VectorXd v = lu.solve(b);
+      bool feasible = true;
+      for (int r = 0; r < m && feasible; ++r) {
+        feasible =
+            rows[r].dot(v) <= bounds[r] + 1e-9 * (1.0 + std::abs(bounds[r]));
+      }
+      if (feasible) best = std::max(best, v[d]);
+    }
+    int i = d;
+    while (i >= 0 && pick[i] == m - d - 1 + i) --i;
+    if (i < 0) break;
+    ++pick[i];
+    for (int j = i + 1; j <= d; ++j) pick[j] = pick[j - 1] + 1;
+  }
+  return best;
+}
+
+// Faces beyond which the vertex search of DeepestDepth is not tried.
+constexpr int kMaxFacesChecked = 24;
+
 ConvexZone Loader::ReadZoneShape(const YamlField& obstacle) const {
   const int shapes = obstacle.Has("box") + obstacle.Has("polygon") +
                      obstacle.Has("halfspaces");
@@ -274,8 +335,14 @@ ConvexZone Loader::ReadZoneShape(const YamlField& obstacle) const {
     if (normals.back().norm() == 0.0) h["normal"].Fail("must not be zero");
     offsets.push_back(h.Required("offset").Number());
   }
-  return AtField(halfspaces,
-                 [&] { return ConvexZone::Halfspaces(normals, offsets); });
+  const ConvexZone zone = AtField(
+      halfspaces, [&] { return ConvexZone::Halfspaces(normals, offsets); });
+  if (zone.num_faces() <= kMaxFacesChecked && !(DeepestDepth(zone) > 0.0)) {
+    halfspaces.Fail(
+        "the halfspaces have no common interior: the zone would forbid "
+        "nothing");
+  }
+  return zone;
 }
 
 void Loader::ReadObstacles(Problem* problem) {
@@ -758,11 +825,13 @@ bool EndsWithBlockIndicator(std::string_view line) {
 // right after a quoted scalar or a collection closed at the top level.
 // That is never valid YAML, and it sends yaml-cpp into an endless loop
 // that allocates until the memory is gone.  Block scalars (| and >) are
-// skipped: their lines are text.  Returns the problem, or "" for none.
-std::string UnparsableYaml(const std::string& text) {
+// skipped: their lines are text.  With `json` (a .json file), a trailing
+// comma before ] or } is refused too: JSON has none, though YAML's flow
+// collections allow it.  Returns the problem, or "" for none.
+std::string UnparsableYaml(const std::string& text, bool json) {
   int depth = 0, block_indent = -1;
-  char quote = 0;
-  bool expect_node = true;  // nothing yet in this document
+  char quote = 0, previous = 0;  // previous: last character outside quotes
+  bool expect_node = true;       // nothing yet in this document
   bool after_closed = false;
   for (size_t start = 0; start < text.size();) {
     size_t end = text.find('\n', start);
@@ -786,6 +855,7 @@ std::string UnparsableYaml(const std::string& text) {
           ++i;
         } else if (c == quote) {
           quote = 0;
+          previous = c;
           after_closed = depth == 0;
         }
         continue;
@@ -798,6 +868,11 @@ std::string UnparsableYaml(const std::string& text) {
       if (c == ',' && depth == 0 && (expect_node || after_closed)) {
         return "a ',' outside a list or mapping";
       }
+      if (json && (c == ']' || c == '}') && previous == ',') {
+        return "a trailing comma before '" + std::string(1, c) +
+               "' (JSON has none)";
+      }
+      previous = c;
       if (c == '&' || c == '!') {  // node properties: a node follows
         while (i + 1 < line.size() && line[i + 1] != ' ') ++i;
         continue;
@@ -840,7 +915,9 @@ Scenario ParseScenario(const std::string& text,
         file + ": " + std::to_string(text.size()) + " bytes, more than the " +
             std::to_string(kMaxScenarioFileBytes) + " a scenario may have");
   }
-  if (const std::string problem = UnparsableYaml(text); !problem.empty()) {
+  if (const std::string problem =
+          UnparsableYaml(text, source.extension() == ".json");
+      !problem.empty()) {
     throw ScenarioError(
         ScenarioError::Kind::kBadData,
         internal::PrintableText(file) + ": YAML syntax error: " + problem);

@@ -21,17 +21,8 @@ namespace {
 
 using testing::kBaseScenario;
 
-std::string Plus(const std::string& extra) {
-  return std::string(kBaseScenario) + extra;
-}
-
-std::string With(const std::string& from, const std::string& to) {
-  std::string text = kBaseScenario;
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+using testing::Plus;
+using testing::With;
 
 struct Case {
   const char* label;
@@ -131,6 +122,14 @@ std::vector<Case> SizeCases() {
       {"DtTimesHorizonOverflows", Plus("dt: 1e308\n"), "dt"},
       {"SigmaSquareUnderflows",
        Plus("map: {locations: [[1, 1]], sigma: 1e-160}\n"), "map.sigma"},
+      {"EmptyHalfspaces",
+       Plus("obstacles: [{halfspaces: [{normal: [1, 0], offset: 1}, "
+            "{normal: [-1, 0], offset: -2}]}]\n"),
+       "obstacles[0].halfspaces"},
+      {"FlatHalfspaces",
+       Plus("obstacles: [{halfspaces: [{normal: [1, 0], offset: 1}, "
+            "{normal: [-1, 0], offset: -1}]}]\n"),
+       "obstacles[0].halfspaces"},
       {"TooManyThreads", Plus("solver: {num_threads: 10000}\n"),
        "solver.num_threads"},
       {"StartsCloserThanSeparation",
@@ -177,6 +176,8 @@ INSTANTIATE_TEST_SUITE_P(Sizes, Hostile, ::testing::ValuesIn(SizeCases()),
 TEST(HostileInput, DocumentedFormsStillLoad) {
   for (const std::string& text :
        {Plus("separation: 1\n"), Plus("obstacles: []\n"),
+        Plus("obstacles: [{halfspaces: [{normal: [1, 0], offset: 2}, "
+             "{normal: [-1, 0], offset: -1}]}]\n"),  // a strip 1 < x < 2
         With("max_step: 1.5", "max_step: 0.5e1"),
         With("max_step: 1.5", "max_step: +1.5"),
         Plus("description: \"two\\nlines\\tand a tab\"\n"),
@@ -199,6 +200,22 @@ TEST(HostileInput, NullSaysItIsNullNotMissing) {
 TEST(HostileInput, ASecondDocumentIsRejected) {
   EXPECT_THROW(ParseScenario(Plus("---\nhorizon: 3\n"), "s.yaml"),
                ScenarioError);
+}
+
+TEST(HostileInput, JsonScenariosHaveNoTrailingCommas) {
+  const std::string json =
+      R"({"format": "vigil-scenario/1", "dimension": 2, "horizon": 4,
+          "max_step": 1, "agents": [{"name": "a", "start": [0, 0]}]})";
+  EXPECT_NO_THROW(ParseScenario(json, "s.json"));
+  for (const std::string& text :
+       {std::string(R"({"format": "vigil-scenario/1", "dimension": 2, )"
+                    R"("horizon": 4, "max_step": 1, "agents": [{"name": )"
+                    R"("a", "start": [0, 0],}]})"),
+        std::string(R"({"format": "vigil-scenario/1", "dimension": 2, )"
+                    R"("horizon": 4, "max_step": 1, "agents": [{"name": )"
+                    R"("a", "start": [0, 0, ]}]})")}) {
+    EXPECT_THROW(ParseScenario(text, "s.json"), ScenarioError) << text;
+  }
 }
 
 TEST(HostileInput, DeepNestingIsRejectedBeforeParsing) {
