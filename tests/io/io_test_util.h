@@ -54,6 +54,20 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+// The base scenario with `extra` appended.
+inline std::string Plus(const std::string& extra) {
+  return std::string(kBaseScenario) + extra;
+}
+
+// The base scenario with its first `from` replaced by `to` (empty when
+// `from` is not there, which the caller's test then fails on).
+inline std::string With(const std::string& from, const std::string& to) {
+  std::string text = kBaseScenario;
+  const size_t at = text.find(from);
+  if (at == std::string::npos) return "";
+  return text.replace(at, from.size(), to);
+}
+
 inline std::string ReadText(const std::filesystem::path& path) {
   std::ifstream in(path);
   return std::string(std::istreambuf_iterator<char>(in), {});

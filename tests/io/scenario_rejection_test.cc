@@ -10,17 +10,8 @@
 namespace vigil {
 namespace {
 
-std::string Plus(const std::string& extra) {
-  return std::string(testing::kBaseScenario) + extra;
-}
-
-std::string With(const std::string& from, const std::string& to) {
-  std::string text = testing::kBaseScenario;
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+using testing::Plus;
+using testing::With;
 
 struct Case {
   const char* label;

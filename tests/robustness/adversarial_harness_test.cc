@@ -22,52 +22,14 @@
 #include <string>
 #include <vector>
 
+#include "full_scenario.h"
 #include "vigil/scenario.h"
 #include "vigil/verifier.h"
 
 namespace vigil {
 namespace {
 
-// Every field of the format (docs/scenario-format.md) at least once.
-constexpr char kFull[] = R"(format: vigil-scenario/1
-name: full
-description: every field
-dimension: 2
-horizon: 20
-dt: 0.5
-max_step: 1.0
-agents:
-  - {name: a, start: [0, 0], goal: [8, 8], max_step: 1.2}
-  - {name: b, start: [8, 0], goal: [0, 8]}
-map:
-  grid: {min: [0, 0], max: [8, 8], spacing: 2.0}
-  sigma: 1.5
-  gain: 1.0
-  process_noise: 0.01
-  fusion: joint
-  softmin_temperature: 1.0
-  sensor_range: 3.0
-  measure_start: false
-  measure_goal: false
-  weight: 1.0
-obstacles:
-  - {name: box, box: {min: [3, 5], max: [5, 6]}, margin: 0.1, segments: true}
-  - {name: tri, polygon: [[6, 2], [7, 2], [6.5, 3]], protected: true}
-  - {name: half, halfspaces: [{normal: [1, 0], offset: 2.5}, {normal: [-1, 0], offset: -2}, {normal: [0, 1], offset: 2}, {normal: [0, -1], offset: -1}]}
-waypoints:
-  - {name: w, point: [1, 6], radius: 0.3, window: [0, 20], agent: a}
-meetings:
-  - {name: m, agents: [a, b], window: [8, 12], distance: 0.2}
-bounds: {min: [-1, -1], max: [9, 9]}
-separation: 0.1
-observation: {distance: 1.0, checkpoints: [start, goal]}
-solver:
-  max_iterations: 50
-  time_limit_seconds: 60
-  initial_rho: 0.1
-  polish: true
-  num_threads: 1
-)";
+using testing::kFullScenario;
 
 // Wrong values of every type, and hostile ones.
 const std::vector<std::string>& WrongValues() {
@@ -99,9 +61,9 @@ void ForEachField(YAML::Node node, const std::string& path,
   }
 }
 
-// The text of kFull with field number `index` replaced by `value`.
+// The text of kFullScenario with field number `index` replaced by `value`.
 std::string Replaced(size_t index, const std::string& value) {
-  YAML::Node root = YAML::Load(kFull);
+  YAML::Node root = YAML::Load(kFullScenario);
   size_t seen = 0;
   ForEachField(root, "", [&](YAML::Node node, std::string) {
     if (seen++ == index) node = YAML::Load(value);
@@ -138,12 +100,12 @@ void ExpectLoadsOrOneLineError(const std::string& text, const std::string& what,
 }
 
 TEST(AdversarialHarness, TheFullScenarioLoads) {
-  EXPECT_NO_THROW(ParseScenario(kFull, "h.yaml"));
+  EXPECT_NO_THROW(ParseScenario(kFullScenario, "h.yaml"));
 }
 
 TEST(AdversarialHarness, TypeConfusionOnEveryFieldPath) {
   std::vector<std::string> paths;
-  ForEachField(YAML::Load(kFull), "",
+  ForEachField(YAML::Load(kFullScenario), "",
                [&](YAML::Node, std::string path) { paths.push_back(path); });
   ASSERT_GT(paths.size(), 100u);  // the walk reached the fields
   int rejected = 0;
@@ -169,7 +131,7 @@ int FromEnvironment(const char* name, int fallback) {
 }
 
 std::vector<std::string> SeedScenarios() {
-  std::vector<std::string> seeds = {kFull};
+  std::vector<std::string> seeds = {kFullScenario};
   const std::filesystem::path shipped =
       std::filesystem::path(VIGIL_SOURCE_DIR) / "scenarios";
   for (const auto& entry :

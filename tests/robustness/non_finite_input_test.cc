@@ -12,56 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "full_scenario.h"
 #include "vigil/plan.h"
 #include "vigil/scenario.h"
 
 namespace vigil {
 namespace {
 
-// Every numeric field of the format (docs/scenario-format.md) at least once.
-constexpr char kFull[] = R"(format: vigil-scenario/1
-dimension: 2
-horizon: 20
-dt: 0.5
-max_step: 1.0
-agents:
-  - {name: a, start: [0, 0], goal: [8, 8], max_step: 1.2}
-  - {name: b, start: [8, 0], goal: [0, 8]}
-map:
-  grid: {min: [0, 0], max: [8, 8], spacing: 2.0}
-  sigma: 1.5
-  gain: 1.0
-  process_noise: 0.01
-  softmin_temperature: 1.0
-  sensor_range: 3.0
-  weight: 1.0
-obstacles:
-  - {name: box, box: {min: [3, 5], max: [5, 6]}, margin: 0.1}
-  - {name: tri, polygon: [[6, 2], [7, 2], [6.5, 3]]}
-  - {name: half, halfspaces: [{normal: [1, 0], offset: 2.5}, {normal: [-1, 0], offset: -2}, {normal: [0, 1], offset: 2}, {normal: [0, -1], offset: -1}]}
-waypoints:
-  - {name: w, point: [1, 6], radius: 0.3, window: [0, 20]}
-meetings:
-  - {name: m, agents: [a, b], window: [8, 12], distance: 0.2}
-bounds: {min: [-1, -1], max: [9, 9]}
-separation: 0.1
-solver:
-  time_limit_seconds: 60
-  initial_rho: 0.1
-  rho_mu: 2.0
-  rho_tau: 1.4
-  min_rho: 1.0e-6
-  max_rho: 1.0e8
-  primal_tolerance_abs: 1.0e-5
-  primal_tolerance_rel: 1.0e-4
-  dual_tolerance_abs: 1.0e-5
-  dual_tolerance_rel: 1.0e-3
-  feasibility_tolerance: 1.0e-6
-  acceptable_residual_factor: 30.0
-  polish_margin: 1.0e-5
-  infeasibility_threshold: 1.0e-3
-  initial_damping: 1.0e-4
-)";
+using testing::kFullScenario;
 
 // Visits every scalar that reads as a number, with its field path in the
 // loader's notation ("agents[0].start[1]").
@@ -83,17 +41,17 @@ void ForEachNumber(YAML::Node node, const std::string& path,
 }
 
 TEST(NonFiniteInput, TheFullScenarioLoads) {
-  EXPECT_NO_THROW(ParseScenario(kFull, "full.yaml"));
+  EXPECT_NO_THROW(ParseScenario(kFullScenario, "full.yaml"));
 }
 
 TEST(NonFiniteInput, EveryScenarioNumberIsRejectedWithItsPath) {
   std::vector<std::string> paths;
-  ForEachNumber(YAML::Load(kFull), "",
+  ForEachNumber(YAML::Load(kFullScenario), "",
                 [&](YAML::Node, std::string path) { paths.push_back(path); });
   ASSERT_GT(paths.size(), 60u);  // the walk found the numbers
   for (size_t i = 0; i < paths.size(); ++i) {
     for (const char* bad : {".nan", ".inf", "-.inf"}) {
-      YAML::Node root = YAML::Load(kFull);  // a fresh copy
+      YAML::Node root = YAML::Load(kFullScenario);  // a fresh copy
       size_t seen = 0;
       ForEachNumber(root, "", [&](YAML::Node node, std::string) {
         if (seen++ == i) node = bad;
