@@ -74,6 +74,26 @@ std::string Excerpt(const std::string& text, size_t max_bytes) {
          " bytes)";
 }
 
+std::string XmlSafeText(const std::string& text) {
+  static const char kReplacement[] = "\xef\xbf\xbd";  // U+FFFD
+  std::string out;
+  for (size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const size_t n = c < 0x80 ? 1 : Utf8Length(text, i);
+    const bool c1 =
+        n == 2 && c == 0xc2 && static_cast<unsigned char>(text[i + 1]) < 0xa0;
+    const bool c0 = n == 1 && (c < 0x20 || c == 0x7f) && c != '\t' &&
+                    c != '\n' && c != '\r';
+    if (n == 0 || c0 || c1) {
+      out += kReplacement;
+    } else {
+      out.append(text, i, n);
+    }
+    i += n == 0 ? 1 : n;
+  }
+  return out;
+}
+
 bool IsWellFormedUtf8(const std::string& text) {
   for (size_t i = 0; i < text.size();) {
     const auto c = static_cast<unsigned char>(text[i]);

@@ -28,6 +28,12 @@ bool IsWellFormedUtf8(const std::string& text);
 // newline and tab do not count when `allow_newline_and_tab`.
 bool HasControlCharacters(const std::string& text, bool allow_newline_and_tab);
 
+// `text` with every character XML 1.0 forbids (C0 controls but tab,
+// newline and carriage return; bytes of malformed UTF-8) and every C1
+// control replaced by U+FFFD, for text written into SVG.  Escaping of
+// & < > " is the writer's.
+std::string XmlSafeText(const std::string& text);
+
 }  // namespace vigil::internal
 
 #endif  // VIGIL_LIB_IO_PRINTABLE_TEXT_H_

@@ -51,5 +51,49 @@ TEST(PrintableText, KeepsPrintableAsciiAndWellFormedUtf8) {
   EXPECT_EQ(PrintableText("\xc2\xa0"), "\xc2\xa0");  // U+00A0 is not C1
 }
 
+TEST(PrintableLines, KeepsNewlinesOnly) {
+  EXPECT_EQ(PrintableLines("a\nb\x1b[2J\tc"), "a\nb\\x1b[2J\\tc");
+}
+
+TEST(Excerpt, CutsLongTextAtACharacterBoundary) {
+  EXPECT_EQ(Excerpt("short", 8), "short");
+  EXPECT_EQ(Excerpt("abcdefghij", 4), "abcd... (10 bytes)");
+  // "é" is two bytes: a cut inside it moves back before it.
+  EXPECT_EQ(Excerpt("abc\xc3\xa9xyz", 4), "abc... (8 bytes)");
+  EXPECT_EQ(Excerpt(std::string(1 << 20, 'x')),
+            std::string(64, 'x') + "... (1048576 bytes)");
+}
+
+TEST(IsWellFormedUtf8, AcceptsUtf8AndRejectsOtherBytes) {
+  EXPECT_TRUE(IsWellFormedUtf8("r\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80"));
+  EXPECT_TRUE(IsWellFormedUtf8(""));
+  for (const char* bad : {"r\xe9", "\xff", "\xc0\xaf", "\xed\xa0\x80",
+                          "\xf4\x90\x80\x80", "\xe2\x82"}) {
+    EXPECT_FALSE(IsWellFormedUtf8(bad)) << bad;
+  }
+}
+
+TEST(HasControlCharacters, FindsC0DelAndC1) {
+  EXPECT_FALSE(HasControlCharacters("plain \xc3\xa9 \xc2\xa0", false));
+  for (const char* bad :
+       {"a\x01", "a\x1b", "a\x7f", "a\xc2\x9b", "a\xc2\x80", "a\n", "a\t"}) {
+    EXPECT_TRUE(HasControlCharacters(bad, false)) << bad;
+  }
+  EXPECT_FALSE(HasControlCharacters("two\nlines\tand a tab", true));
+  EXPECT_TRUE(HasControlCharacters("two\nlines\x1b", true));
+}
+
+TEST(XmlSafeText, ReplacesWhatXmlForbids) {
+  EXPECT_EQ(XmlSafeText("r\x01"
+                        "1\x1b[2J"),
+            "r\xef\xbf\xbd"
+            "1\xef\xbf\xbd[2J");
+  EXPECT_EQ(XmlSafeText("a\xc2\x9b"
+                        "b\xff"),
+            "a\xef\xbf\xbd"
+            "b\xef\xbf\xbd");
+  EXPECT_EQ(XmlSafeText("tab\tline\n\xc3\xa9 <&>"), "tab\tline\n\xc3\xa9 <&>");
+}
+
 }  // namespace
 }  // namespace vigil::internal

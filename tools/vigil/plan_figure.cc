@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "io/printable_text.h"
 #include "vigil/render.h"
 
 namespace vigil::cli {
@@ -34,7 +35,9 @@ void WritePlanFigure(const Scenario& scenario, const Plan& plan,
     options.protected_zones.push_back(zone.name);
   }
   if (audit != nullptr) options.audit = *audit;
-  WriteFileAtomically(path, RenderSvg(scenario.problem, q, options));
+  // No character that XML forbids reaches the file, whatever the names.
+  WriteFileAtomically(
+      path, internal::XmlSafeText(RenderSvg(scenario.problem, q, options)));
 }
 
 }  // namespace vigil::cli
