@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "vigil/constraint.h"
@@ -56,7 +57,8 @@ class Problem {
   int num_agents() const { return static_cast<int>(agents_.size()); }
   const Agent& agent(int i) const { return agents_[i]; }
   const std::vector<Agent>& agents() const { return agents_; }
-  int FindAgent(const std::string& name) const;  // -1 when absent
+  // -1 when absent.  Constant time (hashed names).
+  int FindAgent(const std::string& name) const;
   double max_step(int agent) const;
   bool IsFixed(int agent, int step) const;
 
@@ -85,6 +87,7 @@ class Problem {
   int num_constraints() const { return static_cast<int>(constraints_.size()); }
   const Constraint& constraint(int i) const { return *constraints_[i]; }
   Constraint& mutable_constraint(int i) { return *constraints_[i]; }
+  // Null when absent.  Constant time (hashed names).
   const Constraint* FindConstraint(const std::string& name) const;
 
   // Objective terms (costs, summed and minimised).
@@ -112,6 +115,9 @@ class Problem {
   void CheckWindow(const std::string& what, StepWindow window) const;
   void CheckPoint(const std::string& what, const Eigen::VectorXd& p) const;
   void RebuildVariables();
+  // Appends a constraint whose name CheckName accepted.
+  template <class T>
+  T& Append(std::unique_ptr<T> constraint);
 
   int dimension_, horizon_;
   double max_step_;
@@ -119,6 +125,7 @@ class Problem {
   std::vector<std::unique_ptr<Constraint>> constraints_;
   std::vector<std::unique_ptr<ObjectiveTerm>> objective_terms_;
   std::vector<int> variable_index_;  // per (agent, step)
+  std::unordered_map<std::string, int> agent_index_, constraint_index_;
   int num_variables_ = 0;
   bool has_multi_agent_constraint_ = false;
 };

@@ -78,6 +78,14 @@ void Problem::CheckPoint(const std::string& what,
   if (!AllFinite(p)) throw ProblemError(what + ": non-finite coordinate");
 }
 
+template <class T>
+T& Problem::Append(std::unique_ptr<T> constraint) {
+  T& ref = *constraint;
+  constraint_index_.emplace(ref.name(), num_constraints());
+  constraints_.push_back(std::move(constraint));
+  return ref;
+}
+
 int Problem::AddAgent(const Agent& agent) {
   const std::string what = "agent '" + agent.name + "'";
   if (agent.name.empty()) throw ProblemError("agent name must not be empty");
@@ -100,21 +108,22 @@ int Problem::AddAgent(const Agent& agent) {
                        " agents x " + std::to_string(horizon_ + 1) +
                        " steps have more than 2^31 - 1 coordinates");
   }
-  const int index = num_agents();
-  agents_.push_back(agent);
-  RebuildVariables();
+  // Checked before anything changes, so that a throw leaves no agent
+  // without its travel bound.
   const std::string travel_name = "travel/" + agent.name;
   CheckName(travel_name);
-  constraints_.push_back(std::make_unique<TravelBoundConstraint>(
-      travel_name, dimension_, index, horizon_, max_step(index)));
+  const int index = num_agents();
+  agents_.push_back(agent);
+  agent_index_.emplace(agent.name, index);
+  RebuildVariables();
+  Append(std::make_unique<TravelBoundConstraint>(travel_name, dimension_, index,
+                                                 horizon_, max_step(index)));
   return index;
 }
 
 int Problem::FindAgent(const std::string& name) const {
-  for (int i = 0; i < num_agents(); ++i) {
-    if (agents_[i].name == name) return i;
-  }
-  return -1;
+  const auto it = agent_index_.find(name);
+  return it == agent_index_.end() ? -1 : it->second;
 }
 
 double Problem::max_step(int agent) const {
@@ -164,8 +173,7 @@ Constraint& Problem::AddConstraint(std::unique_ptr<Constraint> constraint) {
       }
     }
   }
-  constraints_.push_back(std::move(constraint));
-  return *constraints_.back();
+  return Append(std::move(constraint));
 }
 
 ZoneConstraint& Problem::AddZone(const std::string& name,
@@ -180,9 +188,7 @@ ZoneConstraint& Problem::AddZone(const std::string& name,
   has_multi_agent_constraint_ = true;
   auto c = std::make_unique<ZoneConstraint>(name, zone, num_agents(), horizon_,
                                             options);
-  auto& ref = *c;
-  constraints_.push_back(std::move(c));
-  return ref;
+  return Append(std::move(c));
 }
 
 WaypointConstraint& Problem::AddWaypoint(const std::string& name,
@@ -207,9 +213,7 @@ WaypointConstraint& Problem::AddWaypoint(const std::string& name,
   }
   auto c = std::make_unique<WaypointConstraint>(name, point, radius, window,
                                                 std::move(agents));
-  auto& ref = *c;
-  constraints_.push_back(std::move(c));
-  return ref;
+  return Append(std::move(c));
 }
 
 MeetingConstraint& Problem::AddMeeting(const std::string& name, int agent_a,
@@ -230,9 +234,7 @@ MeetingConstraint& Problem::AddMeeting(const std::string& name, int agent_a,
   }
   auto c = std::make_unique<MeetingConstraint>(name, dimension_, agent_a,
                                                agent_b, window, distance);
-  auto& ref = *c;
-  constraints_.push_back(std::move(c));
-  return ref;
+  return Append(std::move(c));
 }
 
 BoundsConstraint& Problem::AddBounds(const std::string& name,
@@ -249,9 +251,7 @@ BoundsConstraint& Problem::AddBounds(const std::string& name,
   has_multi_agent_constraint_ = true;
   auto c = std::make_unique<BoundsConstraint>(name, min, max, num_agents(),
                                               horizon_);
-  auto& ref = *c;
-  constraints_.push_back(std::move(c));
-  return ref;
+  return Append(std::move(c));
 }
 
 SeparationConstraint& Problem::AddSeparation(const std::string& name,
@@ -266,16 +266,13 @@ SeparationConstraint& Problem::AddSeparation(const std::string& name,
   for (int a = 0; a < num_agents(); ++a) steps.push_back(max_step(a));
   auto c = std::make_unique<SeparationConstraint>(
       name, dimension_, distance, num_agents(), horizon_, std::move(steps));
-  auto& ref = *c;
-  constraints_.push_back(std::move(c));
-  return ref;
+  return Append(std::move(c));
 }
 
 const Constraint* Problem::FindConstraint(const std::string& name) const {
-  for (const auto& c : constraints_) {
-    if (c->name() == name) return c.get();
-  }
-  return nullptr;
+  const auto it = constraint_index_.find(name);
+  return it == constraint_index_.end() ? nullptr
+                                       : constraints_[it->second].get();
 }
 
 ObjectiveTerm& Problem::AddObjectiveTerm(std::unique_ptr<ObjectiveTerm> term) {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <string>
+#include <utility>
 
 #include "vigil/information_objective.h"
 
@@ -10,6 +12,14 @@ namespace vigil {
 namespace {
 
 Eigen::VectorXd V(double x, double y) { return Eigen::Vector2d(x, y); }
+
+// prefix + i (appended: GCC 12 misreads "literal" + std::string as an
+// overlapping copy at -O3).
+std::string Numbered(const char* prefix, int i) {
+  std::string name = prefix;
+  name += std::to_string(i);
+  return name;
+}
 
 Problem TwoAgents() {
   Problem p(2, 10, 0.5);
@@ -104,6 +114,54 @@ TEST(ProblemTest, RejectsBadConstraintData) {
   EXPECT_THROW(p.AddMeeting("m", 0, 1, {1, 2}, 0.1), ProblemError);  // name
   EXPECT_EQ(p.FindConstraint("m")->type(), "meeting");
   EXPECT_EQ(p.FindConstraint("nope"), nullptr);
+}
+
+TEST(ProblemTest, FindsEveryAgentAndConstraintByName) {
+  Problem p(2, 4, 1.0);
+  constexpr int kAgents = 50;
+  for (int a = 0; a < kAgents; ++a) {
+    EXPECT_EQ(
+        p.AddAgent({Numbered("r", a), V(a, 0), std::nullopt, std::nullopt}), a);
+  }
+  for (int a = 1; a < kAgents; ++a) {
+    p.AddMeeting(Numbered("m", a), a - 1, a, {1, 3}, 0.5);
+  }
+  for (int a = 0; a < kAgents; ++a) {
+    EXPECT_EQ(p.FindAgent(Numbered("r", a)), a);
+    const Constraint* travel = p.FindConstraint(Numbered("travel/r", a));
+    ASSERT_NE(travel, nullptr);
+    EXPECT_EQ(travel, &p.constraint(a));  // travel bounds come first
+  }
+  for (int c = 0; c < p.num_constraints(); ++c) {
+    EXPECT_EQ(p.FindConstraint(p.constraint(c).name()), &p.constraint(c));
+  }
+  EXPECT_EQ(p.FindAgent("r50"), -1);
+  EXPECT_EQ(p.FindAgent(""), -1);
+  EXPECT_EQ(p.FindConstraint("m0"), nullptr);
+}
+
+// A lookup survives the problem being moved (the names index what moved).
+TEST(ProblemTest, LookupsSurviveAMove) {
+  Problem moved = TwoAgents();
+  moved.AddMeeting("m", 0, 1, {1, 2}, 0.1);
+  Problem p = std::move(moved);
+  EXPECT_EQ(p.FindAgent("b"), 1);
+  ASSERT_NE(p.FindConstraint("m"), nullptr);
+  EXPECT_EQ(p.FindConstraint("m"), &p.constraint(2));
+}
+
+// An agent whose travel-bound name is taken is refused whole: no agent
+// without its bound is left behind.
+TEST(ProblemTest, RefusedAgentLeavesTheProblemUnchanged) {
+  Problem p = TwoAgents();
+  p.AddMeeting("travel/c", 0, 1, {1, 2}, 0.1);
+  const int variables = p.num_variables();
+  EXPECT_THROW(p.AddAgent({"c", V(1, 1), std::nullopt, std::nullopt}),
+               ProblemError);
+  EXPECT_EQ(p.num_agents(), 2);
+  EXPECT_EQ(p.FindAgent("c"), -1);
+  EXPECT_EQ(p.num_variables(), variables);
+  EXPECT_EQ(p.num_constraints(), 3);
 }
 
 TEST(ProblemTest, AgentsMustComeBeforeMultiAgentConstraints) {
