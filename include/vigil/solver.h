@@ -12,6 +12,7 @@
 #ifndef VIGIL_SOLVER_H_
 #define VIGIL_SOLVER_H_
 
+#include <atomic>
 #include <functional>
 #include <iosfwd>
 #include <limits>
@@ -167,6 +168,14 @@ struct SolverOptions {
   // Per-iteration progress table; null = silent.
   std::ostream* log = nullptr;
   std::vector<IterationCallback> callbacks;
+  // When not null and set (by a signal handler, another thread), the solve
+  // ends with kUserStop and the current iterate.  It is polled, like
+  // time_limit_seconds, between iterations and inside them before every
+  // factorisation and trial point, so that a stop waits for at most one of
+  // those; a factorisation the symbolic analysis predicts to end past the
+  // time limit is not started (kTimeLimit).  Callbacks run only between
+  // iterations.
+  const std::atomic<bool>* stop_flag = nullptr;
 
   // Empty when valid; else "field = value: rule".
   std::string Validate() const;
@@ -211,11 +220,27 @@ struct SolverSummary {
   std::string warm_start;         // "used", "ignored: ..." or "" (cold start)
   int initial_detours = 0;        // runs rerouted by the initial repair
 
-  // Time per phase, seconds.
-  double total_seconds = 0.0, objective_seconds = 0.0, jacobian_seconds = 0.0,
-         factorization_seconds = 0.0, projection_seconds = 0.0,
-         analysis_seconds = 0.0;
+  // Wall time per phase, seconds.  The phases are exclusive (a phase
+  // inside another is charged to itself only), so TimedSeconds() is
+  // total_seconds less the statements between phases.
+  double total_seconds = 0.0;
+  // In the q-step: objective (value, gradient, curvature), constraint
+  // Jacobian, normal-matrix assembly, factorisation and solve, projection,
+  // and the rest of the Levenberg-Marquardt bookkeeping.
+  double objective_seconds = 0.0, jacobian_seconds = 0.0,
+         normal_assembly_seconds = 0.0, factorization_seconds = 0.0,
+         projection_seconds = 0.0, q_step_seconds = 0.0;
+  // Around it: set-up (options, initial repair, first terms and duals),
+  // presolve, structure and symbolic analyses, z and u updates, residuals,
+  // verifier, penalty rule and infeasibility detector, constraints' new
+  // terms, the caller's callbacks, polishing and the final summary.
+  double setup_seconds = 0.0, presolve_seconds = 0.0, analysis_seconds = 0.0,
+         dual_update_seconds = 0.0, residual_seconds = 0.0,
+         verifier_seconds = 0.0, penalty_seconds = 0.0, terms_seconds = 0.0,
+         callback_seconds = 0.0, polish_seconds = 0.0, finish_seconds = 0.0;
   int num_factorizations = 0, num_analyses = 0;
+  // The sum of the phases above.
+  double TimedSeconds() const;
 
   // True when the returned trajectory is a finite iterate of the solver
   // (every status but kInvalidInput; feasible only for kConverged).

@@ -15,4 +15,5 @@ target_sources(vigil PRIVATE
   solver_summary.cc
   sparse_cholesky.cc
   stacked_jacobian.cc
+  stop_condition.cc
   variable_layout.cc)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <ostream>
 
 #include "solver/initial_repair.h"
@@ -39,11 +40,14 @@ Admm::Admm(const SolverOptions& options, Problem* problem,
       summary_(*summary),
       state_(state),
       start_(std::chrono::steady_clock::now()),
+      stop_(start_, options.time_limit_seconds, options.stop_flag),
       num_constraints_(problem->num_constraints()),
       layout_(*problem),
       q_step_(*problem, layout_, options, &times_),
       detector_(options.infeasibility_window, options.infeasibility_threshold,
-                options.adaptive_rho, options.max_rho) {}
+                options.adaptive_rho, options.max_rho) {
+  q_step_.SetStopCondition(&stop_);
+}
 
 double Admm::Seconds() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() -
@@ -179,11 +183,13 @@ void Admm::BuildStructure() {
 // Appends the terms that constraints add for the current trajectory; rows of
 // existing terms keep their z and u, new rows start at z = P(D), u = 0.
 void Admm::RefreshTerms() {
+  ScopedTimer timer(&times_.terms);
   bool added = false;
   for (int c = 0; c < num_constraints_; ++c) {
     added |= problem_.mutable_constraint(c).UpdateTerms(q_);
   }
   if (!added && jacobian_) return;
+  verified_.clear();  // a constraint's measure may read its terms
   std::vector<int> old_begin, old_end;
   for (int c = 0; rows_ && c < num_constraints_; ++c) {
     old_begin.push_back(rows_->row_begin(c));
@@ -250,7 +256,7 @@ void Admm::InitializeDuals() {
 }
 
 void Admm::UpdateDuals() {
-  ScopedTimer timer(&times_.projection);
+  ScopedTimer timer(&times_.duals);
   const std::vector<double>& w = q_step_.current().admm_values;
   z_prev_ = z_;
   for (size_t r = 0; r < u_.size(); ++r) u_[r] += w[r];  // u holds v = w + u
@@ -260,6 +266,7 @@ void Admm::UpdateDuals() {
 
 void Admm::Run() {
   summary_ = SolverSummary();
+  std::optional<ScopedTimer> setup(std::in_place, &times_.setup);
   if (std::string error = options_.Validate(); !error.empty()) {
     summary_.status = SolverStatus::kInvalidInput;
     summary_.message = "invalid options: " + error;
@@ -280,15 +287,23 @@ void Admm::Run() {
     summary_.initial_detours = RouteAroundZones(problem_, &q_);
   }
   if (options_.presolve) {
+    ScopedTimer timer(&times_.presolve);
     reachability_ = Reachability(problem_, options_.feasibility_tolerance);
   }
   RefreshTerms();
   InitializeDuals();
   last_finite_ = q_;
+  const auto objective_start = std::chrono::steady_clock::now();
   summary_.initial_objective = ObjectiveAt(problem_, q_, options_);
+  objective_seconds_ = std::chrono::duration<double>(
+                           std::chrono::steady_clock::now() - objective_start)
+                           .count();
   if (!Presolve()) return;
+  // Under a time limit the start is verified once, so that the stop
+  // condition knows from the first iteration on how long ending takes.
+  if (std::isfinite(options_.time_limit_seconds)) VerifyIterate();
   if (layout_.num_variables() == 0) {
-    report_ = Verify(problem_, q_);
+    VerifyIterate();
     Finish(report_.worst <= options_.feasibility_tolerance
                ? SolverStatus::kConverged
                : SolverStatus::kInfeasible,
@@ -299,23 +314,30 @@ void Admm::Run() {
     *options_.log << "iter   objective     primal       dual         rho"
                      "          violation    inner  time(s)\n";
   }
+  setup.reset();
   for (int k = 1; k <= options_.max_iterations; ++k) {
     if (Iterate(k) == Next::kStop) return;
   }
   // Not converged, but the plan can still be made feasible: the status
   // stays kMaxIterations, the summary says whether polishing succeeded.
+  // Only near a solution (residuals at the acceptable level): from far
+  // away every polishing iteration, a factorisation and a verification,
+  // fails (300x1000 after 3 iterations: 30 of them, 41 of the 78 s).
   std::string message =
       "reached max_iterations = " + std::to_string(options_.max_iterations);
   if (options_.polish && report_.worst > options_.feasibility_tolerance &&
+      residuals_.Converged(options_.acceptable_residual_factor) &&
       TryPolish()) {
     message += "; the last iterate was polished to feasibility";
   }
+  if (stop_.reason() != StopReason::kNone) return FinishStopped();
   Finish(SolverStatus::kMaxIterations, message);
 }
 
 // Logs the presolve's findings; ends the solve when a union has no
 // reachable member.
 bool Admm::Presolve() {
+  ScopedTimer timer(&times_.presolve);
   summary_.presolve_excluded_terms = reachability_.num_excluded_terms();
   for (int c = 0; options_.log && c < num_constraints_; ++c) {
     if (!reachability_.note(c).empty()) {
@@ -323,7 +345,7 @@ bool Admm::Presolve() {
     }
   }
   if (reachability_.unreachable().empty()) return true;
-  report_ = Verify(problem_, q_);
+  VerifyIterate();
   std::string message = "presolve:";
   for (const UnreachableConstraint& u : reachability_.unreachable()) {
     message += " " + u.message + ";";
@@ -334,7 +356,7 @@ bool Admm::Presolve() {
 }
 
 Admm::Next Admm::Iterate(int k) {
-  const QStepResult step = q_step_.Run(rho_, u_, &q_);
+  const QStepResult step = RunQStep();
   summary_.inner_iterations += step.iterations;
   summary_.iterations = k;
   if (step.numerical_failure || !AllFinite(q_.data())) {
@@ -344,18 +366,22 @@ Admm::Next Admm::Iterate(int k) {
     return Next::kStop;
   }
   last_finite_ = q_;
+  if (step.stopped) {
+    FinishStopped();
+    return Next::kStop;
+  }
   UpdateDuals();
-  residuals_.Compute(*rows_, q_step_.current().stacked,
-                     q_step_.current().admm_values, layout_.num_variables(), z_,
-                     z_prev_, u_, rho_, options_);
-  report_ = Verify(problem_, q_);
+  {
+    ScopedTimer timer(&times_.residuals);
+    residuals_.Compute(*rows_, q_step_.current().stacked,
+                       q_step_.current().admm_values, layout_.num_variables(),
+                       z_, z_prev_, u_, rho_, options_);
+  }
+  VerifyIterate();
   if (report_.worst <= options_.feasibility_tolerance) polish_failed_ = false;
   RecordIteration(k);
   if (CheckConvergence(step) == Next::kStop) return Next::kStop;
-  if (options_.detect_infeasibility && num_constraints_ > 0 &&
-      detector_.Record(*rows_, q_step_.current().stacked,
-                       layout_.num_variables(), u_, rho_) &&
-      report_.worst > options_.feasibility_tolerance) {
+  if (DualsGrowInfeasibly()) {
     Finish(SolverStatus::kInfeasible,
            "the duals of the constraints listed grow linearly while the "
            "primal residual stalls");
@@ -365,11 +391,12 @@ Admm::Next Admm::Iterate(int k) {
     Finish(SolverStatus::kUserStop, "a callback asked to stop");
     return Next::kStop;
   }
-  if (Seconds() >= options_.time_limit_seconds) {
-    Finish(SolverStatus::kTimeLimit, "reached time_limit_seconds");
+  if (stop_.Check() != StopReason::kNone) {
+    FinishStopped();
     return Next::kStop;
   }
   if (k % options_.rho_update_interval == 0) {
+    ScopedTimer timer(&times_.penalty);
     // After a failed polish the residuals are within their tolerances but
     // the plan is not feasible: the violated constraints' rho is raised.
     AdaptPenalty(
@@ -379,6 +406,41 @@ Admm::Next Admm::Iterate(int k) {
   }
   RefreshTerms();
   return Next::kContinue;
+}
+
+QStepResult Admm::RunQStep() {
+  ScopedTimer timer(&times_.q_step);
+  return q_step_.Run(rho_, u_, &q_);
+}
+
+// Verifies q_ into report_.  Ending the solve takes one more verification
+// and objective evaluation: the stop condition keeps their measured time
+// back from the limit.
+void Admm::VerifyIterate() {
+  const double before = times_.verifier;
+  {
+    ScopedTimer timer(&times_.verifier);
+    report_ = Verify(problem_, q_);
+  }
+  verified_ = q_.data();
+  stop_.set_reserve(times_.verifier - before + objective_seconds_);
+}
+
+// The infeasibility detector's verdict on this iteration's duals, when the
+// verifier also sees a violation.
+bool Admm::DualsGrowInfeasibly() {
+  if (!options_.detect_infeasibility || num_constraints_ == 0) return false;
+  ScopedTimer timer(&times_.penalty);
+  return detector_.Record(*rows_, q_step_.current().stacked,
+                          layout_.num_variables(), u_, rho_) &&
+         report_.worst > options_.feasibility_tolerance;
+}
+
+// Ends the solve with the current iterate when the stop condition fired.
+void Admm::FinishStopped() {
+  Finish(stop_.reason() == StopReason::kUserStop ? SolverStatus::kUserStop
+                                                 : SolverStatus::kTimeLimit,
+         stop_.message());
 }
 
 Admm::Next Admm::CheckConvergence(const QStepResult& step) {
@@ -421,11 +483,13 @@ Admm::Next Admm::CheckConvergence(const QStepResult& step) {
 // Polishes q_ onto the violated and active constraints; q_ changes only
 // when the verifier then accepts it.
 bool Admm::TryPolish() {
+  ScopedTimer timer(&times_.polish);
   last_polish_iteration_ = summary_.iterations;
   PolishSettings settings;
   settings.tolerance = options_.feasibility_tolerance;
   settings.margin = options_.polish_margin;
   settings.max_iterations = options_.max_polish_iterations;
+  settings.stop = &stop_;
   const double before = ObjectiveAt(problem_, q_, options_);
   std::vector<double> z, u;
   ExpandToStackedRows(&z, &u);
@@ -459,6 +523,7 @@ void Admm::RecordIteration(int k) {
 
 bool Admm::CallbacksAskToStop(int k) {
   if (options_.callbacks.empty()) return false;
+  ScopedTimer timer(&times_.callbacks);
   IterationSummary it;
   it.iteration = k;
   it.objective = q_step_.current().objective;
@@ -476,6 +541,7 @@ bool Admm::CallbacksAskToStop(int k) {
 }
 
 void Admm::Finish(SolverStatus status, const std::string& message) {
+  ScopedTimer timer(&times_.finish);
   summary_.status = status;
   summary_.message = message;
   if (status != SolverStatus::kConverged) summary_.acceptable_level = false;
@@ -483,7 +549,9 @@ void Admm::Finish(SolverStatus status, const std::string& message) {
     summary_.message += "; warm start " + summary_.warm_start;
   }
   summary_.final_objective = ObjectiveAt(problem_, q_, options_);
-  const VerificationReport report = Verify(problem_, q_);
+  if (q_.data() != verified_) VerifyIterate();
+  const VerificationReport& report = report_;
+  const std::span<const double> violations = ConstraintViolations();
   summary_.worst_violation = report.worst;
   summary_.final_primal_residual = residuals_.primal();
   summary_.final_dual_residual = residuals_.dual();
@@ -499,9 +567,7 @@ void Admm::Finish(SolverStatus status, const std::string& message) {
     ConstraintReport row;
     row.name = constraint.name();
     row.type = constraint.type();
-    for (const ConstraintViolation& v : report.constraints) {
-      if (v.name == row.name) row.violation = v.violation;
-    }
+    row.violation = violations[c];
     if (c < static_cast<int>(detector_.growth().size())) {
       row.dual_growth = detector_.growth()[c];
     }
@@ -529,19 +595,35 @@ void Admm::Finish(SolverStatus status, const std::string& message) {
       }
     }
   }
-  summary_.objective_seconds = times_.objective;
-  summary_.jacobian_seconds = times_.jacobian;
-  summary_.factorization_seconds = times_.factorization;
-  summary_.projection_seconds = times_.projection;
-  summary_.analysis_seconds = times_.analysis;
-  summary_.num_factorizations = times_.num_factorizations;
-  summary_.num_analyses = times_.num_analyses;
   if (state_ != nullptr) {
     state_->z = z_;
     state_->u = u_;
     state_->rho = rho_;
   }
-  summary_.total_seconds = Seconds();
+}
+
+void Admm::RecordPhaseTimes() {
+  SolverSummary& s = summary_;
+  s.objective_seconds = times_.objective;
+  s.jacobian_seconds = times_.jacobian;
+  s.normal_assembly_seconds = times_.normal_assembly;
+  s.factorization_seconds = times_.factorization;
+  s.projection_seconds = times_.projection;
+  s.q_step_seconds = times_.q_step;
+  s.setup_seconds = times_.setup;
+  s.presolve_seconds = times_.presolve;
+  s.analysis_seconds = times_.analysis;
+  s.dual_update_seconds = times_.duals;
+  s.residual_seconds = times_.residuals;
+  s.verifier_seconds = times_.verifier;
+  s.penalty_seconds = times_.penalty;
+  s.terms_seconds = times_.terms;
+  s.callback_seconds = times_.callbacks;
+  s.polish_seconds = times_.polish;
+  s.finish_seconds = times_.finish;
+  s.num_factorizations = times_.num_factorizations;
+  s.num_analyses = times_.num_analyses;
+  s.total_seconds = Seconds();
 }
 
 }  // namespace vigil::internal
@@ -583,6 +665,7 @@ void Solve(const SolverOptions& options, Problem* problem,
   }
   internal::Admm admm(options, problem, trajectory, summary, state);
   admm.Run();
+  admm.RecordPhaseTimes();
 }
 
 }  // namespace vigil

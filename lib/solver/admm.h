@@ -17,6 +17,7 @@
 #include "solver/residuals.h"
 #include "solver/sparse_cholesky.h"
 #include "solver/stacked_jacobian.h"
+#include "solver/stop_condition.h"
 #include "solver/variable_layout.h"
 #include "vigil/solver.h"
 #include "vigil/verifier.h"
@@ -28,6 +29,9 @@ class Admm {
   Admm(const SolverOptions& options, Problem* problem, Trajectory* trajectory,
        SolverSummary* summary, SolverState* state);
   void Run();
+  // Copies the phase clocks and the total time into the summary; called
+  // once Run() returned, so that they include its last statements.
+  void RecordPhaseTimes();
 
  private:
   enum class Next { kContinue, kStop };
@@ -41,6 +45,10 @@ class Admm {
   void ExpandToStackedRows(std::vector<double>* z,
                            std::vector<double>* u) const;
   Next Iterate(int k);
+  QStepResult RunQStep();
+  void VerifyIterate();
+  bool DualsGrowInfeasibly();
+  void FinishStopped();
   bool TryPolish();
   Next CheckConvergence(const QStepResult& step);
   void RecordIteration(int k);
@@ -59,6 +67,7 @@ class Admm {
   SolverSummary& summary_;
   SolverState* state_;
   std::chrono::steady_clock::time_point start_;
+  StopCondition stop_;
   int num_constraints_;
   VariableLayout layout_;
   PhaseTimes times_;
@@ -73,6 +82,8 @@ class Admm {
   std::vector<double> z_, z_prev_, u_, rho_, target_, previous_primal_;
   std::vector<double> violations_;  // verifier, per constraint
   Trajectory last_finite_;
+  std::vector<double> verified_;  // the positions report_ was measured on
+  double objective_seconds_ = 0.0;  // one objective evaluation, measured
   VerificationReport report_;
   int last_polish_iteration_ = -1000000;
   int acceptable_count_ = 0;

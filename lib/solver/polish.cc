@@ -119,6 +119,11 @@ PolishResult Polish(const Problem& problem, const VariableLayout& layout,
   Trajectory trial = *q;
   StackedValues values;
   for (int it = 0; it < settings.max_iterations; ++it) {
+    if (settings.stop != nullptr &&
+        settings.stop->Check() != StopReason::kNone) {
+      result.message = "polish: " + settings.stop->message();
+      return result;
+    }
     {
       ScopedTimer timer(&times->jacobian);
       jacobian.Evaluate(trial, true, &values);

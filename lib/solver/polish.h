@@ -23,6 +23,7 @@
 #include "solver/reachability.h"
 #include "solver/sparse_cholesky.h"
 #include "solver/stacked_jacobian.h"
+#include "solver/stop_condition.h"
 #include "solver/variable_layout.h"
 #include "vigil/problem.h"
 
@@ -33,6 +34,7 @@ struct PolishSettings {
   double margin = 1e-6;     // delta: how far inside the anchors lie
   double proximal = 1e-8;   // eps
   int max_iterations = 30;
+  StopCondition* stop = nullptr;  // checked before each iteration
 };
 
 struct PolishResult {

@@ -240,6 +240,10 @@ double QStepSolver::GradientTolerance() const {
 QStepResult QStepSolver::Run(std::span<const double> rho,
                              std::span<const double> u, Trajectory* q) {
   QStepResult result;
+  if (stop_ != nullptr && stop_->Check() != StopReason::kNone) {
+    result.stopped = true;
+    return result;
+  }
   lambda_ = std::min(lambda_, kMaxStartDamping);
   // The point part of the evaluation is reused when q is where the last
   // q-step ended (the usual case): only rho and u changed.
@@ -297,16 +301,25 @@ double QStepSolver::LagrangianGradientNorm(const Trajectory& q) const {
 bool QStepSolver::Step(std::span<const double> rho, std::span<const double> u,
                        Trajectory* q, QStepResult* result) {
   const int n = layout_.num_variables();
-  normal_->Assemble(*jacobian_, current_.stacked, current_.term_weights,
-                    rank_one_, current_.normal_rows.data(), curvature_.data(),
-                    layout_);
-  normal_->AddToDiagonal(proximal_);
+  {
+    ScopedTimer timer(&times_->normal_assembly);
+    normal_->Assemble(*jacobian_, current_.stacked, current_.term_weights,
+                      rank_one_, current_.normal_rows.data(), curvature_.data(),
+                      layout_);
+    normal_->AddToDiagonal(proximal_);
+  }
   DampingScale(rho);
   double growth = 2.0;
   bool all_non_finite = true;
   int trials = 0;
   for (int attempt = 0; attempt <= options_.max_damping_retries; ++attempt) {
     normal_->SetDamping(lambda_, kDiagonalFloor, 0.0, damping_scale_.data());
+    if (stop_ != nullptr &&
+        stop_->WouldOverrun(cholesky_->PredictedFactorSeconds(),
+                            "the next factorisation")) {
+      result->stopped = true;
+      return false;
+    }
     FactorizationResult status;
     {
       ScopedTimer timer(&times_->factorization);
@@ -335,6 +348,10 @@ bool QStepSolver::Step(std::span<const double> rho, std::span<const double> u,
     for (int i = 0; i < n; ++i) x_[i] += step_[i];
     trial_q_ = *q;
     layout_.Scatter(x_.data(), &trial_q_);
+    if (stop_ != nullptr && stop_->Check() != StopReason::kNone) {
+      result->stopped = true;
+      return false;
+    }
     Evaluate(trial_q_, true, rho, u, &trial_);
     const double actual = current_.total() - trial_.total();
     const bool finite = std::isfinite(trial_.total()) &&

@@ -17,6 +17,7 @@
 #include "solver/phase_timer.h"
 #include "solver/sparse_cholesky.h"
 #include "solver/stacked_jacobian.h"
+#include "solver/stop_condition.h"
 #include "solver/variable_layout.h"
 #include "vigil/problem.h"
 #include "vigil/solver.h"
@@ -47,6 +48,9 @@ struct QStepResult {
   // tolerance at the end point, or no decrease possible from the start.
   bool stationary = false;
   bool numerical_failure = false;
+  // The stop condition fired: the q-step ended before a factorisation or
+  // trial evaluation, at its last accepted point.
+  bool stopped = false;
   double gradient_norm = 0.0;
   // |grad F| at the q-step's start (with the current u: the Lagrangian's
   // stationarity) and the tolerance it is held to.
@@ -76,6 +80,9 @@ class QStepSolver {
                 std::span<const double> rho, std::span<const double> u,
                 PointEvaluation* out) const;
 
+  // Checked before every factorisation and trial evaluation; null = never.
+  void SetStopCondition(StopCondition* stop) { stop_ = stop; }
+
   // The evaluation at the trajectory Run() returned.
   const PointEvaluation& current() const { return current_; }
   double damping() const { return lambda_; }
@@ -101,6 +108,7 @@ class QStepSolver {
   const VariableLayout& layout_;
   const SolverOptions& options_;
   PhaseTimes* times_;
+  StopCondition* stop_ = nullptr;
   const StackedJacobian* jacobian_ = nullptr;
   const AdmmConstraints* admm_ = nullptr;
   NormalMatrix* normal_ = nullptr;

@@ -1,6 +1,7 @@
 // SolverSummary's reports.
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include "vigil/solver.h"
 
@@ -14,6 +15,15 @@ std::string Format(const char* format, auto... args) {
 }
 
 }  // namespace
+
+double SolverSummary::TimedSeconds() const {
+  return objective_seconds + jacobian_seconds + normal_assembly_seconds +
+         factorization_seconds + projection_seconds + q_step_seconds +
+         setup_seconds + presolve_seconds + analysis_seconds +
+         dual_update_seconds + residual_seconds + verifier_seconds +
+         penalty_seconds + terms_seconds + callback_seconds + polish_seconds +
+         finish_seconds;
+}
 
 bool SolverSummary::IsSolutionUsable() const {
   return status != SolverStatus::kInvalidInput &&
@@ -67,12 +77,29 @@ std::string SolverSummary::FullReport() const {
     out += Format("%-28s%16.6e\n", "  max displacement (m)",
                   polish_max_displacement);
   }
-  out += "\nTime (in seconds):\n";
-  out += Format("%-28s%16.6f\n", "  Objective", objective_seconds);
-  out += Format("%-28s%16.6f\n", "  Jacobian", jacobian_seconds);
-  out += Format("%-28s%16.6f\n", "  Factorization", factorization_seconds);
-  out += Format("%-28s%16.6f\n", "  Projection", projection_seconds);
-  out += Format("%-28s%16.6f\n", "  Analysis", analysis_seconds);
+  out += "\nTime (in seconds, wall):\n";
+  const std::pair<const char*, double> phases[] = {
+      {"  Set-up", setup_seconds},
+      {"  Presolve", presolve_seconds},
+      {"  Analysis", analysis_seconds},
+      {"  Objective", objective_seconds},
+      {"  Jacobian", jacobian_seconds},
+      {"  Normal assembly", normal_assembly_seconds},
+      {"  Factorization", factorization_seconds},
+      {"  Projection", projection_seconds},
+      {"  Q-step other", q_step_seconds},
+      {"  Dual update", dual_update_seconds},
+      {"  Residuals", residual_seconds},
+      {"  Verifier", verifier_seconds},
+      {"  Penalty, detector", penalty_seconds},
+      {"  New terms", terms_seconds},
+      {"  Callbacks", callback_seconds},
+      {"  Polish", polish_seconds},
+      {"  Finish", finish_seconds},
+      {"  Untimed", total_seconds - TimedSeconds()}};
+  for (const auto& [name, seconds] : phases) {
+    out += Format("%-28s%16.6f\n", name, seconds);
+  }
   out += Format("%-28s%16.6f\n", "Total", total_seconds);
   if (!constraints.empty()) {
     out += "\n";

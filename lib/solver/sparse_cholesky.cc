@@ -3,6 +3,8 @@
 #include <cholmod.h>
 
 #include <algorithm>
+#include <chrono>
+#include <iterator>
 
 namespace vigil::internal {
 
@@ -15,6 +17,8 @@ struct SparseCholesky::Impl {
   cholmod_dense* work_y = nullptr;
   cholmod_dense* work_e = nullptr;
   bool factorized = false;
+  // cholmod_start's methods, restored before each analysis.
+  decltype(cholmod_common::method) default_methods;
 
   Impl() {
     cholmod_start(&common);
@@ -26,6 +30,8 @@ struct SparseCholesky::Impl {
     common.quick_return_if_not_posdef = 1;
     common.print = 0;  // NOT_POSDEF is expected and handled by the caller
     common.error_handler = nullptr;
+    std::copy(std::begin(common.method), std::end(common.method),
+              std::begin(default_methods));
   }
   void Release() {
     if (matrix) cholmod_free_sparse(&matrix, &common);
@@ -42,6 +48,70 @@ struct SparseCholesky::Impl {
   }
 };
 
+namespace {
+
+const char* OrderingName(int ordering) {
+  switch (ordering) {
+    case CHOLMOD_NATURAL:
+      return "natural";
+    case CHOLMOD_GIVEN:
+      return "given";
+    case CHOLMOD_AMD:
+      return "AMD";
+    case CHOLMOD_METIS:
+      return "METIS";
+    case CHOLMOD_NESDIS:
+      return "NESDIS";
+    case CHOLMOD_COLAMD:
+      return "COLAMD";
+    case CHOLMOD_POSTORDERED:
+      return "postordered";
+    default:
+      return "unknown";
+  }
+}
+
+// Sets the methods CHOLMOD tries; returns whether it needs the permutation.
+bool SetMethods(Ordering ordering, bool have_permutation,
+                cholmod_common* common) {
+  auto only = [common](int method) {
+    common->nmethods = 1;
+    common->method[0].ordering = method;
+  };
+  switch (ordering) {
+    case Ordering::kDefault:
+      common->nmethods = 0;
+      return false;
+    case Ordering::kAmd:
+      only(CHOLMOD_AMD);
+      return false;
+    case Ordering::kMetis:
+      only(CHOLMOD_METIS);
+      return false;
+    case Ordering::kNesdis:
+      only(CHOLMOD_NESDIS);
+      return false;
+    case Ordering::kNatural:
+      only(CHOLMOD_NATURAL);
+      return false;
+    case Ordering::kGiven:
+      only(CHOLMOD_GIVEN);
+      return true;
+    case Ordering::kBest: {
+      int k = 0;
+      if (have_permutation) common->method[k++].ordering = CHOLMOD_GIVEN;
+      for (const int method : {CHOLMOD_AMD, CHOLMOD_METIS, CHOLMOD_NESDIS}) {
+        common->method[k++].ordering = method;
+      }
+      common->nmethods = k;
+      return have_permutation;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 SparseCholesky::SparseCholesky() : impl_(std::make_unique<Impl>()) {}
 SparseCholesky::~SparseCholesky() = default;
 
@@ -49,9 +119,21 @@ int SparseCholesky::size() const {
   return impl_->matrix ? static_cast<int>(impl_->matrix->nrow) : 0;
 }
 
-bool SparseCholesky::Analyze(int n, const int* col_ptr, const int* row_index) {
+bool SparseCholesky::Analyze(int n, const int* col_ptr, const int* row_index,
+                             Ordering ordering,
+                             const std::vector<int>& permutation) {
   Impl& m = *impl_;
   m.Release();
+  figures_ = FactorFigures();
+  std::copy(std::begin(m.default_methods), std::end(m.default_methods),
+            std::begin(m.common.method));
+  const bool given = SetMethods(ordering, !permutation.empty(), &m.common);
+  if (given && static_cast<int>(permutation.size()) != n) {
+    last_error_ = "Analyze: the permutation has " +
+                  std::to_string(permutation.size()) + " entries, not " +
+                  std::to_string(n);
+    return false;
+  }
   const size_t nnz = col_ptr[n];
   m.matrix = cholmod_allocate_sparse(n, n, nnz, /*sorted=*/1, /*packed=*/1,
                                      /*stype=*/1, CHOLMOD_REAL, &m.common);
@@ -63,13 +145,58 @@ bool SparseCholesky::Analyze(int n, const int* col_ptr, const int* row_index) {
   std::copy_n(col_ptr, n + 1, static_cast<int*>(m.matrix->p));
   std::copy_n(row_index, nnz, static_cast<int*>(m.matrix->i));
   std::fill_n(static_cast<double*>(m.matrix->x), nnz, 0.0);
-  m.factor = cholmod_analyze(m.matrix, &m.common);
+  if (!AnalyzeWithMethods(given ? &permutation : nullptr)) return false;
+  if (ordering == Ordering::kBest && !KeepFewestFlops(permutation)) {
+    return false;
+  }
+  figures_.flops = m.common.fl;
+  figures_.factor_nonzeros = m.common.lnz;
+  figures_.ordering = OrderingName(m.factor->ordering);
+  return true;
+}
+
+// cholmod_analyze(_p) with the methods set in common; the factor replaces
+// any earlier one.  CHOLMOD's int interface takes a non-const permutation
+// it does not modify.
+bool SparseCholesky::AnalyzeWithMethods(const std::vector<int>* permutation) {
+  Impl& m = *impl_;
+  if (m.factor) cholmod_free_factor(&m.factor, &m.common);
+  m.factor =
+      permutation != nullptr
+          ? cholmod_analyze_p(m.matrix, const_cast<int*>(permutation->data()),
+                              nullptr, 0, &m.common)
+          : cholmod_analyze(m.matrix, &m.common);
   if (!m.factor || m.common.status < CHOLMOD_OK) {
     last_error_ =
         "cholmod_analyze failed, status " + std::to_string(m.common.status);
     return false;
   }
   return true;
+}
+
+// CHOLMOD keeps the method with the smallest nnz(L); the factorisation's
+// cost is its flop count, so when another tried method needs fewer flops
+// the analysis is redone with that one alone.
+bool SparseCholesky::KeepFewestFlops(const std::vector<int>& permutation) {
+  Impl& m = *impl_;
+  int best = m.common.selected;
+  for (int i = 0; i < m.common.nmethods; ++i) {
+    if (m.common.method[i].fl > 0.0 &&
+        m.common.method[i].fl < m.common.method[best].fl) {
+      best = i;
+    }
+  }
+  if (best == m.common.selected) return true;
+  const int method = m.common.method[best].ordering;
+  m.common.nmethods = 1;
+  m.common.method[0].ordering = method;
+  return AnalyzeWithMethods(method == CHOLMOD_GIVEN ? &permutation : nullptr);
+}
+
+double SparseCholesky::PredictedFactorSeconds() const {
+  const double rate =
+      flops_per_second_ > 0.0 ? flops_per_second_ : kAssumedFlopsPerSecond;
+  return figures_.flops / rate;
 }
 
 FactorizationResult SparseCholesky::Factorize(const double* values) {
@@ -81,7 +208,11 @@ FactorizationResult SparseCholesky::Factorize(const double* values) {
   }
   const size_t nnz = static_cast<const int*>(m.matrix->p)[m.matrix->ncol];
   std::copy_n(values, nnz, static_cast<double*>(m.matrix->x));
+  const auto start = std::chrono::steady_clock::now();
   const int ok = cholmod_factorize(m.matrix, m.factor, &m.common);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
   if (m.common.status == CHOLMOD_NOT_POSDEF) {
     return FactorizationResult::kNotPositiveDefinite;
   }
@@ -91,6 +222,9 @@ FactorizationResult SparseCholesky::Factorize(const double* values) {
     return FactorizationResult::kFailure;
   }
   m.factorized = true;
+  if (seconds > 0.0) {
+    flops_per_second_ = std::max(flops_per_second_, figures_.flops / seconds);
+  }
   return FactorizationResult::kSuccess;
 }
 

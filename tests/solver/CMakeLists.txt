@@ -6,3 +6,4 @@ vigil_add_test(solver_behaviour_test solver_behaviour_test.cc
 vigil_add_test(solver_paper_test paper_experiments_test.cc)
 vigil_add_test(solver_scaling_test scaling_test.cc)
 vigil_add_test(solver_quality_test quality_guard_test.cc)
+vigil_add_test(solver_stop_test stop_condition_test.cc phase_times_test.cc)

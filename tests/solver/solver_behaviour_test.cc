@@ -15,19 +15,8 @@ namespace vigil {
 namespace {
 
 using testing::AddPathEnergy;
+using testing::DetourProblem;
 using testing::MakeAgent;
-
-// Two agents around a box, meeting on the way; path-energy objective.
-Problem DetourProblem() {
-  Problem problem(2, 30, 0.5);
-  problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(8, 0)));
-  problem.AddAgent(MakeAgent("b", {0, 2}, Eigen::Vector2d(8, 3)));
-  problem.AddZone(
-      "box", ConvexZone::Box(Eigen::Vector2d(3, -1), Eigen::Vector2d(5, 1)));
-  problem.AddMeeting("meet", 0, 1, StepWindow{12, 18}, 0.2);
-  AddPathEnergy(&problem);
-  return problem;
-}
 
 TEST(SolverOptions, DefaultsAreValid) {
   EXPECT_EQ(SolverOptions().Validate(), "");
