@@ -5,6 +5,7 @@ add_executable(vigil_cli
   generate_command.cc
   main.cc
   plan_figure.cc
+  progress_line.cc
   render_command.cc
   solve_command.cc
   stop_signal.cc

@@ -1,4 +1,6 @@
 // `vigil solve SCENARIO -o PLAN`: plan trajectories and write the results.
+#include <unistd.h>
+
 #include <cstdint>
 #include <iostream>
 #include <memory>
@@ -7,6 +9,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "plan_figure.h"
+#include "progress_line.h"
 #include "stop_signal.h"
 #include "vigil/plan.h"
 #include "vigil/scenario.h"
@@ -68,8 +71,9 @@ Trajectory InitialTrajectory(const SolveArgs& args, Scenario* scenario,
 // observation model.
 int SolvePlain(const SolveArgs& args, const SolverOptions& options,
                Scenario* scenario, Trajectory* q, SolverState* state,
-               SolverSummary* summary, Plan* plan) {
+               SolverSummary* summary, Plan* plan, ProgressLine* progress) {
   Solve(options, &scenario->problem, q, summary, state);
+  if (progress) progress->End();
   if (summary->status == SolverStatus::kInvalidInput) return kExitDataError;
   if (summary->status == SolverStatus::kMemoryLimit) return kExitMemoryLimit;
   *plan = MakePlan(scenario->name, scenario->dt, scenario->problem, *q, summary,
@@ -88,13 +92,14 @@ int SolvePlain(const SolveArgs& args, const SolverOptions& options,
 // --secure: solve, audit, add meetings, solve again (SecureSolve).
 int SolveSecure(const SolveArgs& args, const SolverOptions& options,
                 Scenario* scenario, Trajectory* q, SolverState* state,
-                SolverSummary* summary, Plan* plan) {
+                SolverSummary* summary, Plan* plan, ProgressLine* progress) {
   SecureSolveOptions secure;
   if (args.secure_budget) secure.budget = *args.secure_budget;
   secure.method = *ParseSecureMethod(args.secure_method);  // CLI11 checked it
   SecureSolveSummary result;
   SecureSolve(options, *scenario->observation, scenario->protected_zones,
               secure, &scenario->problem, q, &result, state);
+  if (progress) progress->End();
   *summary = result.solver;
   if (summary->status == SolverStatus::kInvalidInput) return kExitDataError;
   if (summary->status == SolverStatus::kMemoryLimit) return kExitMemoryLimit;
@@ -131,15 +136,19 @@ int RunSolve(const SolveArgs& args) {
   SolverState state;
   Trajectory q = InitialTrajectory(args, &scenario, &state);
   const StopOnSignal stop;
-  options.callbacks.push_back([&stop](const IterationSummary&) {
-    return stop.requested() ? CallbackResult::kStop : CallbackResult::kContinue;
-  });
+  options.stop_flag = stop.flag();
+  std::optional<ProgressLine> progress;
+  if (ShowProgressLine(::isatty(STDERR_FILENO) == 1, args.verbose)) {
+    progress.emplace(&std::cerr, options.time_limit_seconds);
+    options.callbacks.push_back(progress->Callback());
+  }
+  ProgressLine* line = progress ? &*progress : nullptr;
   SolverSummary summary;
   Plan plan;
-  const int code =
-      args.secure
-          ? SolveSecure(args, options, &scenario, &q, &state, &summary, &plan)
-          : SolvePlain(args, options, &scenario, &q, &state, &summary, &plan);
+  const int code = args.secure ? SolveSecure(args, options, &scenario, &q,
+                                             &state, &summary, &plan, line)
+                               : SolvePlain(args, options, &scenario, &q,
+                                            &state, &summary, &plan, line);
   if (code == kExitDataError || code == kExitMemoryLimit) {
     std::cerr << "vigil solve: " << args.scenario << ": " << summary.message
               << "\n";
