@@ -15,6 +15,8 @@ endfunction()
 
 vigil_add_benchmark(objective_bench objective_bench.cc)
 vigil_add_benchmark(solver_bench solver_bench.cc)
+vigil_add_benchmark(setup_bench setup_bench.cc)
+vigil_add_benchmark(ordering_bench ordering_bench.cc)
 
 # CI smoke runs: the smallest size of each benchmark, so that they keep
 # building and running (the full sweep is in docs/benchmarks.md).
@@ -22,6 +24,11 @@ if(VIGIL_BUILD_TESTS)
   add_test(NAME bench.objective_smoke COMMAND objective_bench
            --benchmark_filter=agents:3/ --benchmark_min_time=0.01)
   add_test(NAME bench.solver_smoke COMMAND solver_bench
+           --benchmark_filter=agents:3/ --benchmark_min_time=0.01)
+  add_test(NAME bench.setup_smoke COMMAND setup_bench
+           --benchmark_filter=meetings:1250|agents:1000/
+           --benchmark_min_time=0.01)
+  add_test(NAME bench.ordering_smoke COMMAND ordering_bench
            --benchmark_filter=agents:3/ --benchmark_min_time=0.01)
 endif()
 add_subdirectory(ipopt)  # built only when IPOPT is installed

@@ -5,7 +5,11 @@
 #include <map>
 #include <memory>
 #include <tuple>
+#include <vector>
 
+#include "solver/normal_matrix.h"
+#include "solver/stacked_jacobian.h"
+#include "solver/variable_layout.h"
 #include "vigil/generator.h"
 #include "vigil/scenario.h"
 
@@ -40,6 +44,40 @@ inline BenchProblem& GetProblem(int agents, int steps, double area_scale = 1.0,
   }
   return *slot;
 }
+
+// The stacked constraint Jacobian and normal matrix of a generated problem,
+// at its straight-line start (separation and similar terms updated first).
+struct Assembled {
+  explicit Assembled(BenchProblem& p)
+      : problem(p.scenario.problem),
+        layout(problem),
+        jacobian(Functions(&problem, p.straight), layout, 1),
+        normal(jacobian, layout) {
+    jacobian.Evaluate(p.straight, true, &values);
+    weights.assign(jacobian.num_terms(), 1.0);
+    curvature.assign(p.straight.data().size() * problem.dimension(), 0.0);
+  }
+  static std::vector<const StencilFunction*> Functions(Problem* problem,
+                                                       const Trajectory& q) {
+    std::vector<const StencilFunction*> functions;
+    for (int c = 0; c < problem->num_constraints(); ++c) {
+      problem->mutable_constraint(c).UpdateTerms(q);
+      functions.push_back(&problem->constraint(c));
+    }
+    return functions;
+  }
+  void Assemble() {
+    normal.Assemble(jacobian, values, weights, curvature.data(), layout);
+    normal.SetDamping(1e-4, 1e-9, 0.0);
+  }
+
+  Problem& problem;
+  internal::VariableLayout layout;
+  internal::StackedJacobian jacobian;
+  internal::NormalMatrix normal;
+  internal::StackedValues values;
+  std::vector<double> weights, curvature;
+};
 
 }  // namespace vigil::bench
 

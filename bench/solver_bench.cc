@@ -20,45 +20,7 @@
 namespace vigil::bench {
 namespace {
 
-using internal::NormalMatrix;
 using internal::SparseCholesky;
-using internal::StackedJacobian;
-using internal::StackedValues;
-using internal::VariableLayout;
-
-// The stacked constraint Jacobian and normal matrix of a generated problem,
-// at its straight-line start (separation and similar terms updated first).
-struct Assembled {
-  explicit Assembled(BenchProblem& p)
-      : problem(p.scenario.problem),
-        layout(problem),
-        jacobian(Functions(&problem, p.straight), layout, 1),
-        normal(jacobian, layout) {
-    jacobian.Evaluate(p.straight, true, &values);
-    weights.assign(jacobian.num_terms(), 1.0);
-    curvature.assign(p.straight.data().size() * problem.dimension(), 0.0);
-  }
-  static std::vector<const StencilFunction*> Functions(Problem* problem,
-                                                       const Trajectory& q) {
-    std::vector<const StencilFunction*> functions;
-    for (int c = 0; c < problem->num_constraints(); ++c) {
-      problem->mutable_constraint(c).UpdateTerms(q);
-      functions.push_back(&problem->constraint(c));
-    }
-    return functions;
-  }
-  void Assemble() {
-    normal.Assemble(jacobian, values, weights, curvature.data(), layout);
-    normal.SetDamping(1e-4, 1e-9, 0.0);
-  }
-
-  Problem& problem;
-  VariableLayout layout;
-  StackedJacobian jacobian;
-  NormalMatrix normal;
-  StackedValues values;
-  std::vector<double> weights, curvature;
-};
 
 void SetSizeCounters(benchmark::State& state, const Assembled& a) {
   state.counters["variables"] = a.layout.num_variables();
@@ -122,6 +84,19 @@ void BM_CholmodFactorization(benchmark::State& state) {
   SetSizeCounters(state, a);
 }
 
+// The share of the wall time on the solver's phase clocks, and the
+// largest phases.
+void SetPhaseCounters(benchmark::State& state, const SolverSummary& s) {
+  state.counters["timed_fraction"] = s.TimedSeconds() / s.total_seconds;
+  state.counters["total_s"] = s.total_seconds;
+  state.counters["objective_s"] = s.objective_seconds;
+  state.counters["factorization_s"] = s.factorization_seconds;
+  state.counters["analysis_s"] = s.analysis_seconds;
+  state.counters["verifier_s"] = s.verifier_seconds;
+  state.counters["polish_s"] = s.polish_seconds;
+  state.counters["finish_s"] = s.finish_seconds;
+}
+
 // Seconds per ADMM iteration over a 5-iteration solve, from the solver's own
 // clock, the one-time CHOLMOD analysis excluded.
 void BM_AdmmIteration(benchmark::State& state) {
@@ -129,14 +104,15 @@ void BM_AdmmIteration(benchmark::State& state) {
   SolverOptions options = p.scenario.solver;
   options.max_iterations = 5;
   double per_iteration = 0.0;
+  SolverSummary summary;
   for (auto _ : state) {
     Trajectory q = p.straight;
-    SolverSummary summary;
     Solve(options, &p.scenario.problem, &q, &summary);
     per_iteration = (summary.total_seconds - summary.analysis_seconds) /
                     std::max(1, summary.iterations);
   }
   state.counters["seconds_per_iteration"] = per_iteration;
+  SetPhaseCounters(state, summary);
 }
 
 long PeakRssMegabytes() {
@@ -174,6 +150,7 @@ void BM_CompleteSolve(benchmark::State& state) {
   state.counters["analyses"] = summary.num_analyses;
   state.counters["factorizations"] = summary.num_factorizations;
   state.counters["peak_rss_mb"] = static_cast<double>(PeakRssMegabytes());
+  SetPhaseCounters(state, summary);
   state.SetLabel(std::string(ToString(summary.status)));
 }
 
