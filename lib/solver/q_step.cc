@@ -240,20 +240,25 @@ double QStepSolver::GradientTolerance() const {
 QStepResult QStepSolver::Run(std::span<const double> rho,
                              std::span<const double> u, Trajectory* q) {
   QStepResult result;
-  if (stop_ != nullptr && stop_->Check() != StopReason::kNone) {
-    result.stopped = true;
-    return result;
-  }
+  // Between the start's evaluations too: each costs about an objective
+  // evaluation, the longest wait for a stop.
+  const auto stopped = [this, &result] {
+    result.stopped = stop_ != nullptr && stop_->Check() != StopReason::kNone;
+    return result.stopped;
+  };
+  if (stopped()) return result;
   lambda_ = std::min(lambda_, kMaxStartDamping);
   // The point part of the evaluation is reused when q is where the last
   // q-step ended (the usual case): only rho and u changed.
   if (!current_valid_ || current_q_.data() != q->data()) {
     EvaluatePoint(*q, true, &current_);
+    if (stopped()) return result;
   }
   EvaluatePenalty(rho, u, true, &current_);
   layout_.Gather(*q, start_x_.data());
   EvaluateCurvature(*q);
   current_valid_ = false;
+  if (stopped()) return result;
   if (!std::isfinite(current_.total()) || !AllFinite(current_.gradient) ||
       !AllFinite(curvature_) || !AllFinite(current_.stacked.jacobian)) {
     result.numerical_failure = true;
