@@ -7,6 +7,7 @@ add_executable(vigil_cli
   main.cc
   option_checks.cc
   plan_figure.cc
+  progress_line.cc
   render_command.cc
   solve_command.cc
   stop_signal.cc
