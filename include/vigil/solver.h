@@ -152,6 +152,16 @@ struct SolverOptions {
   // most max_damping_retries times per step.
   double initial_damping = 1e-4;
   int max_damping_retries = 10;
+  // Quasi-Newton correction of the q-step's model (docs/q-step.md): the
+  // last quasi_newton_memory accepted steps and their objective gradient
+  // changes give the model the couplings between positions that the
+  // per-position curvature blocks miss (limited-memory BFGS, compact form,
+  // solved by Woodbury on the sparse factorisation).  0 turns it off.
+  int quasi_newton_memory = 0;
+  // Objective evaluations per q-step, hence per ADMM iteration: the start
+  // point (when not reused), the curvature pass and every trial point.
+  // 0 = no limit (max_inner_iterations and max_damping_retries bound them).
+  int max_inner_evaluations = 0;
 
   // Memory limit: when > 0, Solve() first estimates its working set
   // (EstimateMemory in vigil/memory_estimate.h) and, when the estimate is
@@ -207,6 +217,9 @@ struct SolverSummary {
   double polish_max_displacement = 0.0;  // metres, largest position move
 
   int inner_iterations = 0;       // accepted Levenberg-Marquardt steps in total
+  // Objective evaluations of the q-steps (value and gradient, or curvature),
+  // in total and in the ADMM iteration that used the most.
+  int objective_evaluations = 0, max_iteration_objective_evaluations = 0;
   bool acceptable_level = false;  // converged at the acceptable level
   std::string warm_start;         // "used", "ignored: ..." or "" (cold start)
   int initial_detours = 0;        // runs rerouted by the initial repair

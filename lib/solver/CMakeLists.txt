@@ -5,10 +5,12 @@ target_sources(vigil PRIVATE
   admm_constraints.cc
   infeasibility_detector.cc
   initial_repair.cc
+  levenberg_marquardt_damping.cc
   normal_matrix.cc
   penalty.cc
   polish.cc
   q_step.cc
+  quasi_newton_correction.cc
   reachability.cc
   residuals.cc
   solver_options.cc

@@ -336,6 +336,10 @@ bool Admm::Presolve() {
 Admm::Next Admm::Iterate(int k) {
   const QStepResult step = q_step_.Run(rho_, u_, &q_);
   summary_.inner_iterations += step.iterations;
+  summary_.objective_evaluations += step.objective_evaluations;
+  summary_.max_iteration_objective_evaluations =
+      std::max(summary_.max_iteration_objective_evaluations,
+               step.objective_evaluations);
   summary_.iterations = k;
   if (step.numerical_failure || !AllFinite(q_.data())) {
     q_ = last_finite_;

@@ -8,14 +8,17 @@
 namespace vigil::internal {
 namespace {
 
-constexpr double kMinDamping = 1e-12;
-constexpr double kMaxDamping = 1e12;
 constexpr double kDiagonalFloor = 1e-12;
-constexpr double kMinGainRatio = 1e-3;
-// Each q-step starts with at most this damping: after a stalled q-step
-// (every trial rejected) lambda would otherwise stay at its cap, and all
-// later q-steps would stall too.
-constexpr double kMaxStartDamping = 1.0;
+
+LevenbergMarquardtDamping::Options DampingOptions(
+    const SolverOptions& options) {
+  LevenbergMarquardtDamping::Options out;
+  out.initial = options.initial_damping;
+  // Under an evaluation budget a rejection cannot afford the many
+  // doublings that lift lambda from near its minimum.
+  out.reject_floor = options.max_inner_evaluations > 0 ? 1e-3 : 0.0;
+  return out;
+}
 
 double Dot(std::span<const double> a, std::span<const double> b) {
   double sum = 0.0;
@@ -26,6 +29,18 @@ double Dot(std::span<const double> a, std::span<const double> b) {
 double Norm(std::span<const double> a) { return std::sqrt(Dot(a, a)); }
 
 }  // namespace
+
+bool IsNumericalFailure(QStepTermination termination) {
+  switch (termination) {
+    case QStepTermination::kNonFiniteStart:
+    case QStepTermination::kNotPositiveDefinite:
+    case QStepTermination::kNonFiniteTrials:
+    case QStepTermination::kLinearSolveFailed:
+      return true;
+    default:
+      return false;
+  }
+}
 
 bool AllFinite(std::span<const double> v) {
   for (const double x : v) {
@@ -40,7 +55,8 @@ QStepSolver::QStepSolver(const Problem& problem, const VariableLayout& layout,
       layout_(layout),
       options_(options),
       times_(times),
-      lambda_(options.initial_damping),
+      damping_(DampingOptions(options)),
+      quasi_newton_(layout.num_variables(), options.quasi_newton_memory),
       trajectory_gradient_(problem.NewTrajectory().data().size()),
       step_(layout.num_variables()),
       h_step_(layout.num_variables()),
@@ -237,46 +253,97 @@ double QStepSolver::GradientTolerance() const {
                       current_.penalty_gradient_norm);
 }
 
+// Evaluates F, its gradient and the objective's curvature at the q-step's
+// start (the point part is reused when q is where the last q-step ended,
+// the usual case: only rho and u changed).
+bool QStepSolver::Start(std::span<const double> rho, std::span<const double> u,
+                        const Trajectory& q, QStepResult* result) {
+  if (!current_valid_ || current_q_.data() != q.data()) {
+    EvaluatePoint(q, true, &current_);
+    ++result->objective_evaluations;
+  }
+  EvaluatePenalty(rho, u, true, &current_);
+  layout_.Gather(q, start_x_.data());
+  EvaluateCurvature(q);
+  ++result->objective_evaluations;
+  current_valid_ = false;
+  return std::isfinite(current_.total()) && AllFinite(current_.gradient) &&
+         AllFinite(curvature_) && AllFinite(current_.stacked.jacobian);
+}
+
+bool QStepSolver::BuildModel(std::span<const double> rho,
+                             std::span<const double> u, const Trajectory& q) {
+  QStepResult unused;
+  if (!Start(rho, u, q, &unused)) return false;
+  AssembleModel(rho);
+  return true;
+}
+
 QStepResult QStepSolver::Run(std::span<const double> rho,
                              std::span<const double> u, Trajectory* q) {
   QStepResult result;
-  lambda_ = std::min(lambda_, kMaxStartDamping);
-  // The point part of the evaluation is reused when q is where the last
-  // q-step ended (the usual case): only rho and u changed.
-  if (!current_valid_ || current_q_.data() != q->data()) {
-    EvaluatePoint(*q, true, &current_);
-  }
-  EvaluatePenalty(rho, u, true, &current_);
-  layout_.Gather(*q, start_x_.data());
-  EvaluateCurvature(*q);
-  current_valid_ = false;
-  if (!std::isfinite(current_.total()) || !AllFinite(current_.gradient) ||
-      !AllFinite(curvature_) || !AllFinite(current_.stacked.jacobian)) {
-    result.numerical_failure = true;
-    result.message = "non-finite objective, constraint value or derivative";
+  damping_.StartQStep();
+  if (!Start(rho, u, *q, &result)) {
+    result.termination = QStepTermination::kNonFiniteStart;
+    Finish(*q, &result);
     return result;
   }
   result.initial_gradient_ratio = Norm(current_.gradient) / GradientTolerance();
+  result.termination = QStepTermination::kIterationLimit;
   for (int it = 0; it < options_.max_inner_iterations; ++it) {
     result.gradient_norm = Norm(current_.gradient);
     if (result.gradient_norm <= GradientTolerance()) {
-      result.stationary = true;
+      result.termination = QStepTermination::kStationary;
       break;
     }
-    if (!Step(rho, u, q, &result)) break;
+    if (!CanEvaluate(result)) {
+      result.termination = QStepTermination::kEvaluationBudget;
+      break;
+    }
+    if (const auto end = Step(rho, u, q, &result)) {
+      result.termination = *end;
+      break;
+    }
     ++result.iterations;
   }
-  MarkCurrent(*q);
-  if (result.numerical_failure) return result;
-  // Stationarity of the Lagrangian, not of F: the proximal term's gradient
-  // sigma (x - x_k) is left out, or a q-step that moved (the proximal term
-  // balancing the objective's pull) would look stationary.  A step that
-  // found no decrease at all (stalled at x_k) still counts.
-  const bool stalled_at_start = result.stationary && result.iterations == 0;
-  result.gradient_norm = LagrangianGradientNorm(*q);
-  result.stationary =
-      stalled_at_start || result.gradient_norm <= GradientTolerance();
+  Finish(*q, &result);
   return result;
+}
+
+// Stationarity of the Lagrangian, not of F: the proximal term's gradient
+// sigma (x - x_k) is left out, or a q-step that moved (the proximal term
+// balancing the objective's pull) would look stationary.  A q-step that
+// found no decrease at all (stalled at x_k) still counts.
+std::string QStepSolver::FailureMessage(QStepTermination termination) const {
+  switch (termination) {
+    case QStepTermination::kNotPositiveDefinite:
+      // No step was ever tried, so nothing says the point is stationary.
+      return "the q-step's normal matrix stayed not positive definite "
+             "(CHOLMOD_NOT_POSDEF) after " +
+             std::to_string(options_.max_damping_retries) + " damping raises";
+    case QStepTermination::kNonFiniteTrials:
+      return "non-finite objective or constraint values at every trial point";
+    case QStepTermination::kLinearSolveFailed:
+      return "linear solve failed: " + cholesky_->last_error();
+    default:
+      return "non-finite objective, constraint value or derivative";
+  }
+}
+
+void QStepSolver::Finish(const Trajectory& q, QStepResult* result) {
+  MarkCurrent(q);
+  result->numerical_failure = IsNumericalFailure(result->termination);
+  if (result->numerical_failure) {
+    result->message = FailureMessage(result->termination);
+    return;
+  }
+  const bool stalled_at_start =
+      result->iterations == 0 &&
+      (result->termination == QStepTermination::kStationary ||
+       result->termination == QStepTermination::kNoDecrease);
+  result->gradient_norm = LagrangianGradientNorm(q);
+  result->stationary =
+      stalled_at_start || result->gradient_norm <= GradientTolerance();
 }
 
 // |grad F - sigma (x - x_k)| at q, the current point.
@@ -292,93 +359,141 @@ double QStepSolver::LagrangianGradientNorm(const Trajectory& q) const {
   return std::sqrt(sq);
 }
 
-// One accepted Levenberg-Marquardt step, raising the damping after rejected
-// trials.  Returns false when no step was accepted (stalled or failed).
-bool QStepSolver::Step(std::span<const double> rho, std::span<const double> u,
-                       Trajectory* q, QStepResult* result) {
-  const int n = layout_.num_variables();
+// The undamped model at current_: the sparse part (penalty, curvature
+// blocks, sigma I) in normal_, the quasi-Newton correction built on it.
+void QStepSolver::AssembleModel(std::span<const double> rho) {
   normal_->Assemble(*jacobian_, current_.stacked, current_.term_weights,
                     rank_one_, current_.normal_rows.data(), curvature_.data(),
                     layout_);
   normal_->AddToDiagonal(proximal_);
   DampingScale(rho);
-  double growth = 2.0;
-  bool all_non_finite = true;
-  int trials = 0;
+  if (quasi_newton_.memory() == 0) return;
+  quasi_newton_.Update(
+      [this](const double* x, double* y) { normal_->MultiplyBase(x, y); },
+      [this](const double* x, double* y) { CurvatureTimes(x, y); });
+}
+
+// One accepted Levenberg-Marquardt step, raising the damping after rejected
+// trials; at most max_damping_retries raises and the evaluation budget.
+std::optional<QStepTermination> QStepSolver::Step(std::span<const double> rho,
+                                                  std::span<const double> u,
+                                                  Trajectory* q,
+                                                  QStepResult* result) {
+  AssembleModel(rho);
+  damping_.StartStep();
+  int trials = 0, non_finite = 0;
   for (int attempt = 0; attempt <= options_.max_damping_retries; ++attempt) {
-    normal_->SetDamping(lambda_, kDiagonalFloor, 0.0, damping_scale_.data());
-    FactorizationResult status;
-    {
-      ScopedTimer timer(&times_->factorization);
-      ++times_->num_factorizations;
-      status = cholesky_->Factorize(normal_->values().data());
-      if (status == FactorizationResult::kSuccess) {
-        for (int i = 0; i < n; ++i) step_[i] = -current_.gradient[i];
-        if (!cholesky_->Solve(step_.data(), step_.data())) {
-          status = FactorizationResult::kFailure;
-        }
-      }
-    }
-    if (status == FactorizationResult::kNotPositiveDefinite) {
-      lambda_ = std::min(kMaxDamping, lambda_ * 10.0);
+    // Out of evaluations before the retries: no claim of stationarity.
+    if (!CanEvaluate(*result)) return QStepTermination::kEvaluationBudget;
+    if (const auto failed = SolveDamped()) {
+      if (*failed != QStepTermination::kNotPositiveDefinite) return failed;
+      damping_.NotPositiveDefinite();
       continue;
     }
-    if (status == FactorizationResult::kFailure || !AllFinite(step_)) {
-      result->numerical_failure = true;
-      result->message = "linear solve failed: " + cholesky_->last_error();
-      return false;
-    }
-    normal_->MultiplyBase(step_.data(), h_step_.data());
-    const double predicted =
-        -(Dot(current_.gradient, step_) + 0.5 * Dot(step_, h_step_));
-    layout_.Gather(*q, x_.data());
-    for (int i = 0; i < n; ++i) x_[i] += step_[i];
-    trial_q_ = *q;
-    layout_.Scatter(x_.data(), &trial_q_);
-    Evaluate(trial_q_, true, rho, u, &trial_);
-    const double actual = current_.total() - trial_.total();
-    const bool finite = std::isfinite(trial_.total()) &&
-                        AllFinite(trial_.gradient) &&
-                        AllFinite(trial_.stacked.jacobian);
-    if (finite && predicted > 0.0 && actual > kMinGainRatio * predicted) {
-      const double gain = actual / predicted;
-      lambda_ = std::max(
-          kMinDamping,
-          lambda_ * std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * gain - 1.0, 3.0)));
-      std::swap(current_, trial_);
-      std::swap(*q, trial_q_);
-      return true;
-    }
-    all_non_finite &= !finite;
+    const Trial trial = TryStep(rho, u, *q, result);
     ++trials;
-    if (finite && (predicted <= 0.0 || actual == 0.0)) {
-      // The model predicts no decrease: the point is stationary to round-off.
-      result->stationary = true;
-      return false;
+    if (trial.finite && damping_.Accepts(trial.actual, trial.predicted)) {
+      AcceptTrial(trial.actual / trial.predicted, q);
+      return std::nullopt;
     }
-    lambda_ = std::min(kMaxDamping, lambda_ * growth);
-    growth *= 2.0;
+    if (!trial.finite) {
+      ++non_finite;
+    } else if (trial.predicted <= 0.0 || trial.actual == 0.0) {
+      return QStepTermination::kNoDecrease;  // stationary to round-off
+    }
+    damping_.Reject();
   }
-  if (trials > 0 && all_non_finite) {
-    // Non-finite however short the step: the functions are broken here
-    // (the current point itself may be reused from an earlier evaluation).
-    result->numerical_failure = true;
-    result->message =
-        "non-finite objective or constraint values at every trial point";
-    return false;
+  if (trials == 0) return QStepTermination::kNotPositiveDefinite;
+  // Non-finite however short the step: the functions are broken here.
+  if (non_finite == trials) return QStepTermination::kNonFiniteTrials;
+  return QStepTermination::kNoDecrease;  // even with large damping
+}
+
+// Factorises A_d = A + lambda diag and solves B_d step = -g, B_d the model
+// with the quasi-Newton correction when it gives a descent direction.
+std::optional<QStepTermination> QStepSolver::SolveDamped() {
+  const int n = layout_.num_variables();
+  normal_->SetDamping(damping_.lambda(), kDiagonalFloor, 0.0,
+                      damping_scale_.data());
+  ScopedTimer timer(&times_->factorization);
+  ++times_->num_factorizations;
+  const FactorizationResult status =
+      cholesky_->Factorize(normal_->values().data());
+  if (status == FactorizationResult::kNotPositiveDefinite) {
+    return QStepTermination::kNotPositiveDefinite;
   }
-  if (trials == 0) {
-    // Every factorisation was CHOLMOD_NOT_POSDEF: no step was ever tried,
-    // so nothing says the point is stationary (finding A3).
-    result->numerical_failure = true;
-    result->message =
-        "the q-step's normal matrix stayed not positive definite "
-        "(CHOLMOD_NOT_POSDEF) after " +
-        std::to_string(options_.max_damping_retries) + " damping raises";
-    return false;
+  for (int i = 0; i < n; ++i) step_[i] = -current_.gradient[i];
+  if (status != FactorizationResult::kSuccess ||
+      !cholesky_->Solve(step_.data(), step_.data()) || !AllFinite(step_)) {
+    return QStepTermination::kLinearSolveFailed;
   }
-  result->stationary = true;  // no decrease found even with large damping
-  return false;
+  use_correction_ = quasi_newton_.num_used() > 0 &&
+                    quasi_newton_.PrepareSolve(
+                        [this](double* x) { return cholesky_->Solve(x, x); });
+  if (!use_correction_) return std::nullopt;
+  x_ = step_;  // the sparse model's step, kept as the fallback
+  quasi_newton_.CorrectSolve(step_.data());
+  if (!AllFinite(step_) || Dot(step_, current_.gradient) >= 0.0) {
+    step_ = x_;
+    use_correction_ = false;
+  }
+  return std::nullopt;
+}
+
+// Evaluates F at q + step_ into trial_q_ / trial_.
+QStepSolver::Trial QStepSolver::TryStep(std::span<const double> rho,
+                                        std::span<const double> u,
+                                        const Trajectory& q,
+                                        QStepResult* result) {
+  const int n = layout_.num_variables();
+  normal_->MultiplyBase(step_.data(), h_step_.data());
+  if (use_correction_) {
+    quasi_newton_.AddCorrection(step_.data(), h_step_.data());
+  }
+  Trial trial;
+  trial.predicted =
+      -(Dot(current_.gradient, step_) + 0.5 * Dot(step_, h_step_));
+  layout_.Gather(q, x_.data());
+  for (int i = 0; i < n; ++i) x_[i] += step_[i];
+  trial_q_ = q;
+  layout_.Scatter(x_.data(), &trial_q_);
+  Evaluate(trial_q_, true, rho, u, &trial_);
+  ++result->objective_evaluations;
+  trial.actual = current_.total() - trial_.total();
+  trial.finite = std::isfinite(trial_.total()) && AllFinite(trial_.gradient) &&
+                 AllFinite(trial_.stacked.jacobian);
+  return trial;
+}
+
+// Moves to the trial point and records the step and the objective's
+// gradient change for the quasi-Newton correction.
+void QStepSolver::AcceptTrial(double gain, Trajectory* q) {
+  damping_.Accept(gain);
+  if (quasi_newton_.memory() > 0) {
+    for (size_t i = 0; i < h_step_.size(); ++i) {
+      h_step_[i] =
+          trial_.objective_gradient[i] - current_.objective_gradient[i];
+    }
+    quasi_newton_.AddPair(step_, h_step_);
+  }
+  std::swap(current_, trial_);
+  std::swap(*q, trial_q_);
+}
+
+// y = C x, C the frozen curvature blocks (upper triangles, mirrored).
+void QStepSolver::CurvatureTimes(const double* x, double* y) const {
+  const int dim = layout_.dimension();
+  std::fill_n(y, layout_.num_variables(), 0.0);
+  for (int p = 0; p < layout_.num_free_positions(); ++p) {
+    const double* block =
+        curvature_.data() + layout_.trajectory_offset(p) * dim;
+    for (int a = 0; a < dim; ++a) {
+      for (int b = 0; b < dim; ++b) {
+        const double c = a <= b ? block[a * dim + b] : block[b * dim + a];
+        y[p * dim + a] += c * x[p * dim + b];
+      }
+    }
+  }
 }
 
 }  // namespace vigil::internal

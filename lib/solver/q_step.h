@@ -9,12 +9,16 @@
 #ifndef VIGIL_SOLVER_Q_STEP_H_
 #define VIGIL_SOLVER_Q_STEP_H_
 
+#include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "solver/admm_constraints.h"
+#include "solver/levenberg_marquardt_damping.h"
 #include "solver/normal_matrix.h"
 #include "solver/phase_timer.h"
+#include "solver/quasi_newton_correction.h"
 #include "solver/sparse_cholesky.h"
 #include "solver/stacked_jacobian.h"
 #include "solver/variable_layout.h"
@@ -41,8 +45,24 @@ struct PointEvaluation {
   double total() const { return objective + penalty; }
 };
 
+// Why a q-step ended.  The last four are numerical failures.
+enum class QStepTermination {
+  kIterationLimit,       // max_inner_iterations accepted steps
+  kStationary,           // the gradient of F within tolerance
+  kNoDecrease,           // every affordable trial rejected, or pred <= 0
+  kEvaluationBudget,     // max_inner_evaluations used up
+  kNonFiniteStart,       // the start's values or derivatives not finite
+  kNotPositiveDefinite,  // every damped factorisation CHOLMOD_NOT_POSDEF
+  kNonFiniteTrials,      // every trial point non-finite
+  kLinearSolveFailed,    // CHOLMOD's solve failed or gave non-finite values
+};
+
+bool IsNumericalFailure(QStepTermination termination);
+
 struct QStepResult {
+  QStepTermination termination = QStepTermination::kIterationLimit;
   int iterations = 0;  // accepted steps
+  int objective_evaluations = 0;
   // |grad f + sum_c rho_c J~_c^T e_c| (the proximal term left out) within
   // tolerance at the end point, or no decrease possible from the start.
   bool stationary = false;
@@ -71,6 +91,12 @@ class QStepSolver {
   QStepResult Run(std::span<const double> rho, std::span<const double> u,
                   Trajectory* q);
 
+  // Evaluates F at q with its curvature and assembles the first step's
+  // undamped model into the bound NormalMatrix, as Run() does; false when
+  // the values or derivatives at q are not finite.
+  bool BuildModel(std::span<const double> rho, std::span<const double> u,
+                  const Trajectory& q);
+
   // Evaluates F at q (derivatives too when asked).
   void Evaluate(const Trajectory& q, bool derivatives,
                 std::span<const double> rho, std::span<const double> u,
@@ -78,11 +104,35 @@ class QStepSolver {
 
   // The evaluation at the trajectory Run() returned.
   const PointEvaluation& current() const { return current_; }
-  double damping() const { return lambda_; }
+  double damping() const { return damping_.lambda(); }
+  const QuasiNewtonCorrection& quasi_newton() const { return quasi_newton_; }
 
  private:
-  bool Step(std::span<const double> rho, std::span<const double> u,
-            Trajectory* q, QStepResult* result);
+  // The trial of one damped solve: F's predicted and actual decrease.
+  struct Trial {
+    bool finite = false;
+    double predicted = 0.0, actual = 0.0;
+  };
+
+  bool Start(std::span<const double> rho, std::span<const double> u,
+             const Trajectory& q, QStepResult* result);
+  // One accepted step (nullopt), else why none was.
+  std::optional<QStepTermination> Step(std::span<const double> rho,
+                                       std::span<const double> u, Trajectory* q,
+                                       QStepResult* result);
+  void AssembleModel(std::span<const double> rho);
+  // step_ = -B_d^{-1} g; nullopt on success.
+  std::optional<QStepTermination> SolveDamped();
+  Trial TryStep(std::span<const double> rho, std::span<const double> u,
+                const Trajectory& q, QStepResult* result);
+  void AcceptTrial(double gain, Trajectory* q);
+  void CurvatureTimes(const double* x, double* y) const;
+  bool CanEvaluate(const QStepResult& result) const {
+    return options_.max_inner_evaluations == 0 ||
+           result.objective_evaluations < options_.max_inner_evaluations;
+  }
+  void Finish(const Trajectory& q, QStepResult* result);
+  std::string FailureMessage(QStepTermination termination) const;
   double GradientTolerance() const;
   double LagrangianGradientNorm(const Trajectory& q) const;
   void EvaluatePoint(const Trajectory& q, bool derivatives,
@@ -106,7 +156,9 @@ class QStepSolver {
   NormalMatrix* normal_ = nullptr;
   SparseCholesky* cholesky_ = nullptr;
   int num_constraints_ = 0;
-  double lambda_;
+  LevenbergMarquardtDamping damping_;
+  QuasiNewtonCorrection quasi_newton_;
+  bool use_correction_ = false;  // in the current damped solve
   EvaluateOptions evaluate_options_;
   std::vector<unsigned char> rank_one_;  // constraint terms: n^T J rows
   // Scratch, sized once.

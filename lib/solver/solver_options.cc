@@ -108,6 +108,11 @@ std::string SolverOptions::Validate() const {
             "must be finite and > 0");
   c.Require(max_damping_retries >= 0, "max_damping_retries",
             max_damping_retries, "must be >= 0");
+  c.Require(quasi_newton_memory >= 0, "quasi_newton_memory",
+            quasi_newton_memory, "must be >= 0 (0 = off)");
+  c.Require(max_inner_evaluations == 0 || max_inner_evaluations >= 3,
+            "max_inner_evaluations", max_inner_evaluations,
+            "must be 0 (no limit) or >= 3 (start, curvature and one trial)");
   c.Require(NonNegative(max_memory_bytes), "max_memory_bytes", max_memory_bytes,
             "must be finite and >= 0 (0 = no limit)");
   c.Require(num_threads >= 1, "num_threads", num_threads, "must be >= 1");

@@ -41,6 +41,10 @@ std::string SolverSummary::FullReport() const {
   out += Format("%-28s%16d\n", "ADMM iterations", iterations);
   out += Format("%-28s%16d\n", "Inner (LM) steps", inner_iterations);
   out += Format("%-28s%16d\n", "Factorizations", num_factorizations);
+  out += Format("%-28s%16d\n", "Objective evaluations",
+                objective_evaluations);
+  out += Format("%-28s%16d\n", "  most in one iteration",
+                max_iteration_objective_evaluations);
   out += Format("%-28s%16d\n", "Symbolic analyses", num_analyses);
   out += Format("%-28s%16d\n", "Presolve: excluded terms",
                 presolve_excluded_terms);
