@@ -34,58 +34,14 @@ Problem SmallProblem(bool with_objective = true) {
   return problem;
 }
 
-TEST(QStep, GradientMatchesCentralDifferences) {
-  Problem problem = SmallProblem();
+// problem's straight line with Gaussian noise (fixed positions kept).
+Trajectory Perturbed(const Problem& problem, unsigned seed, double sigma) {
   Trajectory q = problem.StraightLine();
-  std::mt19937 rng(7);
-  std::normal_distribution<double> noise(0.0, 0.5);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, sigma);
   for (double& x : q.data()) x += noise(rng);
   problem.ApplyFixedPositions(&q);
-  for (int c = 0; c < problem.num_constraints(); ++c) {
-    problem.mutable_constraint(c).UpdateTerms(q);
-  }
-  const VariableLayout layout(problem);
-  std::vector<const StencilFunction*> functions;
-  for (int c = 0; c < problem.num_constraints(); ++c) {
-    functions.push_back(&problem.constraint(c));
-  }
-  const StackedJacobian jacobian(functions, layout, 1);
-  const Reachability reachability;
-  const AdmmConstraints rows(problem, jacobian, reachability);
-  NormalMatrix normal(jacobian, layout);
-  SparseCholesky cholesky;
-  SolverOptions options;
-  options.proximal_weight = 0.3;
-  PhaseTimes times;
-  QStepSolver solver(problem, layout, options, &times);
-  solver.Bind(&jacobian, &rows, &normal, &cholesky);
-  std::vector<double> rho(problem.num_constraints());
-  for (size_t c = 0; c < rho.size(); ++c) rho[c] = 0.5 + 0.7 * c;
-  std::vector<double> u(rows.num_rows());
-  for (double& x : u) x = 0.2 * noise(rng);
-  // Some rows must be violated (else only f is checked).
-  PointEvaluation at;
-  solver.Evaluate(q, true, rho, u, &at);
-  double violated = 0.0;
-  for (const double e : at.residual) violated += e * e;
-  ASSERT_GT(violated, 1e-4);
-  const double h = 1e-6;
-  std::vector<double> x(layout.num_variables());
-  layout.Gather(q, x.data());
-  PointEvaluation plus, minus;
-  Trajectory shifted = q;
-  for (int i = 0; i < layout.num_variables(); ++i) {
-    std::vector<double> y = x;
-    y[i] = x[i] + h;
-    layout.Scatter(y.data(), &shifted);
-    solver.Evaluate(shifted, false, rho, u, &plus);
-    y[i] = x[i] - h;
-    layout.Scatter(y.data(), &shifted);
-    solver.Evaluate(shifted, false, rho, u, &minus);
-    const double numeric = (plus.total() - minus.total()) / (2 * h);
-    EXPECT_NEAR(at.gradient[i], numeric, 1e-5 * (1.0 + std::abs(numeric)))
-        << "variable " << i;
-  }
+  return q;
 }
 
 // The structures a QStepSolver binds to, built for `problem` at q.
@@ -127,6 +83,46 @@ struct Bound {
   SparseCholesky cholesky;
   QStepSolver solver;
 };
+
+TEST(QStep, GradientMatchesCentralDifferences) {
+  Problem problem = SmallProblem();
+  const Trajectory q = Perturbed(problem, 7, 0.5);
+  SolverOptions options;
+  options.proximal_weight = 0.3;
+  Bound bound(&problem, q, options);
+  const VariableLayout& layout = bound.layout;
+  const AdmmConstraints& rows = bound.rows;
+  QStepSolver& solver = bound.solver;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.5);
+  std::vector<double> rho(problem.num_constraints());
+  for (size_t c = 0; c < rho.size(); ++c) rho[c] = 0.5 + 0.7 * c;
+  std::vector<double> u(rows.num_rows());
+  for (double& x : u) x = 0.2 * noise(rng);
+  // Some rows must be violated (else only f is checked).
+  PointEvaluation at;
+  solver.Evaluate(q, true, rho, u, &at);
+  double violated = 0.0;
+  for (const double e : at.residual) violated += e * e;
+  ASSERT_GT(violated, 1e-4);
+  const double h = 1e-6;
+  std::vector<double> x(layout.num_variables());
+  layout.Gather(q, x.data());
+  PointEvaluation plus, minus;
+  Trajectory shifted = q;
+  for (int i = 0; i < layout.num_variables(); ++i) {
+    std::vector<double> y = x;
+    y[i] = x[i] + h;
+    layout.Scatter(y.data(), &shifted);
+    solver.Evaluate(shifted, false, rho, u, &plus);
+    y[i] = x[i] - h;
+    layout.Scatter(y.data(), &shifted);
+    solver.Evaluate(shifted, false, rho, u, &minus);
+    const double numeric = (plus.total() - minus.total()) / (2 * h);
+    EXPECT_NEAR(at.gradient[i], numeric, 1e-5 * (1.0 + std::abs(numeric)))
+        << "variable " << i;
+  }
+}
 
 // With linear constraints (a keep-in box violated along x only, the travel
 // bounds weighted 0) and no objective, F is piecewise
@@ -192,11 +188,7 @@ TEST(QStep, ModelEqualsTheHessianOfFForLinearConstraints) {
 // (ObjectiveTerm::AddCurvature at the q-step's start) to the penalty part.
 TEST(QStep, ModelAddsTheObjectivesCurvatureBlocks) {
   Problem problem = SmallProblem();
-  Trajectory q = problem.StraightLine();
-  std::mt19937 rng(5);
-  std::normal_distribution<double> noise(0.0, 0.4);
-  for (double& x : q.data()) x += noise(rng);
-  problem.ApplyFixedPositions(&q);
+  const Trajectory q = Perturbed(problem, 5, 0.4);
   SolverOptions options;
   Bound bound(&problem, q, options);
   std::vector<double> rho(problem.num_constraints(), 1.5);
@@ -260,7 +252,9 @@ TEST(QStep, RunKeepsToTheEvaluationBudget) {
       if (result.termination == QStepTermination::kEvaluationBudget) ++total;
     }
     EXPECT_GT(total, 0);  // 50 steps do not fit in 4 evaluations
-    if (memory > 0) EXPECT_GT(bound.solver.quasi_newton().num_stored(), 0);
+    if (memory > 0) {
+      EXPECT_GT(bound.solver.quasi_newton().num_stored(), 0);
+    }
   }
 }
 
