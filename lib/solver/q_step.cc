@@ -239,6 +239,12 @@ double QStepSolver::GradientTolerance() const {
 
 QStepResult QStepSolver::Run(std::span<const double> rho,
                              std::span<const double> u, Trajectory* q) {
+  return Run(rho, u, q, QStepLimits{options_.max_inner_iterations, 0.0});
+}
+
+QStepResult QStepSolver::Run(std::span<const double> rho,
+                             std::span<const double> u, Trajectory* q,
+                             const QStepLimits& limits) {
   QStepResult result;
   lambda_ = std::min(lambda_, kMaxStartDamping);
   // The point part of the evaluation is reused when q is where the last
@@ -257,10 +263,15 @@ QStepResult QStepSolver::Run(std::span<const double> rho,
     return result;
   }
   result.initial_gradient_ratio = Norm(current_.gradient) / GradientTolerance();
-  for (int it = 0; it < options_.max_inner_iterations; ++it) {
+  const auto tolerance = [&] {
+    return limits.gradient_tolerance > 0.0 ? limits.gradient_tolerance
+                                           : GradientTolerance();
+  };
+  bool within = false;
+  for (int it = 0; it < limits.max_iterations; ++it) {
     result.gradient_norm = Norm(current_.gradient);
-    if (result.gradient_norm <= GradientTolerance()) {
-      result.stationary = true;
+    if (result.gradient_norm <= tolerance()) {
+      within = true;
       break;
     }
     if (!Step(rho, u, q, &result)) break;
@@ -272,10 +283,16 @@ QStepResult QStepSolver::Run(std::span<const double> rho,
   // sigma (x - x_k) is left out, or a q-step that moved (the proximal term
   // balancing the objective's pull) would look stationary.  A step that
   // found no decrease at all (stalled at x_k) still counts.
-  const bool stalled_at_start = result.stationary && result.iterations == 0;
+  // result.stationary is set by Step only: no decrease possible.  The
+  // caller's looser tolerance never marks a point stationary by itself.
+  const bool no_decrease = result.stationary;
+  const bool own_test = limits.gradient_tolerance <= 0.0;
+  const bool stalled_at_start =
+      result.iterations == 0 && (no_decrease || (within && own_test));
   result.gradient_norm = LagrangianGradientNorm(*q);
   result.stationary =
       stalled_at_start || result.gradient_norm <= GradientTolerance();
+  result.tolerance_met = no_decrease || result.gradient_norm <= tolerance();
   return result;
 }
 

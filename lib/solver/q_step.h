@@ -52,6 +52,17 @@ struct QStepResult {
   // stationarity) and the tolerance it is held to.
   double initial_gradient_ratio = 0.0;  // |grad F| / tolerance
   std::string message;
+  // The gradient was within the caller's tolerance (QStepLimits) at the end,
+  // or no decrease was possible.
+  bool tolerance_met = false;
+};
+
+// What one Run() may spend and when it may stop: at most max_iterations
+// accepted steps, ending once |grad F| <= gradient_tolerance.  A
+// gradient_tolerance <= 0 means the options' stationarity test.
+struct QStepLimits {
+  int max_iterations = 0;
+  double gradient_tolerance = 0.0;
 };
 
 // The structure (Jacobian, normal matrix, factorisation) belongs to the
@@ -70,6 +81,9 @@ class QStepSolver {
   // options.max_inner_iterations accepted steps; u: the scaled duals.
   QStepResult Run(std::span<const double> rho, std::span<const double> u,
                   Trajectory* q);
+  // The same within `limits`.
+  QStepResult Run(std::span<const double> rho, std::span<const double> u,
+                  Trajectory* q, const QStepLimits& limits);
 
   // Evaluates F at q (derivatives too when asked).
   void Evaluate(const Trajectory& q, bool derivatives,
