@@ -32,6 +32,9 @@ enum class SolverStatus {
   kNumericalFailure,  // non-finite values; the last finite iterate is kept
   kInvalidInput,      // options or problem failed validation
   kMemoryLimit,       // EstimateMemory() exceeds max_memory_bytes; nothing done
+  // The iterates left the problem's scale (see divergence_factor); the
+  // returned trajectory is the best iterate seen, not the last.
+  kDiverged,
 };
 const char* ToString(SolverStatus status);
 
@@ -47,11 +50,28 @@ struct IterationSummary {
   const Trajectory* trajectory = nullptr;  // the current iterate
 };
 
+// The outer method (docs/algorithm.md).
+enum class SolverMethod {
+  // The paper's generalised ADMM: one inexact q-step (at most
+  // max_inner_iterations Levenberg-Marquardt steps) per iteration, a
+  // proximal term, rho raised or lowered by rho_tau.
+  kAdmm,
+  // A safeguarded augmented Lagrangian (ALGENCAN's rules): each outer
+  // iteration minimises the augmented Lagrangian to a tolerance that
+  // shrinks with the outer iteration, multipliers are projected onto a
+  // bounded box, and a constraint's penalty only grows, when its
+  // infeasibility did not fall by infeasibility_decrease.  max_iterations
+  // then counts outer iterations.
+  kAugmentedLagrangian,
+};
+const char* ToString(SolverMethod method);
+
 enum class CallbackResult { kContinue, kStop };
 using IterationCallback =
     std::function<CallbackResult(const IterationSummary& summary)>;
 
 struct SolverOptions {
+  SolverMethod method = SolverMethod::kAdmm;
   // Outer (ADMM) iterations and limits.
   int max_iterations = 500;
   double time_limit_seconds = std::numeric_limits<double>::infinity();
@@ -127,6 +147,36 @@ struct SolverOptions {
   bool polish = true;
   double polish_margin = 1e-5;  // metres (units of D)
   int max_polish_iterations = 30;
+
+  // Safeguarded augmented Lagrangian (method = kAugmentedLagrangian; see
+  // docs/algorithm.md, "Safeguarded augmented Lagrangian").  Units: the
+  // objective is scaled by s_f = 1 / |grad f(x_0)|_inf (IPOPT's
+  // gradient-based scaling, made exact), lengths by L, the agents' mean
+  // travel bound, so none of these depends on the problem's units.
+  //   rho_0 = initial_penalty_factor / L^2 (scaled objective)
+  //   inner tolerance eps_k = max(eps_final, initial_inner_tolerance *
+  //           inner_tolerance_shrink^(k-1)) (scaled gradient, inf-norm 1
+  //           at the start), eps_final from the dual tolerances
+  //   a constraint's rho *= penalty_growth when its infeasibility exceeds
+  //           its tolerance and infeasibility_decrease times its last value
+  //   multipliers clipped to +-multiplier_bound (scaled objective / L)
+  // Each outer iteration takes at most max_outer_inner_iterations
+  // Levenberg-Marquardt steps.
+  double initial_penalty_factor = 10.0;
+  double initial_inner_tolerance = 1e-1;
+  double inner_tolerance_shrink = 0.1;
+  double penalty_growth = 10.0;
+  double infeasibility_decrease = 0.5;
+  double multiplier_bound = 1e8;
+  int max_outer_inner_iterations = 200;
+
+  // Divergence: the solve ends kDiverged when the verifier's worst
+  // violation exceeds divergence_factor times the larger of the initial
+  // guess's worst violation and L (the agents' mean travel bound) for
+  // divergence_iterations consecutive iterations; the best iterate seen
+  // is returned.  0 disables.
+  double divergence_factor = 10.0;
+  int divergence_iterations = 5;
 
   // Presolve (docs/algorithm.md): before iterating, each union constraint
   // (meeting, waypoint) drops the members (steps, segments) that no
@@ -207,6 +257,9 @@ struct SolverSummary {
   double polish_max_displacement = 0.0;  // metres, largest position move
 
   int inner_iterations = 0;       // accepted Levenberg-Marquardt steps in total
+  // The returned trajectory is an earlier verified-feasible iterate with a
+  // lower objective than the last one (its iteration), or -1.
+  int best_feasible_iteration = -1;
   bool acceptable_level = false;  // converged at the acceptable level
   std::string warm_start;         // "used", "ignored: ..." or "" (cold start)
   int initial_detours = 0;        // runs rerouted by the initial repair

@@ -44,6 +44,16 @@ const std::vector<Field>& Fields() {
       {"polish", &SolverOptions::polish},
       {"polish_margin", &SolverOptions::polish_margin},
       {"max_polish_iterations", &SolverOptions::max_polish_iterations},
+      {"initial_penalty_factor", &SolverOptions::initial_penalty_factor},
+      {"initial_inner_tolerance", &SolverOptions::initial_inner_tolerance},
+      {"inner_tolerance_shrink", &SolverOptions::inner_tolerance_shrink},
+      {"penalty_growth", &SolverOptions::penalty_growth},
+      {"infeasibility_decrease", &SolverOptions::infeasibility_decrease},
+      {"multiplier_bound", &SolverOptions::multiplier_bound},
+      {"max_outer_inner_iterations",
+       &SolverOptions::max_outer_inner_iterations},
+      {"divergence_factor", &SolverOptions::divergence_factor},
+      {"divergence_iterations", &SolverOptions::divergence_iterations},
       {"presolve", &SolverOptions::presolve},
       {"detect_infeasibility", &SolverOptions::detect_infeasibility},
       {"infeasibility_window", &SolverOptions::infeasibility_window},
@@ -62,7 +72,18 @@ void ReadSolverOptions(const YamlField& solver, SolverOptions* options) {
   solver.ExpectMap();
   std::vector<std::string> names;
   for (const Field& f : Fields()) names.push_back(f.name);
+  names.push_back("method");
   solver.CheckKeys(names);
+  if (const YamlField method = solver["method"]; method.exists()) {
+    const std::string name = method.String();
+    if (name == ToString(SolverMethod::kAdmm)) {
+      options->method = SolverMethod::kAdmm;
+    } else if (name == ToString(SolverMethod::kAugmentedLagrangian)) {
+      options->method = SolverMethod::kAugmentedLagrangian;
+    } else {
+      method.Fail("expected admm or augmented_lagrangian, got '" + name + "'");
+    }
+  }
   for (const Field& f : Fields()) {
     const YamlField value = solver[f.name];
     if (!value.exists()) continue;

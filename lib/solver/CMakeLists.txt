@@ -2,15 +2,18 @@
 # CHOLMOD is linked PRIVATE to vigil by the top-level CMakeLists.txt.
 target_sources(vigil PRIVATE
   admm.cc
+  admm_safeguarded.cc
   admm_constraints.cc
   infeasibility_detector.cc
   initial_repair.cc
+  iterate_guard.cc
   normal_matrix.cc
   penalty.cc
   polish.cc
   q_step.cc
   reachability.cc
   residuals.cc
+  safeguarded_penalty.cc
   solver_options.cc
   solver_summary.cc
   sparse_cholesky.cc

@@ -18,6 +18,14 @@ constexpr int kPolishRetryInterval = 5;
 // Gauss-Newton curvature (path energy: about 2 per coordinate).
 constexpr double kCurvatureRho = 1.0;
 
+SolverOptions InnerOptions(const SolverOptions& options) {
+  SolverOptions inner = options;
+  if (options.method == SolverMethod::kAugmentedLagrangian) {
+    inner.proximal_weight = 0.0;
+  }
+  return inner;
+}
+
 double ObjectiveAt(const Problem& problem, const Trajectory& q,
                    const SolverOptions& options) {
   EvaluateOptions evaluate;
@@ -34,6 +42,7 @@ double ObjectiveAt(const Problem& problem, const Trajectory& q,
 Admm::Admm(const SolverOptions& options, Problem* problem,
            Trajectory* trajectory, SolverSummary* summary, SolverState* state)
     : options_(options),
+      inner_options_(InnerOptions(options)),
       problem_(*problem),
       q_(*trajectory),
       summary_(*summary),
@@ -41,9 +50,11 @@ Admm::Admm(const SolverOptions& options, Problem* problem,
       start_(std::chrono::steady_clock::now()),
       num_constraints_(problem->num_constraints()),
       layout_(*problem),
-      q_step_(*problem, layout_, options, &times_),
+      q_step_(*problem, layout_, inner_options_, &times_),
       detector_(options.infeasibility_window, options.infeasibility_threshold,
-                options.adaptive_rho, options.max_rho) {}
+                options.adaptive_rho, options.max_rho),
+      guard_(options.divergence_factor, options.divergence_iterations,
+             options.feasibility_tolerance) {}
 
 double Admm::Seconds() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() -
@@ -90,19 +101,34 @@ void Admm::ExpandToStackedRows(std::vector<double>* z,
 // energy, curvature ~2 per coordinate) needs a rho on its own scale.
 double Admm::StartingRho() {
   if (starting_rho_ > 0.0) return starting_rho_;
-  double sum = 0.0;
-  int count = 0;
-  for (int a = 0; a < problem_.num_agents(); ++a) {
-    const double v = problem_.max_step(a);
-    if (std::isfinite(v) && v > 0.0) sum += v, ++count;
-  }
-  const double length = count > 0 ? sum / count : 1.0;
+  const double length = LengthScale();
   const double rho = std::max(options_.initial_rho / (length * length),
                               kCurvatureRho * ObjectiveCurvatureScale());
   starting_rho_ = std::isfinite(rho)
                       ? std::clamp(rho, options_.min_rho, options_.max_rho)
                       : options_.initial_rho;
   return starting_rho_;
+}
+
+// L: the agents' mean travel bound (1 when unbounded).
+double Admm::LengthScale() const {
+  double sum = 0.0;
+  int count = 0;
+  for (int a = 0; a < problem_.num_agents(); ++a) {
+    const double v = problem_.max_step(a);
+    if (std::isfinite(v) && v > 0.0) sum += v, ++count;
+  }
+  return count > 0 ? sum / count : 1.0;
+}
+
+// offsets[c] = first ADMM row of constraint c, offsets[C] = all rows.
+std::vector<int> Admm::RowOffsets() const {
+  std::vector<int> offsets(num_constraints_ + 1, 0);
+  for (int c = 0; c < num_constraints_; ++c) {
+    offsets[c] = rows_->row_begin(c);
+  }
+  offsets[num_constraints_] = constraint_rows();
+  return offsets;
 }
 
 // The mean diagonal entry of J_r^T J_r at q_, J_r the Jacobian of the
@@ -283,9 +309,14 @@ void Admm::Run() {
     reachability_ = Reachability(problem_, options_.feasibility_tolerance);
   }
   RefreshTerms();
+  if (options_.method == SolverMethod::kAugmentedLagrangian) {
+    StartSafeguarded();
+  }
   InitializeDuals();
   last_finite_ = q_;
   summary_.initial_objective = ObjectiveAt(problem_, q_, options_);
+  guard_.Start(q_, summary_.initial_objective, Verify(problem_, q_).worst,
+               LengthScale());
   if (!Presolve()) return;
   if (layout_.num_variables() == 0) {
     report_ = Verify(problem_, q_);
@@ -299,8 +330,12 @@ void Admm::Run() {
     *options_.log << "iter   objective     primal       dual         rho"
                      "          violation    inner  time(s)\n";
   }
+  const bool safeguarded =
+      options_.method == SolverMethod::kAugmentedLagrangian;
   for (int k = 1; k <= options_.max_iterations; ++k) {
-    if (Iterate(k) == Next::kStop) return;
+    if ((safeguarded ? IterateSafeguarded(k) : Iterate(k)) == Next::kStop) {
+      return;
+    }
   }
   // Not converged, but the plan can still be made feasible: the status
   // stays kMaxIterations, the summary says whether polishing succeeded.
@@ -351,11 +386,15 @@ Admm::Next Admm::Iterate(int k) {
   report_ = Verify(problem_, q_);
   if (report_.worst <= options_.feasibility_tolerance) polish_failed_ = false;
   RecordIteration(k);
+  if (Diverged(k)) return Next::kStop;
   if (CheckConvergence(step) == Next::kStop) return Next::kStop;
+  // A verified-feasible iterate proves the problem feasible: the
+  // detector's verdict is then overruled.
   if (options_.detect_infeasibility && num_constraints_ > 0 &&
       detector_.Record(*rows_, q_step_.current().stacked,
                        layout_.num_variables(), u_, rho_) &&
-      report_.worst > options_.feasibility_tolerance) {
+      report_.worst > options_.feasibility_tolerance &&
+      !guard_.has_feasible()) {
     Finish(SolverStatus::kInfeasible,
            "the duals of the constraints listed grow linearly while the "
            "primal residual stalls");
@@ -394,20 +433,30 @@ Admm::Next Admm::CheckConvergence(const QStepResult& step) {
   const bool acceptable = options_.acceptable_iterations > 0 &&
                           acceptable_count_ >= options_.acceptable_iterations;
   if (!strict && !acceptable) return Next::kContinue;
+  return AcceptOrPolish(
+      strict, strict ? "residuals and stationarity within tolerance"
+                     : "residuals within " +
+                           std::to_string(options_.acceptable_residual_factor) +
+                           " x tolerance for " +
+                           std::to_string(options_.acceptable_iterations) +
+                           " iterations (acceptable level)");
+}
+
+// The residual tests hold (strictly or at the acceptable level): the solve
+// ends when the verifier accepts the iterate, polished if need be.
+Admm::Next Admm::AcceptOrPolish(bool strict, const std::string& level) {
   summary_.acceptable_level = !strict;
-  const std::string level =
-      strict ? "residuals and stationarity within tolerance"
-             : "residuals within " +
-                   std::to_string(options_.acceptable_residual_factor) +
-                   " x tolerance for " +
-                   std::to_string(options_.acceptable_iterations) +
-                   " iterations (acceptable level)";
   if (report_.worst <= options_.feasibility_tolerance) {
     Finish(SolverStatus::kConverged, level + "; verifier within tolerance");
     return Next::kStop;
   }
+  // An outer iteration of the augmented Lagrangian is a full inner solve:
+  // polishing may be retried after each.
+  const int retry = options_.method == SolverMethod::kAugmentedLagrangian
+                        ? 1
+                        : kPolishRetryInterval;
   if (!options_.polish ||
-      summary_.iterations - last_polish_iteration_ < kPolishRetryInterval) {
+      summary_.iterations - last_polish_iteration_ < retry) {
     return Next::kContinue;
   }
   if (!TryPolish()) {
@@ -475,9 +524,55 @@ bool Admm::CallbacksAskToStop(int k) {
   return stop;
 }
 
+// Records iterate k; true (the solve ended kDiverged) when the iterates
+// left the problem's scale.
+bool Admm::Diverged(int k) {
+  if (!guard_.Record(k, q_, q_step_.current().objective, report_.worst)) {
+    return false;
+  }
+  char line[160];
+  std::snprintf(line, sizeof(line),
+                "diverged: worst violation above %.3g m for %d iterations "
+                "(%.3g m now)",
+                guard_.bound(), options_.divergence_iterations, report_.worst);
+  Finish(SolverStatus::kDiverged, line);
+  return true;
+}
+
+// The returned trajectory: after divergence the best iterate seen (the
+// best feasible one, else the least violated); otherwise the best feasible
+// iterate seen when it beats the last one (or the last is infeasible).
+void Admm::ReturnBestIterate(SolverStatus status) {
+  if (status == SolverStatus::kDiverged) {
+    q_ = guard_.has_feasible() ? guard_.best_feasible()
+                               : guard_.least_violated();
+    if (guard_.has_feasible()) {
+      summary_.best_feasible_iteration = guard_.best_feasible_iteration();
+    }
+    return;
+  }
+  if (!guard_.has_feasible()) return;
+  const bool feasible =
+      Verify(problem_, q_).worst <= options_.feasibility_tolerance;
+  if (feasible &&
+      ObjectiveAt(problem_, q_, options_) <= guard_.best_feasible_objective()) {
+    return;
+  }
+  q_ = guard_.best_feasible();
+  summary_.best_feasible_iteration = guard_.best_feasible_iteration();
+}
+
 void Admm::Finish(SolverStatus status, const std::string& message) {
+  if (status != SolverStatus::kInvalidInput &&
+      status != SolverStatus::kMemoryLimit) {
+    ReturnBestIterate(status);
+  }
   summary_.status = status;
   summary_.message = message;
+  if (summary_.best_feasible_iteration >= 0) {
+    summary_.message += "; returned the best feasible iterate (iteration " +
+                        std::to_string(summary_.best_feasible_iteration) + ")";
+  }
   if (status != SolverStatus::kConverged) summary_.acceptable_level = false;
   if (!summary_.warm_start.empty() && summary_.warm_start != "used") {
     summary_.message += "; warm start " + summary_.warm_start;

@@ -10,6 +10,7 @@
 
 #include "solver/admm_constraints.h"
 #include "solver/infeasibility_detector.h"
+#include "solver/iterate_guard.h"
 #include "solver/normal_matrix.h"
 #include "solver/phase_timer.h"
 #include "solver/q_step.h"
@@ -43,6 +44,16 @@ class Admm {
   Next Iterate(int k);
   bool TryPolish();
   Next CheckConvergence(const QStepResult& step);
+  Next AcceptOrPolish(bool strict, const std::string& level);
+  bool Diverged(int k);
+  void ReturnBestIterate(SolverStatus status);
+  double LengthScale() const;
+  std::vector<int> RowOffsets() const;
+  // The safeguarded augmented Lagrangian (admm_safeguarded.cc).
+  void StartSafeguarded();
+  Next IterateSafeguarded(int k);
+  Next CheckSafeguardedConvergence(const QStepResult& step);
+  double FinalGradientTolerance() const;
   void RecordIteration(int k);
   bool CallbacksAskToStop(int k);
   void Finish(SolverStatus status, const std::string& message);
@@ -54,6 +65,9 @@ class Admm {
   int constraint_rows() const;
 
   const SolverOptions& options_;
+  // The options the q-step sees: the augmented Lagrangian runs it without
+  // the proximal term.
+  const SolverOptions inner_options_;
   Problem& problem_;
   Trajectory& q_;
   SolverSummary& summary_;
@@ -79,6 +93,15 @@ class Admm {
   bool finished_ = false;
   double starting_rho_ = 0.0;   // computed once, at the first call
   bool polish_failed_ = false;  // and infeasible since
+  IterateGuard guard_;
+  // Safeguarded augmented Lagrangian: |grad f(x_0)|_inf (the objective's
+  // scale, 1 / s_f per length), L, and V_c of the last outer iteration.
+  double gradient_scale_ = 1.0;
+  double length_scale_ = 1.0;
+  std::vector<double> previous_infeasibility_;
+  // The residual tolerances with their absolute parts on the scaled
+  // problem: primal x L, dual x G_0.
+  SolverOptions scaled_tolerances_;
 };
 
 }  // namespace vigil::internal

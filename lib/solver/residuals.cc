@@ -85,7 +85,10 @@ void ResidualMeter::Compute(
 }
 
 bool ResidualMeter::Converged(double scale) const {
-  if (dual_ > scale * dual_tolerance_) return false;
+  return dual_ <= scale * dual_tolerance_ && PrimalConverged(scale);
+}
+
+bool ResidualMeter::PrimalConverged(double scale) const {
   for (const ConstraintResidual& c : constraints_) {
     if (c.primal > scale * c.primal_tolerance) return false;
   }

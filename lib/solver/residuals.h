@@ -38,6 +38,8 @@ class ResidualMeter {
   // not loosen the others') and the total dual residual within tolerance.
   // With `scale`, every tolerance is multiplied by it.
   bool Converged(double scale = 1.0) const;
+  // Every constraint's primal residual within its tolerance (times scale).
+  bool PrimalConverged(double scale = 1.0) const;
   const std::vector<ConstraintResidual>& constraints() const {
     return constraints_;
   }

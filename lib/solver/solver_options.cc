@@ -47,8 +47,20 @@ const char* ToString(SolverStatus status) {
       return "INVALID_INPUT";
     case SolverStatus::kMemoryLimit:
       return "MEMORY_LIMIT";
+    case SolverStatus::kDiverged:
+      return "DIVERGED";
   }
   return "UNKNOWN";
+}
+
+const char* ToString(SolverMethod method) {
+  switch (method) {
+    case SolverMethod::kAdmm:
+      return "admm";
+    case SolverMethod::kAugmentedLagrangian:
+      return "augmented_lagrangian";
+  }
+  return "unknown";
 }
 
 std::string SolverOptions::Validate() const {
@@ -96,6 +108,31 @@ std::string SolverOptions::Validate() const {
             "must be finite and >= 1");
   c.Require(acceptable_iterations >= 0, "acceptable_iterations",
             acceptable_iterations, "must be >= 0");
+  c.Require(method == SolverMethod::kAdmm ||
+                method == SolverMethod::kAugmentedLagrangian,
+            "method", static_cast<int>(method), "unknown method");
+  c.Require(Positive(initial_penalty_factor), "initial_penalty_factor",
+            initial_penalty_factor, "must be finite and > 0");
+  c.Require(Positive(initial_inner_tolerance), "initial_inner_tolerance",
+            initial_inner_tolerance, "must be finite and > 0");
+  c.Require(Positive(inner_tolerance_shrink) && inner_tolerance_shrink <= 1.0,
+            "inner_tolerance_shrink", inner_tolerance_shrink,
+            "must lie in (0, 1]");
+  c.Require(std::isfinite(penalty_growth) && penalty_growth > 1.0,
+            "penalty_growth", penalty_growth, "must be finite and > 1");
+  c.Require(Positive(infeasibility_decrease) && infeasibility_decrease < 1.0,
+            "infeasibility_decrease", infeasibility_decrease,
+            "must lie in (0, 1)");
+  c.Require(Positive(multiplier_bound), "multiplier_bound", multiplier_bound,
+            "must be finite and > 0");
+  c.Require(max_outer_inner_iterations >= 1, "max_outer_inner_iterations",
+            max_outer_inner_iterations, "must be >= 1");
+  c.Require(NonNegative(divergence_factor) &&
+                (divergence_factor == 0.0 || divergence_factor > 1.0),
+            "divergence_factor", divergence_factor,
+            "must be 0 (off) or finite and > 1");
+  c.Require(divergence_iterations >= 1, "divergence_iterations",
+            divergence_iterations, "must be >= 1");
   c.Require(NonNegative(polish_margin), "polish_margin", polish_margin,
             "must be finite and >= 0");
   c.Require(max_polish_iterations >= 1, "max_polish_iterations",

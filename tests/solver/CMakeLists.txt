@@ -1,8 +1,10 @@
 vigil_add_test(solver_unit_test sparse_assembly_test.cc reachability_test.cc
                initial_repair_test.cc
-               q_step_test.cc)
+               q_step_test.cc safeguarded_penalty_test.cc)
 vigil_add_test(solver_behaviour_test solver_behaviour_test.cc
                infeasibility_test.cc)
+vigil_add_test(solver_outer_test outer_invariance_test.cc
+               outer_cases_test.cc)
 vigil_add_test(solver_paper_test paper_experiments_test.cc)
 vigil_add_test(solver_scaling_test scaling_test.cc)
 vigil_add_test(solver_quality_test quality_guard_test.cc)

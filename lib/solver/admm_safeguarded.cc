@@ -1,0 +1,160 @@
+// The safeguarded augmented Lagrangian outer loop (method =
+// kAugmentedLagrangian): the Admm class's structure, q-step, projections,
+// residuals, polishing and detector with ALGENCAN's outer rules
+// (docs/algorithm.md, "Safeguarded augmented Lagrangian").
+#include <algorithm>
+#include <cmath>
+
+#include "solver/admm.h"
+#include "solver/safeguarded_penalty.h"
+
+namespace vigil::internal {
+namespace {
+
+// The detector's window in outer iterations: each outer iteration is a
+// full inner solve, and a stalled constraint's rho grows tenfold per
+// iteration, so a few iterations show what 50 ADMM iterations do.
+constexpr int kOuterDetectorWindow = 4;
+// Consecutive outer iterations at the acceptable level.
+constexpr int kOuterAcceptableIterations = 3;
+
+double InfinityNorm(std::span<const double> v) {
+  double m = 0.0;
+  for (const double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+}  // namespace
+
+// Scales from the initial guess: L and the objective's gradient scale
+// G_0 = |grad f(x_0)|_inf (1 / L when the objective is flat there), so
+// that the penalties, tolerances and multiplier bound are unit-free:
+// s_f = 1 / (G_0 L) makes the scaled objective change by O(1) over a move
+// of L.  A penalty rho_s on the scaled problem is rho = rho_s / s_f here.
+void Admm::StartSafeguarded() {
+  length_scale_ = LengthScale();
+  PointEvaluation start;
+  const std::vector<double> rho(num_constraints_, 1.0);
+  const std::vector<double> u(constraint_rows(), 0.0);
+  q_step_.Evaluate(q_, true, rho, u, &start);
+  const double g = InfinityNorm(start.objective_gradient);
+  gradient_scale_ = std::isfinite(g) && g > 0.0 ? g : 1.0 / length_scale_;
+  const double per_scaled = gradient_scale_ * length_scale_;  // 1 / s_f
+  const double rho_0 = options_.initial_penalty_factor /
+                       (length_scale_ * length_scale_) * per_scaled;
+  starting_rho_ = std::clamp(rho_0, options_.min_rho * per_scaled,
+                             options_.max_rho * per_scaled);
+  detector_ = InfeasibilityDetector(
+      std::min(options_.infeasibility_window, kOuterDetectorWindow),
+      options_.infeasibility_threshold, true, options_.max_rho * per_scaled);
+  previous_infeasibility_.clear();
+  scaled_tolerances_ = options_;
+  scaled_tolerances_.callbacks.clear();
+  scaled_tolerances_.primal_tolerance_abs *= length_scale_;
+  scaled_tolerances_.dual_tolerance_abs *= gradient_scale_;
+}
+
+// eps_final = dual_tolerance_abs sqrt(n) G_0 + dual_tolerance_rel
+// max(|grad f|, |grad P|) at the current point: the q-step's test with its
+// absolute part on the scaled gradient.
+double Admm::FinalGradientTolerance() const {
+  const PointEvaluation& current = q_step_.current();
+  return options_.dual_tolerance_abs *
+             std::sqrt(static_cast<double>(layout_.num_variables())) *
+             gradient_scale_ +
+         options_.dual_tolerance_rel * std::max(current.objective_gradient_norm,
+                                                current.penalty_gradient_norm);
+}
+
+Admm::Next Admm::IterateSafeguarded(int k) {
+  const double n = static_cast<double>(layout_.num_variables());
+  const double initial =
+      options_.initial_inner_tolerance * gradient_scale_ * std::sqrt(n);
+  QStepLimits limits;
+  limits.max_iterations = options_.max_outer_inner_iterations;
+  limits.gradient_tolerance = InnerTolerance(
+      k, initial, options_.inner_tolerance_shrink,
+      q_step_.current().objective_gradient_norm > 0.0
+          ? FinalGradientTolerance()
+          : options_.dual_tolerance_abs * std::sqrt(n) * gradient_scale_);
+  const QStepResult step = q_step_.Run(rho_, u_, &q_, limits);
+  summary_.inner_iterations += step.iterations;
+  summary_.iterations = k;
+  if (step.numerical_failure || !AllFinite(q_.data())) {
+    q_ = last_finite_;
+    Finish(SolverStatus::kNumericalFailure,
+           step.message.empty() ? "non-finite iterate" : step.message);
+    return Next::kStop;
+  }
+  last_finite_ = q_;
+  UpdateDuals();  // u = w + u - P(w + u): the first-order multiplier update
+  const std::vector<int> offsets = RowOffsets();
+  SafeguardMultipliers(offsets, rho_,
+                       options_.multiplier_bound * gradient_scale_, u_);
+  residuals_.Compute(*rows_, q_step_.current().stacked,
+                     q_step_.current().admm_values, layout_.num_variables(), z_,
+                     z_prev_, u_, rho_, scaled_tolerances_);
+  report_ = Verify(problem_, q_);
+  RecordIteration(k);
+  if (Diverged(k)) return Next::kStop;
+  if (CheckSafeguardedConvergence(step) == Next::kStop) return Next::kStop;
+  if (options_.detect_infeasibility && num_constraints_ > 0 &&
+      detector_.Record(*rows_, q_step_.current().stacked,
+                       layout_.num_variables(), u_, rho_) &&
+      report_.worst > options_.feasibility_tolerance &&
+      !guard_.has_feasible()) {
+    Finish(SolverStatus::kInfeasible,
+           "the constraints listed stay violated while their penalties grow "
+           "and their multipliers' pulls cancel");
+    return Next::kStop;
+  }
+  if (CallbacksAskToStop(k)) {
+    Finish(SolverStatus::kUserStop, "a callback asked to stop");
+    return Next::kStop;
+  }
+  if (Seconds() >= options_.time_limit_seconds) {
+    Finish(SolverStatus::kTimeLimit, "reached time_limit_seconds");
+    return Next::kStop;
+  }
+  PenaltyGrowthRule rule;
+  rule.growth = options_.penalty_growth;
+  rule.decrease = options_.infeasibility_decrease;
+  rule.max_rho = options_.max_rho * gradient_scale_ * length_scale_;
+  rule.feasibility_tolerance = options_.feasibility_tolerance;
+  GrowPenalties(rule, residuals_.constraints(), ConstraintViolations(), offsets,
+                &previous_infeasibility_, &rho_, &u_);
+  RefreshTerms();
+  return Next::kContinue;
+}
+
+// Converged: every constraint's infeasibility V_c within its tolerance and
+// the augmented Lagrangian's gradient (the Lagrangian's, at the updated
+// multipliers) within eps_final; or both within acceptable_residual_factor
+// times that for kOuterAcceptableIterations outer iterations.
+Admm::Next Admm::CheckSafeguardedConvergence(const QStepResult& step) {
+  const double tolerance = FinalGradientTolerance();
+  // No decrease at all from the inner solve's start (the q-step's damping
+  // range exhausted): a minimum of F at a kink of the penalty (a union's
+  // distance is flat inside its set), where |grad F| does not vanish.
+  const bool stalled = step.iterations == 0 && step.tolerance_met;
+  const bool strict = residuals_.PrimalConverged() &&
+                      (stalled || step.gradient_norm <= tolerance);
+  const double factor = options_.acceptable_residual_factor;
+  acceptable_count_ =
+      residuals_.PrimalConverged(factor) &&
+              (stalled || step.gradient_norm <= factor * tolerance)
+          ? acceptable_count_ + 1
+          : 0;
+  const bool acceptable =
+      options_.acceptable_iterations > 0 &&
+      acceptable_count_ >=
+          std::min(options_.acceptable_iterations, kOuterAcceptableIterations);
+  if (!strict && !acceptable) return Next::kContinue;
+  return AcceptOrPolish(
+      strict, strict ? "infeasibility and stationarity within tolerance"
+                     : "infeasibility and stationarity within " +
+                           std::to_string(factor) +
+                           " x tolerance (acceptable level)");
+}
+
+}  // namespace vigil::internal

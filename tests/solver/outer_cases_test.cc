@@ -1,0 +1,86 @@
+// Scenarios a new user wrote from the documentation on which the solver
+// once misbehaved (copies in tests/solver/cases): two feasible ones called
+// INFEASIBLE (each with a witness plan proving feasibility) and a zero
+// waypoint radius with a zero meeting distance that diverged.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "vigil/vigil.h"
+
+namespace vigil {
+namespace {
+
+std::string CasePath(const std::string& file) {
+  return std::string(VIGIL_SOURCE_DIR) + "/tests/solver/cases/" + file;
+}
+
+SolverSummary SolveCase(const std::string& name, const SolverOptions& options,
+                        Trajectory* q) {
+  Scenario s = LoadScenario(CasePath(name + ".yaml"));
+  *q = s.problem.StraightLine();
+  SolverSummary summary;
+  Solve(options, &s.problem, q, &summary);
+  return summary;
+}
+
+class WitnessedCase : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(WitnessedCase, TheWitnessIsFeasible) {
+  Scenario s = LoadScenario(CasePath(std::string(GetParam()) + ".yaml"));
+  const Plan witness =
+      ReadPlan(CasePath(std::string(GetParam()) + ".witness.json"));
+  EXPECT_LE(Verify(s.problem, witness.trajectory).worst, 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, WitnessedCase,
+                         ::testing::Values("three-d-separation",
+                                           "separation-free-end"));
+
+class FeasibleCase : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FeasibleCase, ConvergesWithDefaultOptions) {
+  Scenario s = LoadScenario(CasePath(std::string(GetParam()) + ".yaml"));
+  Trajectory q;
+  const SolverSummary summary = SolveCase(GetParam(), s.solver, &q);
+  EXPECT_EQ(summary.status, SolverStatus::kConverged) << summary.message;
+  EXPECT_LE(Verify(s.problem, q).worst, 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, FeasibleCase,
+                         ::testing::Values("three-d-separation",
+                                           "separation-free-end",
+                                           "zero-radius-distance"));
+
+// Whatever the method, a long ADMM run of the zero-radius case never
+// returns an iterate that left the problem: it ends kDiverged with the
+// best iterate, or returns a plan no worse than the best feasible seen.
+TEST(ZeroRadiusCase, AdmmNeverReturnsADivergentIterate) {
+  Scenario s = LoadScenario(CasePath("zero-radius-distance.yaml"));
+  SolverOptions options = s.solver;
+  options.method = SolverMethod::kAdmm;
+  options.max_iterations = 3000;
+  double best_feasible = std::numeric_limits<double>::infinity();
+  options.callbacks.push_back([&](const IterationSummary& it) {
+    if (it.worst_violation <= options.feasibility_tolerance) {
+      best_feasible = std::min(best_feasible, it.objective);
+    }
+    return CallbackResult::kContinue;
+  });
+  Trajectory q = s.problem.StraightLine();
+  SolverSummary summary;
+  Solve(options, &s.problem, &q, &summary);
+  const double violation = Verify(s.problem, q).worst;
+  if (std::isfinite(best_feasible)) {
+    EXPECT_LE(violation, 1e-6) << ToString(summary.status);
+    EXPECT_LE(summary.final_objective, best_feasible + 1e-12);
+  } else {
+    EXPECT_LE(violation, 10.0 * 0.5) << ToString(summary.status);
+  }
+}
+
+}  // namespace
+}  // namespace vigil
