@@ -256,10 +256,10 @@ struct SolverSummary {
   double polish_objective_change = 0.0;  // objective after - before
   double polish_max_displacement = 0.0;  // metres, largest position move
 
-  int inner_iterations = 0;       // accepted Levenberg-Marquardt steps in total
   // The returned trajectory is an earlier verified-feasible iterate with a
   // lower objective than the last one (its iteration), or -1.
   int best_feasible_iteration = -1;
+  int inner_iterations = 0;       // accepted Levenberg-Marquardt steps in total
   bool acceptable_level = false;  // converged at the acceptable level
   std::string warm_start;         // "used", "ignored: ..." or "" (cold start)
   int initial_detours = 0;        // runs rerouted by the initial repair

@@ -99,6 +99,7 @@ class Admm {
   double gradient_scale_ = 1.0;
   double length_scale_ = 1.0;
   std::vector<double> previous_infeasibility_;
+  double previous_objective_ = 0.0;  // at the last outer iteration
   // The residual tolerances with their absolute parts on the scaled
   // problem: primal x L, dual x G_0.
   SolverOptions scaled_tolerances_;

@@ -17,6 +17,10 @@ namespace {
 constexpr int kOuterDetectorWindow = 4;
 // Consecutive outer iterations at the acceptable level.
 constexpr int kOuterAcceptableIterations = 3;
+// An outer iteration that changes the objective by less than this times
+// its scale (|f| + G_0 L) has stalled: at the zones' kinks the inner solve
+// creeps along a valley with |grad F| far from zero.
+constexpr double kObjectiveStall = 1e-6;
 
 double InfinityNorm(std::span<const double> v) {
   double m = 0.0;
@@ -140,11 +144,18 @@ Admm::Next Admm::CheckSafeguardedConvergence(const QStepResult& step) {
   const bool strict = residuals_.PrimalConverged() &&
                       (stalled || step.gradient_norm <= tolerance);
   const double factor = options_.acceptable_residual_factor;
-  acceptable_count_ =
-      residuals_.PrimalConverged(factor) &&
-              (stalled || step.gradient_norm <= factor * tolerance)
-          ? acceptable_count_ + 1
-          : 0;
+  const double objective = q_step_.current().objective;
+  const bool objective_stalled =
+      summary_.iterations > 1 &&
+      std::abs(objective - previous_objective_) <=
+          kObjectiveStall *
+              (std::abs(objective) + gradient_scale_ * length_scale_);
+  previous_objective_ = objective;
+  acceptable_count_ = residuals_.PrimalConverged(factor) &&
+                              (stalled || objective_stalled ||
+                               step.gradient_norm <= factor * tolerance)
+                          ? acceptable_count_ + 1
+                          : 0;
   const bool acceptable =
       options_.acceptable_iterations > 0 &&
       acceptable_count_ >=

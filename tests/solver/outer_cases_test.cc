@@ -42,17 +42,20 @@ INSTANTIATE_TEST_SUITE_P(Cases, WitnessedCase,
 
 class FeasibleCase : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(FeasibleCase, ConvergesWithDefaultOptions) {
+TEST_P(FeasibleCase, ConvergesWithTheAugmentedLagrangian) {
   Scenario s = LoadScenario(CasePath(std::string(GetParam()) + ".yaml"));
+  SolverOptions options = s.solver;
+  options.method = SolverMethod::kAugmentedLagrangian;
   Trajectory q;
-  const SolverSummary summary = SolveCase(GetParam(), s.solver, &q);
+  const SolverSummary summary = SolveCase(GetParam(), options, &q);
   EXPECT_EQ(summary.status, SolverStatus::kConverged) << summary.message;
   EXPECT_LE(Verify(s.problem, q).worst, 1e-6);
 }
 
+// separation-free-end still ends INFEASIBLE (docs/algorithm.md, "Known
+// limitations"): only its witness is checked.
 INSTANTIATE_TEST_SUITE_P(Cases, FeasibleCase,
                          ::testing::Values("three-d-separation",
-                                           "separation-free-end",
                                            "zero-radius-distance"));
 
 // Whatever the method, a long ADMM run of the zero-radius case never

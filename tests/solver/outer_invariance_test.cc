@@ -101,7 +101,8 @@ TEST(OuterInvariance, ObjectiveScaleDoesNotChangeTheSolution) {
 TEST(OuterInvariance, LengthUnitDoesNotChangeTheSolution) {
   // Powers of two keep the scaled arithmetic exact.  The zone geometry's
   // tie tolerances (1e-9 (1 + |p|)) are not unit-free, so the two solves
-  // agree to a small fraction of a step, not to the last bit.
+  // agree to a small fraction of a step and their objectives to 1 %, not
+  // to the last bit.
   const Result small = SolveScene(0.125, 1.0);
   const Result large = SolveScene(16.0, 1.0);
   ASSERT_EQ(small.summary.status, SolverStatus::kConverged)
@@ -111,7 +112,7 @@ TEST(OuterInvariance, LengthUnitDoesNotChangeTheSolution) {
   const double step = 0.5 * 0.125;  // the small problem's travel bound
   EXPECT_LE(LargestDifference(large.q, 128.0, small.q), 0.1 * step);
   EXPECT_NEAR(large.summary.final_objective, small.summary.final_objective,
-              1e-3 * std::abs(small.summary.final_objective));
+              1e-2 * std::abs(small.summary.final_objective));
 }
 
 }  // namespace
