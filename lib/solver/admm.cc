@@ -388,24 +388,9 @@ Admm::Next Admm::Iterate(int k) {
   RecordIteration(k);
   if (Diverged(k)) return Next::kStop;
   if (CheckConvergence(step) == Next::kStop) return Next::kStop;
-  // A verified-feasible iterate proves the problem feasible: the
-  // detector's verdict is then overruled.
-  if (options_.detect_infeasibility && num_constraints_ > 0 &&
-      detector_.Record(*rows_, q_step_.current().stacked,
-                       layout_.num_variables(), u_, rho_) &&
-      report_.worst > options_.feasibility_tolerance &&
-      !guard_.has_feasible()) {
-    Finish(SolverStatus::kInfeasible,
-           "the duals of the constraints listed grow linearly while the "
-           "primal residual stalls");
-    return Next::kStop;
-  }
-  if (CallbacksAskToStop(k)) {
-    Finish(SolverStatus::kUserStop, "a callback asked to stop");
-    return Next::kStop;
-  }
-  if (Seconds() >= options_.time_limit_seconds) {
-    Finish(SolverStatus::kTimeLimit, "reached time_limit_seconds");
+  if (CheckStops(k,
+                 "the duals of the constraints listed grow linearly while the "
+                 "primal residual stalls") == Next::kStop) {
     return Next::kStop;
   }
   if (k % options_.rho_update_interval == 0) {
@@ -417,6 +402,29 @@ Admm::Next Admm::Iterate(int k) {
         &rho_, &u_, &previous_primal_, k);
   }
   RefreshTerms();
+  return Next::kContinue;
+}
+
+// After iteration k was verified and recorded: the infeasibility verdict
+// (a verified-feasible iterate proves the problem feasible and overrules
+// it), the callbacks and the time limit.
+Admm::Next Admm::CheckStops(int k, const char* infeasible_message) {
+  if (options_.detect_infeasibility && num_constraints_ > 0 &&
+      detector_.Record(*rows_, q_step_.current().stacked,
+                       layout_.num_variables(), u_, rho_) &&
+      report_.worst > options_.feasibility_tolerance &&
+      !guard_.has_feasible()) {
+    Finish(SolverStatus::kInfeasible, infeasible_message);
+    return Next::kStop;
+  }
+  if (CallbacksAskToStop(k)) {
+    Finish(SolverStatus::kUserStop, "a callback asked to stop");
+    return Next::kStop;
+  }
+  if (Seconds() >= options_.time_limit_seconds) {
+    Finish(SolverStatus::kTimeLimit, "reached time_limit_seconds");
+    return Next::kStop;
+  }
   return Next::kContinue;
 }
 

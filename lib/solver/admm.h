@@ -45,6 +45,7 @@ class Admm {
   bool TryPolish();
   Next CheckConvergence(const QStepResult& step);
   Next AcceptOrPolish(bool strict, const std::string& level);
+  Next CheckStops(int k, const char* infeasible_message);
   bool Diverged(int k);
   void ReturnBestIterate(SolverStatus status);
   double LengthScale() const;

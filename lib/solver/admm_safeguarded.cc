@@ -102,22 +102,9 @@ Admm::Next Admm::IterateSafeguarded(int k) {
   RecordIteration(k);
   if (Diverged(k)) return Next::kStop;
   if (CheckSafeguardedConvergence(step) == Next::kStop) return Next::kStop;
-  if (options_.detect_infeasibility && num_constraints_ > 0 &&
-      detector_.Record(*rows_, q_step_.current().stacked,
-                       layout_.num_variables(), u_, rho_) &&
-      report_.worst > options_.feasibility_tolerance &&
-      !guard_.has_feasible()) {
-    Finish(SolverStatus::kInfeasible,
-           "the constraints listed stay violated while their penalties grow "
-           "and their multipliers' pulls cancel");
-    return Next::kStop;
-  }
-  if (CallbacksAskToStop(k)) {
-    Finish(SolverStatus::kUserStop, "a callback asked to stop");
-    return Next::kStop;
-  }
-  if (Seconds() >= options_.time_limit_seconds) {
-    Finish(SolverStatus::kTimeLimit, "reached time_limit_seconds");
+  if (CheckStops(k,
+                 "the constraints listed stay violated while their penalties "
+                 "grow and their multipliers' pulls cancel") == Next::kStop) {
     return Next::kStop;
   }
   PenaltyGrowthRule rule;

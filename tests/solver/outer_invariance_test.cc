@@ -8,19 +8,13 @@
 #include <memory>
 #include <string>
 
+#include "acceptance/acceptance_problems.h"
 #include "vigil/vigil.h"
 
 namespace vigil {
 namespace {
 
-Agent MakeAgent(const std::string& name, Eigen::Vector2d start,
-                Eigen::Vector2d goal) {
-  Agent agent;
-  agent.name = name;
-  agent.start = start;
-  agent.goal = Eigen::VectorXd(goal);
-  return agent;
-}
+using acceptance::MakeAgent;
 
 // Three agents, a zone, a meeting and a waypoint on an information map,
 // every length multiplied by `a`, the objective by `c`.
