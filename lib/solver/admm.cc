@@ -368,8 +368,9 @@ bool Admm::Presolve() {
   return false;
 }
 
-Admm::Next Admm::Iterate(int k) {
-  const QStepResult step = q_step_.Run(rho_, u_, &q_);
+// Counts iteration k's q-step; a numerical failure ends the solve with the
+// last finite iterate.
+Admm::Next Admm::AcceptStep(int k, const QStepResult& step) {
   summary_.inner_iterations += step.iterations;
   summary_.iterations = k;
   if (step.numerical_failure || !AllFinite(q_.data())) {
@@ -379,6 +380,12 @@ Admm::Next Admm::Iterate(int k) {
     return Next::kStop;
   }
   last_finite_ = q_;
+  return Next::kContinue;
+}
+
+Admm::Next Admm::Iterate(int k) {
+  const QStepResult step = q_step_.Run(rho_, u_, &q_);
+  if (AcceptStep(k, step) == Next::kStop) return Next::kStop;
   UpdateDuals();
   residuals_.Compute(*rows_, q_step_.current().stacked,
                      q_step_.current().admm_values, layout_.num_variables(), z_,

@@ -46,6 +46,7 @@ class Admm {
   Next CheckConvergence(const QStepResult& step);
   Next AcceptOrPolish(bool strict, const std::string& level);
   Next CheckStops(int k, const char* infeasible_message);
+  Next AcceptStep(int k, const QStepResult& step);
   bool Diverged(int k);
   void ReturnBestIterate(SolverStatus status);
   double LengthScale() const;

@@ -82,15 +82,7 @@ Admm::Next Admm::IterateSafeguarded(int k) {
           ? FinalGradientTolerance()
           : options_.dual_tolerance_abs * std::sqrt(n) * gradient_scale_);
   const QStepResult step = q_step_.Run(rho_, u_, &q_, limits);
-  summary_.inner_iterations += step.iterations;
-  summary_.iterations = k;
-  if (step.numerical_failure || !AllFinite(q_.data())) {
-    q_ = last_finite_;
-    Finish(SolverStatus::kNumericalFailure,
-           step.message.empty() ? "non-finite iterate" : step.message);
-    return Next::kStop;
-  }
-  last_finite_ = q_;
+  if (AcceptStep(k, step) == Next::kStop) return Next::kStop;
   UpdateDuals();  // u = w + u - P(w + u): the first-order multiplier update
   const std::vector<int> offsets = RowOffsets();
   SafeguardMultipliers(offsets, rho_,
