@@ -2,9 +2,11 @@
 # CHOLMOD is linked PRIVATE to vigil by the top-level CMakeLists.txt.
 target_sources(vigil PRIVATE
   admm.cc
+  admm_safeguarded.cc
   admm_constraints.cc
   infeasibility_detector.cc
   initial_repair.cc
+  iterate_guard.cc
   levenberg_marquardt_damping.cc
   normal_matrix.cc
   penalty.cc
@@ -13,6 +15,7 @@ target_sources(vigil PRIVATE
   quasi_newton_correction.cc
   reachability.cc
   residuals.cc
+  safeguarded_penalty.cc
   solver_options.cc
   solver_summary.cc
   sparse_cholesky.cc

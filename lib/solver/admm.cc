@@ -19,6 +19,14 @@ constexpr int kPolishRetryInterval = 5;
 // Gauss-Newton curvature (path energy: about 2 per coordinate).
 constexpr double kCurvatureRho = 1.0;
 
+SolverOptions InnerOptions(const SolverOptions& options) {
+  SolverOptions inner = options;
+  if (options.method == SolverMethod::kAugmentedLagrangian) {
+    inner.proximal_weight = 0.0;
+  }
+  return inner;
+}
+
 double ObjectiveAt(const Problem& problem, const Trajectory& q,
                    const SolverOptions& options) {
   EvaluateOptions evaluate;
@@ -35,6 +43,7 @@ double ObjectiveAt(const Problem& problem, const Trajectory& q,
 Admm::Admm(const SolverOptions& options, Problem* problem,
            Trajectory* trajectory, SolverSummary* summary, SolverState* state)
     : options_(options),
+      inner_options_(InnerOptions(options)),
       problem_(*problem),
       q_(*trajectory),
       summary_(*summary),
@@ -43,9 +52,11 @@ Admm::Admm(const SolverOptions& options, Problem* problem,
       stop_(start_, options.time_limit_seconds, options.stop_flag),
       num_constraints_(problem->num_constraints()),
       layout_(*problem),
-      q_step_(*problem, layout_, options, &times_),
+      q_step_(*problem, layout_, inner_options_, &times_),
       detector_(options.infeasibility_window, options.infeasibility_threshold,
-                options.adaptive_rho, options.max_rho) {
+                options.adaptive_rho, options.max_rho),
+      guard_(options.divergence_factor, options.divergence_iterations,
+             options.feasibility_tolerance) {
   q_step_.SetStopCondition(&stop_);
 }
 
@@ -94,19 +105,34 @@ void Admm::ExpandToStackedRows(std::vector<double>* z,
 // energy, curvature ~2 per coordinate) needs a rho on its own scale.
 double Admm::StartingRho() {
   if (starting_rho_ > 0.0) return starting_rho_;
-  double sum = 0.0;
-  int count = 0;
-  for (int a = 0; a < problem_.num_agents(); ++a) {
-    const double v = problem_.max_step(a);
-    if (std::isfinite(v) && v > 0.0) sum += v, ++count;
-  }
-  const double length = count > 0 ? sum / count : 1.0;
+  const double length = LengthScale();
   const double rho = std::max(options_.initial_rho / (length * length),
                               kCurvatureRho * ObjectiveCurvatureScale());
   starting_rho_ = std::isfinite(rho)
                       ? std::clamp(rho, options_.min_rho, options_.max_rho)
                       : options_.initial_rho;
   return starting_rho_;
+}
+
+// L: the agents' mean travel bound (1 when unbounded).
+double Admm::LengthScale() const {
+  double sum = 0.0;
+  int count = 0;
+  for (int a = 0; a < problem_.num_agents(); ++a) {
+    const double v = problem_.max_step(a);
+    if (std::isfinite(v) && v > 0.0) sum += v, ++count;
+  }
+  return count > 0 ? sum / count : 1.0;
+}
+
+// offsets[c] = first ADMM row of constraint c, offsets[C] = all rows.
+std::vector<int> Admm::RowOffsets() const {
+  std::vector<int> offsets(num_constraints_ + 1, 0);
+  for (int c = 0; c < num_constraints_; ++c) {
+    offsets[c] = rows_->row_begin(c);
+  }
+  offsets[num_constraints_] = constraint_rows();
+  return offsets;
 }
 
 // The mean diagonal entry of J_r^T J_r at q_, J_r the Jacobian of the
@@ -291,6 +317,9 @@ void Admm::Run() {
     reachability_ = Reachability(problem_, options_.feasibility_tolerance);
   }
   RefreshTerms();
+  if (options_.method == SolverMethod::kAugmentedLagrangian) {
+    StartSafeguarded();
+  }
   InitializeDuals();
   last_finite_ = q_;
   const auto objective_start = std::chrono::steady_clock::now();
@@ -298,6 +327,12 @@ void Admm::Run() {
   objective_seconds_ = std::chrono::duration<double>(
                            std::chrono::steady_clock::now() - objective_start)
                            .count();
+  double start_violation = 0.0;
+  {
+    ScopedTimer timer(&times_.verifier);
+    start_violation = Verify(problem_, q_).worst;
+  }
+  guard_.Start(q_, summary_.initial_objective, start_violation, LengthScale());
   if (!Presolve()) return;
   // Under a time limit the start is verified once, so that the stop
   // condition knows from the first iteration on how long ending takes.
@@ -315,8 +350,12 @@ void Admm::Run() {
                      "          violation    inner  time(s)\n";
   }
   setup.reset();
+  const bool safeguarded =
+      options_.method == SolverMethod::kAugmentedLagrangian;
   for (int k = 1; k <= options_.max_iterations; ++k) {
-    if (Iterate(k) == Next::kStop) return;
+    if ((safeguarded ? IterateSafeguarded(k) : Iterate(k)) == Next::kStop) {
+      return;
+    }
   }
   // Not converged, but the plan can still be made feasible: the status
   // stays kMaxIterations, the summary says whether polishing succeeded.
@@ -355,13 +394,13 @@ bool Admm::Presolve() {
   return false;
 }
 
-Admm::Next Admm::Iterate(int k) {
-  const QStepResult step = RunQStep();
+// Counts iteration k's q-step; a numerical failure ends the solve with the
+// last finite iterate, a stop inside the q-step with the current one.
+Admm::Next Admm::AcceptStep(int k, const QStepResult& step) {
   summary_.inner_iterations += step.iterations;
   summary_.objective_evaluations += step.objective_evaluations;
-  summary_.max_iteration_objective_evaluations =
-      std::max(summary_.max_iteration_objective_evaluations,
-               step.objective_evaluations);
+  summary_.max_iteration_objective_evaluations = std::max(
+      summary_.max_iteration_objective_evaluations, step.objective_evaluations);
   summary_.iterations = k;
   if (step.numerical_failure || !AllFinite(q_.data())) {
     q_ = last_finite_;
@@ -374,6 +413,12 @@ Admm::Next Admm::Iterate(int k) {
     FinishStopped();
     return Next::kStop;
   }
+  return Next::kContinue;
+}
+
+Admm::Next Admm::Iterate(int k) {
+  const QStepResult step = RunQStep();
+  if (AcceptStep(k, step) == Next::kStop) return Next::kStop;
   UpdateDuals();
   {
     ScopedTimer timer(&times_.residuals);
@@ -384,19 +429,11 @@ Admm::Next Admm::Iterate(int k) {
   VerifyIterate();
   if (report_.worst <= options_.feasibility_tolerance) polish_failed_ = false;
   RecordIteration(k);
+  if (Diverged(k)) return Next::kStop;
   if (CheckConvergence(step) == Next::kStop) return Next::kStop;
-  if (DualsGrowInfeasibly()) {
-    Finish(SolverStatus::kInfeasible,
-           "the duals of the constraints listed grow linearly while the "
-           "primal residual stalls");
-    return Next::kStop;
-  }
-  if (CallbacksAskToStop(k)) {
-    Finish(SolverStatus::kUserStop, "a callback asked to stop");
-    return Next::kStop;
-  }
-  if (stop_.Check() != StopReason::kNone) {
-    FinishStopped();
+  if (CheckStops(k,
+                 "the duals of the constraints listed grow linearly while the "
+                 "primal residual stalls") == Next::kStop) {
     return Next::kStop;
   }
   if (k % options_.rho_update_interval == 0) {
@@ -412,9 +449,10 @@ Admm::Next Admm::Iterate(int k) {
   return Next::kContinue;
 }
 
-QStepResult Admm::RunQStep() {
+QStepResult Admm::RunQStep(const QStepLimits* limits) {
   ScopedTimer timer(&times_.q_step);
-  return q_step_.Run(rho_, u_, &q_);
+  return limits == nullptr ? q_step_.Run(rho_, u_, &q_)
+                           : q_step_.Run(rho_, u_, &q_, *limits);
 }
 
 // Verifies q_ into report_.  Ending the solve takes one more verification
@@ -431,13 +469,15 @@ void Admm::VerifyIterate() {
 }
 
 // The infeasibility detector's verdict on this iteration's duals, when the
-// verifier also sees a violation.
+// verifier also sees a violation and no verified-feasible iterate has been
+// seen (one proves the problem feasible and overrules it).
 bool Admm::DualsGrowInfeasibly() {
   if (!options_.detect_infeasibility || num_constraints_ == 0) return false;
   ScopedTimer timer(&times_.penalty);
   return detector_.Record(*rows_, q_step_.current().stacked,
                           layout_.num_variables(), u_, rho_) &&
-         report_.worst > options_.feasibility_tolerance;
+         report_.worst > options_.feasibility_tolerance &&
+         !guard_.has_feasible();
 }
 
 // Ends the solve with the current iterate when the stop condition fired.
@@ -445,6 +485,24 @@ void Admm::FinishStopped() {
   Finish(stop_.reason() == StopReason::kUserStop ? SolverStatus::kUserStop
                                                  : SolverStatus::kTimeLimit,
          stop_.message());
+}
+
+// After iteration k was verified and recorded: the infeasibility verdict,
+// the callbacks and the stop condition (time limit, signals).
+Admm::Next Admm::CheckStops(int k, const char* infeasible_message) {
+  if (DualsGrowInfeasibly()) {
+    Finish(SolverStatus::kInfeasible, infeasible_message);
+    return Next::kStop;
+  }
+  if (CallbacksAskToStop(k)) {
+    Finish(SolverStatus::kUserStop, "a callback asked to stop");
+    return Next::kStop;
+  }
+  if (stop_.Check() != StopReason::kNone) {
+    FinishStopped();
+    return Next::kStop;
+  }
+  return Next::kContinue;
 }
 
 Admm::Next Admm::CheckConvergence(const QStepResult& step) {
@@ -460,20 +518,30 @@ Admm::Next Admm::CheckConvergence(const QStepResult& step) {
   const bool acceptable = options_.acceptable_iterations > 0 &&
                           acceptable_count_ >= options_.acceptable_iterations;
   if (!strict && !acceptable) return Next::kContinue;
+  return AcceptOrPolish(
+      strict, strict ? "residuals and stationarity within tolerance"
+                     : "residuals within " +
+                           std::to_string(options_.acceptable_residual_factor) +
+                           " x tolerance for " +
+                           std::to_string(options_.acceptable_iterations) +
+                           " iterations (acceptable level)");
+}
+
+// The residual tests hold (strictly or at the acceptable level): the solve
+// ends when the verifier accepts the iterate, polished if need be.
+Admm::Next Admm::AcceptOrPolish(bool strict, const std::string& level) {
   summary_.acceptable_level = !strict;
-  const std::string level =
-      strict ? "residuals and stationarity within tolerance"
-             : "residuals within " +
-                   std::to_string(options_.acceptable_residual_factor) +
-                   " x tolerance for " +
-                   std::to_string(options_.acceptable_iterations) +
-                   " iterations (acceptable level)";
   if (report_.worst <= options_.feasibility_tolerance) {
     Finish(SolverStatus::kConverged, level + "; verifier within tolerance");
     return Next::kStop;
   }
+  // An outer iteration of the augmented Lagrangian is a full inner solve:
+  // polishing may be retried after each.
+  const int retry = options_.method == SolverMethod::kAugmentedLagrangian
+                        ? 1
+                        : kPolishRetryInterval;
   if (!options_.polish ||
-      summary_.iterations - last_polish_iteration_ < kPolishRetryInterval) {
+      summary_.iterations - last_polish_iteration_ < retry) {
     return Next::kContinue;
   }
   if (!TryPolish()) {
@@ -544,10 +612,56 @@ bool Admm::CallbacksAskToStop(int k) {
   return stop;
 }
 
+// Records iterate k; true (the solve ended kDiverged) when the iterates
+// left the problem's scale.
+bool Admm::Diverged(int k) {
+  if (!guard_.Record(k, q_, q_step_.current().objective, report_.worst)) {
+    return false;
+  }
+  char line[160];
+  std::snprintf(line, sizeof(line),
+                "diverged: worst violation above %.3g m for %d iterations "
+                "(%.3g m now)",
+                guard_.bound(), options_.divergence_iterations, report_.worst);
+  Finish(SolverStatus::kDiverged, line);
+  return true;
+}
+
+// The returned trajectory: after divergence the best iterate seen (the
+// best feasible one, else the least violated); otherwise the best feasible
+// iterate seen when it beats the last one (or the last is infeasible).
+void Admm::ReturnBestIterate(SolverStatus status) {
+  if (status == SolverStatus::kDiverged) {
+    q_ = guard_.has_feasible() ? guard_.best_feasible()
+                               : guard_.least_violated();
+    if (guard_.has_feasible()) {
+      summary_.best_feasible_iteration = guard_.best_feasible_iteration();
+    }
+    return;
+  }
+  if (!guard_.has_feasible()) return;
+  const bool feasible =
+      Verify(problem_, q_).worst <= options_.feasibility_tolerance;
+  if (feasible &&
+      ObjectiveAt(problem_, q_, options_) <= guard_.best_feasible_objective()) {
+    return;
+  }
+  q_ = guard_.best_feasible();
+  summary_.best_feasible_iteration = guard_.best_feasible_iteration();
+}
+
 void Admm::Finish(SolverStatus status, const std::string& message) {
   ScopedTimer timer(&times_.finish);
+  if (status != SolverStatus::kInvalidInput &&
+      status != SolverStatus::kMemoryLimit) {
+    ReturnBestIterate(status);
+  }
   summary_.status = status;
   summary_.message = message;
+  if (summary_.best_feasible_iteration >= 0) {
+    summary_.message += "; returned the best feasible iterate (iteration " +
+                        std::to_string(summary_.best_feasible_iteration) + ")";
+  }
   if (status != SolverStatus::kConverged) summary_.acceptable_level = false;
   if (!summary_.warm_start.empty() && summary_.warm_start != "used") {
     summary_.message += "; warm start " + summary_.warm_start;

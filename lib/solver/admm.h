@@ -10,6 +10,7 @@
 
 #include "solver/admm_constraints.h"
 #include "solver/infeasibility_detector.h"
+#include "solver/iterate_guard.h"
 #include "solver/normal_matrix.h"
 #include "solver/phase_timer.h"
 #include "solver/q_step.h"
@@ -45,12 +46,25 @@ class Admm {
   void ExpandToStackedRows(std::vector<double>* z,
                            std::vector<double>* u) const;
   Next Iterate(int k);
-  QStepResult RunQStep();
+  // The q-step under its clock; limits null: the options' own.
+  QStepResult RunQStep(const QStepLimits* limits = nullptr);
   void VerifyIterate();
   bool DualsGrowInfeasibly();
   void FinishStopped();
   bool TryPolish();
   Next CheckConvergence(const QStepResult& step);
+  Next AcceptOrPolish(bool strict, const std::string& level);
+  Next CheckStops(int k, const char* infeasible_message);
+  Next AcceptStep(int k, const QStepResult& step);
+  bool Diverged(int k);
+  void ReturnBestIterate(SolverStatus status);
+  double LengthScale() const;
+  std::vector<int> RowOffsets() const;
+  // The safeguarded augmented Lagrangian (admm_safeguarded.cc).
+  void StartSafeguarded();
+  Next IterateSafeguarded(int k);
+  Next CheckSafeguardedConvergence(const QStepResult& step);
+  double FinalGradientTolerance() const;
   void RecordIteration(int k);
   bool CallbacksAskToStop(int k);
   void Finish(SolverStatus status, const std::string& message);
@@ -62,6 +76,9 @@ class Admm {
   int constraint_rows() const;
 
   const SolverOptions& options_;
+  // The options the q-step sees: the augmented Lagrangian runs it without
+  // the proximal term.
+  const SolverOptions inner_options_;
   Problem& problem_;
   Trajectory& q_;
   SolverSummary& summary_;
@@ -82,7 +99,7 @@ class Admm {
   std::vector<double> z_, z_prev_, u_, rho_, target_, previous_primal_;
   std::vector<double> violations_;  // verifier, per constraint
   Trajectory last_finite_;
-  std::vector<double> verified_;  // the positions report_ was measured on
+  std::vector<double> verified_;    // the positions report_ was measured on
   double objective_seconds_ = 0.0;  // one objective evaluation, measured
   VerificationReport report_;
   int last_polish_iteration_ = -1000000;
@@ -90,6 +107,16 @@ class Admm {
   bool finished_ = false;
   double starting_rho_ = 0.0;   // computed once, at the first call
   bool polish_failed_ = false;  // and infeasible since
+  IterateGuard guard_;
+  // Safeguarded augmented Lagrangian: |grad f(x_0)|_inf (the objective's
+  // scale, 1 / s_f per length), L, and V_c of the last outer iteration.
+  double gradient_scale_ = 1.0;
+  double length_scale_ = 1.0;
+  std::vector<double> previous_infeasibility_;
+  double previous_objective_ = 0.0;  // at the last outer iteration
+  // The residual tolerances with their absolute parts on the scaled
+  // problem: primal x L, dual x G_0.
+  SolverOptions scaled_tolerances_;
 };
 
 }  // namespace vigil::internal

@@ -294,6 +294,12 @@ bool QStepSolver::BuildModel(std::span<const double> rho,
 
 QStepResult QStepSolver::Run(std::span<const double> rho,
                              std::span<const double> u, Trajectory* q) {
+  return Run(rho, u, q, QStepLimits{options_.max_inner_iterations, 0.0});
+}
+
+QStepResult QStepSolver::Run(std::span<const double> rho,
+                             std::span<const double> u, Trajectory* q,
+                             const QStepLimits& limits) {
   QStepResult result;
   if (StopRequested()) {
     result.termination = QStepTermination::kStopped;
@@ -306,14 +312,14 @@ QStepResult QStepSolver::Run(std::span<const double> rho,
     // A stop before the start was evaluated leaves current_ stale: the
     // q-step ends without marking it.
     result.stopped = *failed == QStepTermination::kStopped;
-    if (!result.stopped) Finish(*q, &result);
+    if (!result.stopped) Finish(*q, limits, &result);
     return result;
   }
   result.initial_gradient_ratio = Norm(current_.gradient) / GradientTolerance();
   result.termination = QStepTermination::kIterationLimit;
-  for (int it = 0; it < options_.max_inner_iterations; ++it) {
+  for (int it = 0; it < limits.max_iterations; ++it) {
     result.gradient_norm = Norm(current_.gradient);
-    if (result.gradient_norm <= GradientTolerance()) {
+    if (result.gradient_norm <= Tolerance(limits)) {
       result.termination = QStepTermination::kStationary;
       break;
     }
@@ -327,8 +333,13 @@ QStepResult QStepSolver::Run(std::span<const double> rho,
     }
     ++result.iterations;
   }
-  Finish(*q, &result);
+  Finish(*q, limits, &result);
   return result;
+}
+
+double QStepSolver::Tolerance(const QStepLimits& limits) const {
+  return limits.gradient_tolerance > 0.0 ? limits.gradient_tolerance
+                                         : GradientTolerance();
 }
 
 // Stationarity of the Lagrangian, not of F: the proximal term's gradient
@@ -351,7 +362,8 @@ std::string QStepSolver::FailureMessage(QStepTermination termination) const {
   }
 }
 
-void QStepSolver::Finish(const Trajectory& q, QStepResult* result) {
+void QStepSolver::Finish(const Trajectory& q, const QStepLimits& limits,
+                         QStepResult* result) {
   MarkCurrent(q);
   result->stopped = result->termination == QStepTermination::kStopped;
   result->numerical_failure = IsNumericalFailure(result->termination);
@@ -359,13 +371,18 @@ void QStepSolver::Finish(const Trajectory& q, QStepResult* result) {
     result->message = FailureMessage(result->termination);
     return;
   }
+  // The caller's looser tolerance never marks a point stationary by itself.
+  const bool no_decrease = result->termination == QStepTermination::kNoDecrease;
+  const bool within_own_test =
+      result->termination == QStepTermination::kStationary &&
+      limits.gradient_tolerance <= 0.0;
   const bool stalled_at_start =
-      result->iterations == 0 &&
-      (result->termination == QStepTermination::kStationary ||
-       result->termination == QStepTermination::kNoDecrease);
+      result->iterations == 0 && (no_decrease || within_own_test);
   result->gradient_norm = LagrangianGradientNorm(q);
   result->stationary =
       stalled_at_start || result->gradient_norm <= GradientTolerance();
+  result->tolerance_met =
+      no_decrease || result->gradient_norm <= Tolerance(limits);
 }
 
 // |grad F - sigma (x - x_k)| at q, the current point.

@@ -77,6 +77,17 @@ struct QStepResult {
   // stationarity) and the tolerance it is held to.
   double initial_gradient_ratio = 0.0;  // |grad F| / tolerance
   std::string message;
+  // The gradient was within the caller's tolerance (QStepLimits) at the end,
+  // or no decrease was possible.
+  bool tolerance_met = false;
+};
+
+// What one Run() may spend and when it may stop: at most max_iterations
+// accepted steps, ending once |grad F| <= gradient_tolerance.  A
+// gradient_tolerance <= 0 means the options' stationarity test.
+struct QStepLimits {
+  int max_iterations = 0;
+  double gradient_tolerance = 0.0;
 };
 
 // The structure (Jacobian, normal matrix, factorisation) belongs to the
@@ -95,6 +106,9 @@ class QStepSolver {
   // options.max_inner_iterations accepted steps; u: the scaled duals.
   QStepResult Run(std::span<const double> rho, std::span<const double> u,
                   Trajectory* q);
+  // The same within `limits`.
+  QStepResult Run(std::span<const double> rho, std::span<const double> u,
+                  Trajectory* q, const QStepLimits& limits);
 
   // Evaluates F at q with its curvature and assembles the first step's
   // undamped model into the bound NormalMatrix, as Run() does; false when
@@ -143,7 +157,10 @@ class QStepSolver {
     return options_.max_inner_evaluations == 0 ||
            result.objective_evaluations < options_.max_inner_evaluations;
   }
-  void Finish(const Trajectory& q, QStepResult* result);
+  void Finish(const Trajectory& q, const QStepLimits& limits,
+              QStepResult* result);
+  // The gradient tolerance of one Run(): the caller's, else the options'.
+  double Tolerance(const QStepLimits& limits) const;
   std::string FailureMessage(QStepTermination termination) const;
   double GradientTolerance() const;
   double LagrangianGradientNorm(const Trajectory& q) const;
