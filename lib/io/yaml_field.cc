@@ -148,8 +148,19 @@ void YamlField::FailAtNamedChild(const std::string& message) const {
   Fail(message);
 }
 
+// yaml-cpp gives an untagged node the tag "?" (plain) or "!" (quoted or
+// flow); anything else was written as a tag, which the format does not
+// have: `!!str 5` would otherwise be read as the number 5.
+void YamlField::RejectTag() const {
+  const std::string& tag = node_.Tag();
+  if (tag != "?" && tag != "!") {
+    Fail("tags are not part of the format, got the tag '" + tag + "'");
+  }
+}
+
 void YamlField::ExpectMap() const {
   if (!exists()) Fail("missing (expected a mapping)");
+  RejectTag();
   if (!node_.IsMap()) Fail("expected a mapping, got " + TypeName(node_));
 }
 
@@ -196,11 +207,13 @@ YamlField YamlField::Required(const char* key) const {
 
 void YamlField::ExpectSequence() const {
   if (!exists()) Fail("missing (expected a list)");
+  RejectTag();
   if (!node_.IsSequence()) Fail("expected a list, got " + TypeName(node_));
 }
 
 void YamlField::ExpectPlainScalar(const char* expected) const {
   if (!exists()) Fail(std::string("missing (expected ") + expected + ")");
+  RejectTag();
   if (!node_.IsScalar() || node_.Tag() == "!") {
     Fail(std::string("expected ") + expected + ", got " + TypeName(node_));
   }
@@ -288,6 +301,7 @@ std::string YamlField::CheckedText(bool multiline) const {
     Fail("expected a non-empty string, got " +
          (exists() ? TypeName(node_) : "nothing"));
   }
+  RejectTag();
   const std::string& text = node_.Scalar();
   if (!IsWellFormedUtf8(text)) {
     Fail("expected UTF-8 text, got malformed bytes in " + TypeName(node_));

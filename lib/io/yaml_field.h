@@ -72,6 +72,7 @@ class YamlField {
                            const std::string& what) const;
   YamlField Child(YAML::Node node, std::string path) const;
   // Fails unless the field holds an unquoted scalar; `expected` names it.
+  void RejectTag() const;
   void ExpectPlainScalar(const char* expected) const;
   std::string CheckedText(bool multiline) const;
 

@@ -111,6 +111,31 @@ std::vector<Case> TextCases() {
   };
 }
 
+// The format has no tags: a tag would change a value's type (`!!str 5` is
+// text, `!!float 5` a real), so a reader that ignored it would read another
+// value than the one written.
+std::vector<Case> TagCases() {
+  return {
+      {"StrTagOnAnInteger", With("horizon: 10", "horizon: !!str 10"),
+       "horizon"},
+      {"FloatTagOnAnInteger", With("horizon: 10", "horizon: !!float 10"),
+       "horizon"},
+      {"IntTagOnAQuotedInteger", With("horizon: 10", "horizon: !!int \"10\""),
+       "horizon"},
+      {"StrTagOnANumber", Plus("separation: !!str 0.5\n"), "separation"},
+      {"LocalTagOnANumber", Plus("separation: !x 0.5\n"), "separation"},
+      {"TagOnAPointCoordinate", With("start: [5, 0]", "start: [!!str 5, 0]"),
+       "agents[1].start[0]"},
+      {"TagOnAName", With("name: r1", "name: !!binary cjE="), "agents[0].name"},
+      {"TagOnABoolean", Plus("solver: {polish: !!str true}\n"),
+       "solver.polish"},
+      {"SetTagOnAMapping", Plus("bounds: !!set {min: [0, 0], max: [9, 9]}\n"),
+       "bounds"},
+      {"TagOnAList", With("start: [5, 0]", "start: !!seq [5, 0]"),
+       "agents[1].start"},
+  };
+}
+
 std::vector<Case> SizeCases() {
   std::string many_agents = With("horizon: 10", "horizon: 1000000");
   for (int a = 0; a < 100; ++a) {
@@ -169,6 +194,7 @@ INSTANTIATE_TEST_SUITE_P(Numbers, Hostile, ::testing::ValuesIn(NumberCases()),
                          Label);
 INSTANTIATE_TEST_SUITE_P(Text, Hostile, ::testing::ValuesIn(TextCases()),
                          Label);
+INSTANTIATE_TEST_SUITE_P(Tags, Hostile, ::testing::ValuesIn(TagCases()), Label);
 INSTANTIATE_TEST_SUITE_P(Sizes, Hostile, ::testing::ValuesIn(SizeCases()),
                          Label);
 
