@@ -82,7 +82,9 @@ std::int64_t MinimumSolveBytes(std::int64_t agents, std::int64_t horizon,
 // "1.2 GiB", "512 B".
 std::string DescribeBytes(std::int64_t bytes);
 
-// The machine's physical memory in bytes (sysconf), or 0 when unknown.
+// The memory this process may use, in bytes: the machine's physical memory
+// (sysconf), or the process's address-space or data limit (getrlimit) when
+// smaller; 0 when unknown.
 std::int64_t MachineMemoryBytes();
 
 }  // namespace vigil

@@ -5,6 +5,7 @@
 // (lib/objective/information_filter.h); keep them in step when those change.
 #include "vigil/memory_estimate.h"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -230,7 +231,17 @@ std::int64_t MachineMemoryBytes() {
   const long pages = ::sysconf(_SC_PHYS_PAGES);
   const long page = ::sysconf(_SC_PAGE_SIZE);
   if (pages <= 0 || page <= 0) return 0;
-  return static_cast<std::int64_t>(pages) * page;
+  std::int64_t bytes = static_cast<std::int64_t>(pages) * page;
+  // A process limit (ulimit -v, -d) ends a solve in bad_alloc long before
+  // the physical memory would: the smaller of the two is what there is.
+  for (const int resource : {RLIMIT_AS, RLIMIT_DATA}) {
+    rlimit limit{};
+    if (::getrlimit(resource, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+        limit.rlim_cur < static_cast<rlim_t>(bytes)) {
+      bytes = static_cast<std::int64_t>(limit.rlim_cur);
+    }
+  }
+  return bytes;
 }
 
 std::string MemoryEstimate::Describe() const {

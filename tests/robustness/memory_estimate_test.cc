@@ -135,6 +135,36 @@ TEST(MemoryEstimate, GrowsLinearlyInAgentsTimesSteps) {
   EXPECT_LT(ratio, 6.0);
 }
 
+// Under `ulimit -v` or `-d` the default memory limit is the process limit,
+// not the machine's memory, so a solve too large for it is refused before
+// it allocates instead of ending in bad_alloc.  Each limit is set in a
+// child process (it only bounds later mappings, so nothing else is hurt).
+TEST(MemoryEstimate, MachineMemoryIsCappedByTheProcessLimits) {
+  const std::int64_t machine = MachineMemoryBytes();
+  ASSERT_GT(machine, std::int64_t{1} << 28);
+  const rlim_t cap = static_cast<rlim_t>(machine / 4);
+  for (const int resource : {RLIMIT_AS, RLIMIT_DATA}) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      rlimit limit{};
+      ::getrlimit(resource, &limit);
+      if (limit.rlim_cur == RLIM_INFINITY || limit.rlim_cur > cap) {
+        limit.rlim_cur = cap;
+        if (::setrlimit(resource, &limit) != 0) ::_exit(2);
+      }
+      const std::int64_t bytes = MachineMemoryBytes();
+      ::_exit(bytes > 0 && bytes <= static_cast<std::int64_t>(limit.rlim_cur)
+                  ? 0
+                  : 1);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "resource " << resource;
+  }
+}
+
 TEST(MemoryEstimate, WithinAFactorOfThreeOfMeasuredPeakMemory) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "ASan's shadow memory and quarantine distort the RSS";
