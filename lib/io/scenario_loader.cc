@@ -524,8 +524,9 @@ void Loader::ReadMap(Problem* problem) {
       count *= internal::GridPointCount(g.min[d], g.max[d], g.spacing);
     }
     if (count > static_cast<double>(kMaxPositions)) {
-      grid.Fail("about " + std::to_string(count) + " grid points: at most " +
-                std::to_string(kMaxPositions));
+      // The count may be 1e36 or inf: say it is over, not how far.
+      grid.Fail("more than " + std::to_string(kMaxPositions) +
+                " grid points (min, max and spacing)");
     }
     CheckMemory(grid, static_cast<std::int64_t>(count));
     options.grid = g;

@@ -9,6 +9,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <string>
 #include <vector>
 
@@ -300,6 +302,30 @@ TEST(HostileInput, MemoryLimitIsCheckedFromTheSizes) {
               std::string::npos);
   }
   EXPECT_GT(MachineMemoryBytes(), 0);
+}
+
+// A grid far over the limit is refused in one short line: its point count
+// is not spelled out digit by digit.
+TEST(HostileInput, AHugeGridCountIsNotSpelledOut) {
+  for (const char* grid :
+       {"map: {grid: {min: [0, 0], max: [1e9, 1e9], spacing: 1e-9}}\n",
+        "map: {grid: {min: [0, 0], max: [1e300, 1e300], spacing: 1e-300}}\n"}) {
+    try {
+      ParseScenario(Plus(grid), "s.yaml");
+      FAIL() << grid;
+    } catch (const ScenarioError& error) {
+      const std::string message = error.what();
+      EXPECT_EQ(error.kind(), ScenarioError::Kind::kBadData);
+      EXPECT_NE(message.find(": map.grid: "), std::string::npos) << message;
+      int digits = 0, longest = 0;
+      for (const char c : message) {
+        digits = std::isdigit(static_cast<unsigned char>(c)) ? digits + 1 : 0;
+        longest = std::max(longest, digits);
+      }
+      EXPECT_LE(longest, 17) << message;
+      EXPECT_EQ(message.find("inf"), std::string::npos) << message;
+    }
+  }
 }
 
 TEST(HostileInput, MinimumSolveBytesIsBelowTheEstimate) {
