@@ -4,7 +4,10 @@
 #include <initializer_list>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "io/input_file.h"
 #include "io/printable_text.h"
@@ -431,14 +434,42 @@ std::string AuditToJson(const AuditReport& audit,
   return AuditJson(audit, agent_names).dump(1) + "\n";
 }
 
-Plan PlanFromJson(const std::string& text, const std::string& source) {
+namespace {
+
+// Parses `text`, refusing a key given twice in one object: JSON leaves its
+// meaning open and nlohmann would silently keep the last value.
+Json ParseWithoutRepeatedKeys(const std::string& text,
+                              const std::string& source) {
+  std::vector<std::set<std::string>> open_objects;
+  std::string repeated;
+  const Json::parser_callback_t check = [&](int, Json::parse_event_t event,
+                                            Json& parsed) {
+    if (event == Json::parse_event_t::object_start) open_objects.emplace_back();
+    if (event == Json::parse_event_t::object_end) open_objects.pop_back();
+    if (event == Json::parse_event_t::key && repeated.empty() &&
+        !open_objects.back().insert(parsed.get<std::string>()).second) {
+      repeated = parsed.get<std::string>();
+    }
+    return true;
+  };
   Json json;
   try {
-    json = Json::parse(text);
+    json = Json::parse(text, check);
   } catch (const Json::exception& error) {  // syntax, number overflow
     Reject(source +
            ": JSON syntax error: " + internal::Excerpt(error.what(), 200));
   }
+  if (!repeated.empty()) {
+    Reject(source + ": key '" + internal::Excerpt(repeated, 64) +
+           "' given twice in one object");
+  }
+  return json;
+}
+
+}  // namespace
+
+Plan PlanFromJson(const std::string& text, const std::string& source) {
+  const Json json = ParseWithoutRepeatedKeys(text, source);
   const Field root(json, "", &source);
   if (!json.is_object()) root.Fail("expected a JSON object");
   root.CheckKeys({"format", "scenario", "horizon", "dimension", "dt", "status",

@@ -78,6 +78,26 @@ TEST(PlanIo, UnknownFieldsAreRejected) {
   }
 }
 
+// JSON leaves a repeated key's meaning open (nlohmann keeps the last one):
+// `"agents": [], "agents": [...]` must not read as either, at any depth.
+TEST(PlanIo, KeysGivenTwiceAreRejected) {
+  for (const std::string& text :
+       {std::string("{\"format\": \"vigil-plan/1\", \"horizon\": 5, "
+                    "\"horizon\": 1, \"agents\": [{\"name\": \"a\", "
+                    "\"positions\": [[0, 0], [1, 1]]}]}"),
+        std::string("{\"format\": \"vigil-plan/1\", \"horizon\": 1, "
+                    "\"agents\": [{\"name\": \"a\", \"name\": \"b\", "
+                    "\"positions\": [[0, 0], [1, 1]]}]}")}) {
+    EXPECT_NE(PlanMessage(text).find("p.json: "), std::string::npos) << text;
+  }
+  // The same key in two objects is no repetition.
+  EXPECT_EQ(PlanMessage("{\"format\": \"vigil-plan/1\", \"horizon\": 1, "
+                        "\"agents\": [{\"name\": \"a\", \"positions\": "
+                        "[[0, 0], [1, 1]]}, {\"name\": \"b\", "
+                        "\"positions\": [[0, 1], [1, 2]]}]}"),
+            "(loaded)");
+}
+
 // Names reach terminals, SVG and CSV: a plan's names have no controls.
 TEST(PlanIo, ControlCharactersInNamesAreRejected) {
   for (const char* name : {"a\\u0001", "a\\u001b[31m", "a\\u009b2J"}) {
