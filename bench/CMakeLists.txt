@@ -1,4 +1,5 @@
 # Google Benchmark programs.
+add_subdirectory(suite)  # the solver benchmark suite; needs no Google Benchmark
 find_package(benchmark 1.7 QUIET)
 if(NOT benchmark_FOUND)
   message(STATUS "Google Benchmark not found: benchmarks are not built")

@@ -1,0 +1,25 @@
+# every kind at once
+format: vigil-scenario/1
+name: mixed-3d
+dimension: 3
+horizon: 30
+max_step: 0.6
+agents:
+  - {name: r1, start: [0.5, 0.5, 1.5], goal: [7.5, 7.5, 1.5]}
+  - {name: r2, start: [7.5, 0.5, 1.5], goal: [0.5, 7.5, 1.5]}
+  - {name: r3, start: [4, 0.5, 1.5], goal: [4, 7.5, 1.5]}
+map:
+  grid: {min: [0, 0, 0], max: [8, 8, 3], spacing: 1}
+  sigma: 1
+  fusion: joint
+  sensor_range: 3
+obstacles:
+  - {name: west, box: {min: [1.5, 3.5, -1], max: [3, 5, 4]}}
+  - {name: east, box: {min: [5, 3, -1], max: [6.5, 4.5, 4]}}
+waypoints:
+  - {name: w1, point: [4, 4, 1.5], radius: 0.3, window: [10, 20], agent: r3}
+meetings:
+  - {name: m12, agents: [r1, r2], window: [12, 18], distance: 0.3}
+  - {name: m23, agents: [r2, r3], window: [20, 25], distance: 0.5}
+bounds: {min: [0, 0, 0], max: [8, 8, 3]}
+separation: 0.25

@@ -1,0 +1,20 @@
+# two free ends, a waypoint and a meeting
+format: vigil-scenario/1
+name: free-ends-3d
+dimension: 3
+horizon: 30
+max_step: 0.6
+agents:
+  - {name: r1, start: [0.5, 0.5, 1.5], goal: [7.5, 7.5, 1.5]}
+  - {name: r2, start: [7.5, 0.5, 1.5]}
+  - {name: r3, start: [4, 0.5, 1.5]}
+map:
+  grid: {min: [0, 0, 0], max: [8, 8, 3], spacing: 1}
+  sigma: 1
+  fusion: joint
+  sensor_range: 3
+waypoints:
+  - {name: w2, point: [7, 7, 1.5], radius: 0.3, agent: r2, window: [15, 25]}
+meetings:
+  - {name: m13, agents: [r1, r3], window: [20, 26], distance: 0.4}
+separation: 0.3

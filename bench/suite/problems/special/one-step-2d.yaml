@@ -1,0 +1,19 @@
+# one-step windows for a waypoint and a meeting
+format: vigil-scenario/1
+name: one-step-2d
+dimension: 2
+horizon: 30
+max_step: 0.6
+agents:
+  - {name: r1, start: [0.5, 0.5], goal: [9.5, 9.5]}
+  - {name: r2, start: [9.5, 0.5], goal: [0.5, 9.5]}
+  - {name: r3, start: [5, 0.5], goal: [5, 9.5]}
+map:
+  grid: {min: [0, 0], max: [10, 10], spacing: 1}
+  sigma: 1
+  fusion: joint
+  sensor_range: 3
+waypoints:
+  - {name: w1, point: [3, 3], radius: 0.3, agent: r1, window: [9, 9]}
+meetings:
+  - {name: m23, agents: [r2, r3], window: [15, 15], distance: 0.5}

@@ -1,0 +1,17 @@
+# a meeting at distance 0
+format: vigil-scenario/1
+name: zero-distance-2d
+dimension: 2
+horizon: 30
+max_step: 0.6
+agents:
+  - {name: r1, start: [0.5, 0.5], goal: [9.5, 9.5]}
+  - {name: r2, start: [9.5, 0.5], goal: [0.5, 9.5]}
+  - {name: r3, start: [5, 0.5], goal: [5, 9.5]}
+map:
+  grid: {min: [0, 0], max: [10, 10], spacing: 1}
+  sigma: 1
+  fusion: joint
+  sensor_range: 3
+meetings:
+  - {name: m0, agents: [r2, r3], window: [10, 16], distance: 0}
