@@ -34,3 +34,10 @@ if(VIGIL_BUILD_TESTS AND GTest_FOUND)
   include(GoogleTest)
   gtest_discover_tests(ipopt_trajectory_nlp_test DISCOVERY_TIMEOUT 60)
 endif()
+
+# The suite's references (bench/suite/compute_references.py): IPOPT's best
+# feasible objective on one scenario.  The initial repair's route round the
+# zones is internal to the library, hence lib/ on the include path.
+add_executable(ipopt_reference ipopt_reference.cc)
+target_include_directories(ipopt_reference PRIVATE ${PROJECT_SOURCE_DIR}/lib)
+target_link_libraries(ipopt_reference PRIVATE vigil_ipopt_peer vigil_warnings)

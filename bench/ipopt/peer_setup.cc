@@ -1,5 +1,6 @@
 #include "peer_setup.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -45,10 +46,10 @@ void SetPeerIpoptOptions(double smallest_radius, double cpu_limit,
   options->SetStringValue("mu_strategy",
                           EnvString("VIGIL_IPOPT_MU_STRATEGY", "monotone"));
   // |p - p'|^2 - r^2 <= delta means |p - p'| - r <= delta / (2 r) metres.
-  // No rows (radius infinite) or a zero radius: fall back to 1 m.
+  // Linear rows are in metres; no quadratic rows (radius infinite): 1 m.
   const bool usable = smallest_radius > 0 && std::isfinite(smallest_radius);
   const double constr_viol_tol =
-      (usable ? smallest_radius : 1.0) * kPeerFeasibility;
+      (usable ? std::min(smallest_radius, 1.0) : 1.0) * kPeerFeasibility;
   options->SetNumericValue("constr_viol_tol", constr_viol_tol);
   options->SetNumericValue("acceptable_constr_viol_tol", constr_viol_tol);
   options->SetNumericValue("tol", EnvNumber("VIGIL_IPOPT_TOL", 1e-6));

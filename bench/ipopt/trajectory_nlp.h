@@ -3,22 +3,34 @@
 //
 //   variables    the free positions, in Problem::VariableIndex order
 //   objective    the sum of the problem's objective terms (value + gradient)
-//   rows         |p - p'|^2 <= r^2 for two positions p, p' (either may be
-//                fixed): travel bounds (consecutive steps of one agent) and
-//                meetings, pinned to the middle step of their window
+//   rows         smooth forms that imply each constraint (README.md):
+//                travel   |q_j - q_{j-1}|^2 <= v^2
+//                meeting  |q_{a,s} - q_{b,s}|^2 <= d^2 at one step s
+//                waypoint |q_{a,s} - w|^2 <= r^2 at one agent and step
+//                         (distance or radius 0: linear equalities)
+//                zone     per unit (segment or position) either both ends
+//                         outside one face, n . p >= b, or, for units far
+//                         from the zone, both ends outside a ball round it
+//                separation per pair and segment either both relative
+//                         positions outside one face, n . d >= s, or, for
+//                         pairs far apart, |d|^2 >= s^2 + ((v_a + v_b)/2)^2
 //   bounds       keep-in boxes (BoundsConstraint) as variable bounds
 //
-// The Hessian is left to IPOPT's limited-memory quasi-Newton update.  Other
-// constraint types (zones, waypoints, separation) have no smooth form here
-// and are refused.
+// The pinned steps, faces and forms are chosen on a guide trajectory.  The
+// Hessian is left to IPOPT's limited-memory quasi-Newton update.  Other
+// constraint types have no smooth form here and are refused.
 #ifndef VIGIL_BENCH_IPOPT_TRAJECTORY_NLP_H_
 #define VIGIL_BENCH_IPOPT_TRAJECTORY_NLP_H_
 
 #include <IpTNLP.hpp>
+#include <array>
 #include <optional>
+#include <set>
+#include <tuple>
 #include <vector>
 
 #include "stopwatch.h"
+#include "vigil/constraints.h"
 #include "vigil/problem.h"
 #include "vigil/trajectory.h"
 
@@ -40,20 +52,23 @@ class TrajectoryNlp : public Ipopt::TNLP {
   // `start` gives the initial free positions (its fixed ones are replaced
   // by the problem's).  An iterate "matches" once its objective is <=
   // match_objective and its violation <= match_violation (metres).  Each
-  // meeting is pinned to the middle step of its window or, when
-  // `meeting_guide` is given, to the step of the window where the guide's
-  // two agents are closest (earliest on ties).  Throws
+  // meeting and waypoint is pinned to the middle step of its window (a
+  // waypoint for any agent: the agent closest to it there in `start`) or,
+  // when `guide` is given, to the step (and agent) of the window where the
+  // guide is closest (earliest on ties).  Zone faces and separation forms
+  // are chosen on the guide, else on the start.  Throws
   // std::invalid_argument for a constraint type without a smooth form.
   TrajectoryNlp(const Problem& problem, const Trajectory& start,
                 double match_objective, double match_violation,
-                const Trajectory* meeting_guide = nullptr);
+                const Trajectory* guide = nullptr);
 
   // Starts the clock of IpoptIterate::time; call right before
   // IpoptApplication::OptimizeTNLP.
   void StartClock();
 
-  // Smallest radius r over the rows: a violation delta of |p - p'|^2 <= r^2
-  // is about delta / (2 r) metres, which sets constr_viol_tol.
+  // Smallest radius r over the quadratic rows: a violation delta of
+  // |p - p'|^2 <= r^2 is about delta / (2 r) metres, which sets
+  // constr_viol_tol (linear rows are in metres).
   double smallest_radius() const { return smallest_radius_; }
   int num_rows() const { return static_cast<int>(rows_.size()); }
 
@@ -62,6 +77,12 @@ class TrajectoryNlp : public Ipopt::TNLP {
   const std::optional<IpoptIterate>& first_match() const {
     return first_match_;
   }
+  // The iterate of lowest objective among those with violation <=
+  // match_violation, and its record; unset if none.
+  const std::optional<IpoptIterate>& best_feasible() const {
+    return best_feasible_;
+  }
+  const Trajectory& best_feasible_point() const { return best_point_; }
   // Set by finalize_solution.
   const Trajectory& solution() const { return solution_; }
   Ipopt::SolverReturn status() const { return status_; }
@@ -108,15 +129,37 @@ class TrajectoryNlp : public Ipopt::TNLP {
                              Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
  private:
-  // |q[a] - q[b]|^2 <= radius^2; a, b are offsets into Trajectory::data().
+  // lower <= g <= upper on the difference d = q[a] - q[b] (or q[a] -
+  // anchor when b is an anchor): g = |d|^2 when quadratic, else normal . d.
+  // a, b are offsets into Trajectory::data(), anchors into anchors_.
   struct Row {
-    size_t a, b;
-    int var_a, var_b;  // first variable index, -1 when fixed
-    double radius;
+    size_t a = 0, b = 0;
+    int var_a = -1, var_b = -1;  // first variable index, -1 when fixed
+    bool b_is_anchor = false;
+    bool quadratic = true;
+    double lower = 0.0, upper = 0.0;
+    std::array<double, 3> normal{};
+  };
+  // A row's ends: (agent, step) pairs, or an anchored point.
+  struct End {
+    int agent, step;
   };
 
-  void AddRow(int agent_a, int step_a, int agent_b, int step_b, double radius);
-  void BuildRows(const Trajectory* meeting_guide);
+  void AddRow(End a, End b, Row row);
+  void AddAnchoredRow(End a, const double* point, Row row);
+  void AddWithin(End a, End b, const double* point, double radius);
+  void BuildRows(const Trajectory& guide, bool pin_closest);
+  void AddZoneRows(const ZoneConstraint& zone, const Trajectory& guide);
+  void AddFaceRows(const ConvexZone& zone, int face, int agent,
+                   const std::vector<int>& steps);
+  void AddSeparationRows(const SeparationConstraint& separation,
+                         const Trajectory& guide);
+  void AddWaypointRows(const WaypointConstraint& waypoint,
+                       const Trajectory& guide, bool pin_closest);
+  bool FaceReachable(const Eigen::VectorXd& n, double b) const;
+  void Difference(const Row& row, const double* data, double* d) const;
+  double RowValue(const Row& row, const double* data) const;
+  double RowViolation(const Row& row, const double* data) const;
   void BuildVariableBounds();
   // Scatters x into q_ and, when x differs from the cached point, evaluates
   // the objective and its gradient there.
@@ -133,6 +176,10 @@ class TrajectoryNlp : public Ipopt::TNLP {
   std::vector<size_t> offsets_;  // variable -> index into Trajectory::data()
   std::vector<double> x_lower_, x_upper_;
   std::vector<Row> rows_;
+  std::vector<double> anchors_;  // fixed points of anchored rows
+  // Position rows already added: (constraint, agent(s), step, form).
+  std::set<std::tuple<int, int, int, int>> position_rows_;
+  int current_constraint_ = 0;
   double smallest_radius_;
   int num_jacobian_entries_ = 0;
 
@@ -147,6 +194,8 @@ class TrajectoryNlp : public Ipopt::TNLP {
   Elapsed callback_time_;  // excluded from the reported times
   std::vector<IpoptIterate> history_;
   std::optional<IpoptIterate> first_match_;
+  std::optional<IpoptIterate> best_feasible_;
+  Trajectory best_point_;
 
   Trajectory solution_;
   Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;

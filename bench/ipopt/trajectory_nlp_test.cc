@@ -9,12 +9,14 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "peer_setup.h"
 #include "vigil/constraints.h"
 #include "vigil/generator.h"
 #include "vigil/scenario.h"
+#include "vigil/solver.h"
 #include "vigil/verifier.h"
 
 namespace vigil::bench {
@@ -210,6 +212,157 @@ TEST_F(TrajectoryNlpTest, IpoptSolveIsFeasibleAndMatchesTheFirstGoodIterate) {
   }
   EXPECT_LE(match.time.wall, nlp->history().back().time.wall);
 }
+
+// Every constraint kind at once, in 2-D and 3-D: two zones (one with a
+// margin, one rotated), an agent's waypoint and a waypoint for any agent, a
+// a waypoint of radius 0 (linear equalities), a meeting, a keep-in box and
+// separation.
+std::string AllKinds(int dimension) {
+  const std::string z = dimension == 3 ? ", 1.5" : "";
+  const std::string lo = dimension == 3 ? ", -1" : "",
+                    hi = dimension == 3 ? ", 4" : "";
+  return "format: vigil-scenario/1\ndimension: " + std::to_string(dimension) +
+         "\nhorizon: 20\nmax_step: 1.2\nagents:\n"
+         "  - {name: r1, start: [0.5, 0.5" +
+         z + "], goal: [7.5, 7.5" + z +
+         "]}\n"
+         "  - {name: r2, start: [7.5, 0.5" +
+         z + "], goal: [0.5, 7.5" + z +
+         "]}\n"
+         "  - {name: r3, start: [4, 0.5" +
+         z +
+         "]}\n"
+         "map:\n  grid: {min: [0, 0" +
+         (dimension == 3 ? ", 0" : "") + "], max: [8, 8" +
+         (dimension == 3 ? ", 3" : "") +
+         "], spacing: 2}\n"
+         "  sigma: 1\n  sensor_range: 3\n"
+         "obstacles:\n"
+         "  - {name: block, box: {min: [3, 3" +
+         lo + "], max: [5, 5" + hi +
+         "]}, margin: 0.2}\n"
+         "  - {name: tilted, halfspaces: [{normal: [1, 1" +
+         (dimension == 3 ? ", 0" : "") + "], offset: 3}, {normal: [-1, 0" +
+         (dimension == 3 ? ", 0" : "") + "], offset: -0.8}, {normal: [0, -1" +
+         (dimension == 3 ? ", 0" : "") +
+         "], offset: -1.2}]}\n"
+         "waypoints:\n"
+         "  - {name: w1, point: [1, 6" +
+         z +
+         "], radius: 0, window: [6, 12], agent: r1}\n"
+         "  - {name: wany, point: [7, 4" +
+         z +
+         "], radius: 0.4}\n"
+         "meetings:\n"
+         "  - {name: m23, agents: [r2, r3], window: [8, 12], distance: 0.5}\n"
+         "bounds: {min: [0, 0" +
+         (dimension == 3 ? ", 0" : "") + "], max: [8, 8" +
+         (dimension == 3 ? ", 3" : "") +
+         "]}\n"
+         "separation: 0.3\n";
+}
+
+class AllKindsTest : public ::testing::TestWithParam<int> {
+ protected:
+  AllKindsTest()
+      : scenario_(ParseScenario(AllKinds(GetParam()), "all-kinds.yaml")),
+        start_(scenario_.problem.StraightLine()) {}
+  Scenario scenario_;
+  Trajectory start_;
+};
+
+TEST_P(AllKindsTest, JacobianMatchesCentralDifferences) {
+  auto* nlp = new TrajectoryNlp(scenario_.problem, start_, 0.0, 1e-6, &start_);
+  Ipopt::SmartPtr<Ipopt::TNLP> owner = nlp;
+  Ipopt::Index n, m, nnz, nnz_h;
+  Ipopt::TNLP::IndexStyleEnum style;
+  nlp->get_nlp_info(n, m, nnz, nnz_h, style);
+  std::vector<double> x(n);
+  nlp->get_starting_point(n, true, x.data(), false, nullptr, nullptr, m, false,
+                          nullptr);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  for (double& v : x) v += u(rng);
+  std::vector<Ipopt::Index> rows(nnz), cols(nnz);
+  nlp->eval_jac_g(n, nullptr, false, m, nnz, rows.data(), cols.data(), nullptr);
+  std::vector<double> values(nnz);
+  nlp->eval_jac_g(n, x.data(), true, m, nnz, nullptr, nullptr, values.data());
+  std::vector<double> dense(static_cast<size_t>(n) * m, 0.0);
+  for (Ipopt::Index e = 0; e < nnz; ++e) {
+    dense[static_cast<size_t>(rows[e]) * n + cols[e]] += values[e];
+  }
+  auto g = [&](const std::vector<double>& at) {
+    std::vector<double> out(m);
+    nlp->eval_g(n, at.data(), true, m, out.data());
+    return out;
+  };
+  const double h = 1e-6;
+  for (Ipopt::Index k = 0; k < n; ++k) {
+    std::vector<double> plus = x, minus = x;
+    plus[k] += h;
+    minus[k] -= h;
+    const std::vector<double> gp = g(plus), gm = g(minus);
+    for (Ipopt::Index i = 0; i < m; ++i) {
+      ASSERT_NEAR(dense[static_cast<size_t>(i) * n + k],
+                  (gp[i] - gm[i]) / (2 * h), 1e-5)
+          << "row " << i << " variable " << k;
+    }
+  }
+}
+
+TEST_P(AllKindsTest, ZeroRadiusWaypointIsLinearEqualities) {
+  auto* nlp = new TrajectoryNlp(scenario_.problem, start_, 0.0, 1e-6, &start_);
+  Ipopt::SmartPtr<Ipopt::TNLP> owner = nlp;
+  Ipopt::Index n, m, nnz, nnz_h;
+  Ipopt::TNLP::IndexStyleEnum style;
+  nlp->get_nlp_info(n, m, nnz, nnz_h, style);
+  std::vector<double> xl(n), xu(n), gl(m), gu(m);
+  nlp->get_bounds_info(n, xl.data(), xu.data(), m, gl.data(), gu.data());
+  int equalities = 0;
+  for (Ipopt::Index i = 0; i < m; ++i) equalities += gl[i] == gu[i];
+  EXPECT_EQ(equalities, GetParam());  // one per coordinate of the waypoint
+}
+
+// Moving any free position deep inside a zone breaks the formulation: the
+// zone rows cover every position, whichever form they take.
+TEST_P(AllKindsTest, EveryPositionInsideAZoneViolatesTheFormulation) {
+  const Problem& problem = scenario_.problem;
+  TrajectoryNlp nlp(problem, start_, 0.0, 1e-6, &start_);
+  for (int a = 0; a < problem.num_agents(); ++a) {
+    for (int j = 0; j <= problem.horizon(); ++j) {
+      if (problem.IsFixed(a, j)) continue;
+      Trajectory q = start_;
+      q.at(a, j)[0] = 4.0;
+      q.at(a, j)[1] = 4.0;  // the centre of `block`
+      EXPECT_GT(nlp.Violation(q), 0.5) << "agent " << a << " step " << j;
+    }
+  }
+}
+
+// IPOPT's best feasible iterate from Vigil's plan is feasible for Vigil:
+// the forms imply the constraints.
+TEST_P(AllKindsTest, FeasiblePointsOfTheFormulationAreVerified) {
+  Problem& problem = scenario_.problem;
+  Trajectory q = start_;
+  SolverOptions options = scenario_.solver;
+  options.num_threads = 1;
+  SolverSummary summary;
+  Solve(options, &problem, &q, &summary);
+  auto* nlp = new TrajectoryNlp(problem, q, 0.0, 0.5e-6, &q);
+  Ipopt::SmartPtr<Ipopt::TNLP> owner = nlp;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  SetPeerIpoptOptions(nlp->smallest_radius(), 5.0, GetRawPtr(app->Options()));
+  ASSERT_EQ(app->Initialize(), Ipopt::Solve_Succeeded);
+  nlp->StartClock();
+  app->OptimizeTNLP(owner);
+  ASSERT_TRUE(nlp->best_feasible().has_value());
+  EXPECT_LE(nlp->Violation(nlp->best_feasible_point()), 0.5e-6);
+  EXPECT_LE(Verify(problem, nlp->best_feasible_point()).worst, 1e-6);
+  EXPECT_NEAR(nlp->best_feasible()->objective,
+              Cost(problem, nlp->best_feasible_point()), 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Dimensions, AllKindsTest, ::testing::Values(2, 3));
 
 }  // namespace
 }  // namespace vigil::bench
