@@ -22,6 +22,41 @@
 namespace vigil::bench {
 namespace {
 
+// The sparse Jacobian at x against central differences of g, entry by
+// entry (structural entries summed, absent ones zero).
+void ExpectJacobianMatchesCentralDifferences(TrajectoryNlp* nlp,
+                                             const std::vector<double>& x,
+                                             double tolerance) {
+  Ipopt::Index n, m, nnz, nnz_h;
+  Ipopt::TNLP::IndexStyleEnum style;
+  nlp->get_nlp_info(n, m, nnz, nnz_h, style);
+  std::vector<Ipopt::Index> rows(nnz), cols(nnz);
+  nlp->eval_jac_g(n, nullptr, false, m, nnz, rows.data(), cols.data(), nullptr);
+  std::vector<double> values(nnz);
+  nlp->eval_jac_g(n, x.data(), true, m, nnz, nullptr, nullptr, values.data());
+  std::vector<double> dense(static_cast<size_t>(n) * m, 0.0);
+  for (Ipopt::Index e = 0; e < nnz; ++e) {
+    dense[static_cast<size_t>(rows[e]) * n + cols[e]] += values[e];
+  }
+  auto g = [&](const std::vector<double>& at) {
+    std::vector<double> out(m);
+    nlp->eval_g(n, at.data(), true, m, out.data());
+    return out;
+  };
+  const double h = 1e-6;
+  for (Ipopt::Index k = 0; k < n; ++k) {
+    std::vector<double> plus = x, minus = x;
+    plus[k] += h;
+    minus[k] -= h;
+    const std::vector<double> gp = g(plus), gm = g(minus);
+    for (Ipopt::Index i = 0; i < m; ++i) {
+      ASSERT_NEAR(dense[static_cast<size_t>(i) * n + k],
+                  (gp[i] - gm[i]) / (2 * h), tolerance)
+          << "row " << i << " variable " << k;
+    }
+  }
+}
+
 class TrajectoryNlpTest : public ::testing::Test {
  protected:
   TrajectoryNlpTest()
@@ -94,29 +129,7 @@ TEST_F(TrajectoryNlpTest, GradientMatchesCentralDifferences) {
 }
 
 TEST_F(TrajectoryNlpTest, JacobianMatchesCentralDifferences) {
-  std::vector<Ipopt::Index> rows(nnz_), cols(nnz_);
-  nlp_->eval_jac_g(n_, nullptr, false, m_, nnz_, rows.data(), cols.data(),
-                   nullptr);
-  const std::vector<double> x = Perturbed(0.2);
-  std::vector<double> values(nnz_);
-  nlp_->eval_jac_g(n_, x.data(), true, m_, nnz_, nullptr, nullptr,
-                   values.data());
-  std::vector<double> dense(static_cast<size_t>(n_) * m_, 0.0);
-  for (Ipopt::Index e = 0; e < nnz_; ++e) {
-    dense[static_cast<size_t>(rows[e]) * n_ + cols[e]] += values[e];
-  }
-  const double h = 1e-6;
-  for (Ipopt::Index k = 0; k < n_; ++k) {
-    std::vector<double> plus = x, minus = x;
-    plus[k] += h;
-    minus[k] -= h;
-    const std::vector<double> gp = G(plus), gm = G(minus);
-    for (Ipopt::Index i = 0; i < m_; ++i) {
-      EXPECT_NEAR(dense[static_cast<size_t>(i) * n_ + k],
-                  (gp[i] - gm[i]) / (2 * h), 1e-6)
-          << "row " << i << " variable " << k;
-    }
-  }
+  ExpectJacobianMatchesCentralDifferences(nlp_, Perturbed(0.2), 1e-6);
 }
 
 TEST_F(TrajectoryNlpTest, BoundsAreTheKeepInBoxAndSquaredRadii) {
@@ -274,40 +287,16 @@ class AllKindsTest : public ::testing::TestWithParam<int> {
 TEST_P(AllKindsTest, JacobianMatchesCentralDifferences) {
   auto* nlp = new TrajectoryNlp(scenario_.problem, start_, 0.0, 1e-6, &start_);
   Ipopt::SmartPtr<Ipopt::TNLP> owner = nlp;
+  std::vector<double> x(scenario_.problem.num_variables());
   Ipopt::Index n, m, nnz, nnz_h;
   Ipopt::TNLP::IndexStyleEnum style;
   nlp->get_nlp_info(n, m, nnz, nnz_h, style);
-  std::vector<double> x(n);
   nlp->get_starting_point(n, true, x.data(), false, nullptr, nullptr, m, false,
                           nullptr);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-0.3, 0.3);
   for (double& v : x) v += u(rng);
-  std::vector<Ipopt::Index> rows(nnz), cols(nnz);
-  nlp->eval_jac_g(n, nullptr, false, m, nnz, rows.data(), cols.data(), nullptr);
-  std::vector<double> values(nnz);
-  nlp->eval_jac_g(n, x.data(), true, m, nnz, nullptr, nullptr, values.data());
-  std::vector<double> dense(static_cast<size_t>(n) * m, 0.0);
-  for (Ipopt::Index e = 0; e < nnz; ++e) {
-    dense[static_cast<size_t>(rows[e]) * n + cols[e]] += values[e];
-  }
-  auto g = [&](const std::vector<double>& at) {
-    std::vector<double> out(m);
-    nlp->eval_g(n, at.data(), true, m, out.data());
-    return out;
-  };
-  const double h = 1e-6;
-  for (Ipopt::Index k = 0; k < n; ++k) {
-    std::vector<double> plus = x, minus = x;
-    plus[k] += h;
-    minus[k] -= h;
-    const std::vector<double> gp = g(plus), gm = g(minus);
-    for (Ipopt::Index i = 0; i < m; ++i) {
-      ASSERT_NEAR(dense[static_cast<size_t>(i) * n + k],
-                  (gp[i] - gm[i]) / (2 * h), 1e-5)
-          << "row " << i << " variable " << k;
-    }
-  }
+  ExpectJacobianMatchesCentralDifferences(nlp, x, 1e-5);
 }
 
 TEST_P(AllKindsTest, ZeroRadiusWaypointIsLinearEqualities) {
