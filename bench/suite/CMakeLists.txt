@@ -14,3 +14,8 @@ add_test(NAME bench.suite_smoke
                  --vigil $<TARGET_FILE:vigil_cli> --tier smoke
                  --out ${CMAKE_CURRENT_BINARY_DIR}/results)
 set_tests_properties(bench.suite_smoke PROPERTIES LABELS suite TIMEOUT 120)
+# Every problem well formed, every witness plan feasible for its scenario.
+add_test(NAME bench.suite_manifest
+         COMMAND ${VIGIL_SUITE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_suite.py
+                 --vigil $<TARGET_FILE:vigil_cli> --check-manifest)
+set_tests_properties(bench.suite_manifest PROPERTIES LABELS suite TIMEOUT 60)

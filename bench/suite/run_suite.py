@@ -117,6 +117,38 @@ def check(problem, row):
     return ""
 
 
+def check_manifest(problems, vigil):
+    """What is wrong with the manifest: ids, fields, files, witnesses."""
+    errors, ids = [], set()
+    for p in problems:
+        pid = p.get("id", "?")
+        if pid in ids:
+            errors.append(f"{pid}: id given twice")
+        ids.add(pid)
+        if p.get("tier") not in TIERS:
+            errors.append(f"{pid}: tier: expected one of {', '.join(TIERS)}")
+        if p.get("expect") not in ("feasible", "infeasible"):
+            errors.append(f"{pid}: expect: expected feasible or infeasible")
+        if p.get("expect") == "infeasible" and not p.get("culprits"):
+            errors.append(f"{pid}: culprits: an infeasible problem names them")
+        if ("scenario" in p) == ("generate" in p):
+            errors.append(f"{pid}: give either scenario or generate")
+        if p.get("initial_from") and p["initial_from"] not in ids:
+            errors.append(f"{pid}: initial_from: {p['initial_from']} is not an "
+                          "earlier problem")
+        for key in ("scenario", "witness"):
+            if key in p and not os.path.exists(os.path.join(HERE, p[key])):
+                errors.append(f"{pid}: {key}: no file {p[key]}")
+        files = [os.path.join(HERE, p[k]) for k in ("scenario", "witness") if k in p]
+        if p.get("witness") and len(files) == 2 and all(map(os.path.exists, files)):
+            rc, out, _, _, _ = run([vigil, "verify"] + files +
+                                   ["--tolerance", str(TOLERANCE)])
+            if rc != 0:
+                errors.append(f"{pid}: witness: vigil verify exits {rc}: "
+                              f"{out.strip()[-300:]}")
+    return errors
+
+
 def solve(problem, vigil, work, plans, references, args):
     scenario = scenario_path(problem, vigil, work)
     plan = os.path.join(work, problem["id"] + ".plan.json")
@@ -223,10 +255,18 @@ def main():
     ap.add_argument("--timeout", type=float,
                     help="kill a solve after this many wall seconds")
     ap.add_argument("--keep", help="keep generated scenarios and plans in this folder")
+    ap.add_argument("--check-manifest", action="store_true",
+                    help="only check the manifest (fields, files, witness plans)")
     args = ap.parse_args()
     vigil = os.path.abspath(args.vigil)
     if not os.access(vigil, os.X_OK):
         sys.exit(f"--vigil {args.vigil}: not an executable file")
+    if args.check_manifest:
+        errors = check_manifest(load_manifest(args.manifest), vigil)
+        for e in errors:
+            print(f"{args.manifest}: {e}")
+        print(f"{args.manifest}: {len(errors)} errors")
+        return 1 if errors else 0
     problems = [p for p in load_manifest(args.manifest) if in_tier(p, args.tier)]
     if args.only:
         keep = {p["id"] for p in problems if args.only in p["id"]}
