@@ -51,6 +51,7 @@ constexpr double kNearReference = 0.01;
 struct Start {
   std::string name;
   Trajectory q;
+  double cpu = 0.0;  // CPU seconds spent making it (Vigil's solve)
 };
 
 struct Run {
@@ -59,6 +60,7 @@ struct Run {
   double cpu = 0.0;
   std::optional<double> objective;  // best verified objective
   std::vector<IpoptIterate> history;
+  double start_cpu = 0.0;  // CPU seconds spent making the start
 };
 
 struct Arguments {
@@ -158,7 +160,8 @@ std::optional<double> VerifiedObjective(const Problem& problem,
 
 Run RunIpopt(const Problem& problem, const Start& start, bool pin_closest,
              double cpu_limit) {
-  Run run{start.name, pin_closest ? "closest" : "middle", "", 0, 0.0, {}, {}};
+  Run run{start.name, pin_closest ? "closest" : "middle", "", 0, 0.0, {}, {},
+          start.cpu};
   TrajectoryNlp* nlp = nullptr;
   try {
     nlp = new TrajectoryNlp(
@@ -177,12 +180,13 @@ Run RunIpopt(const Problem& problem, const Start& start, bool pin_closest,
     run.status = "initialize_failed";
     return run;
   }
+  const Stopwatch clock;
   nlp->StartClock();
   app->OptimizeTNLP(owner);
+  run.cpu = clock.Read().cpu;  // the whole solve, restoration included
   run.status = StatusName(nlp->status());
   run.history = nlp->history();
   run.iterations = run.history.empty() ? 0 : run.history.back().iteration;
-  run.cpu = run.history.empty() ? 0.0 : run.history.back().time.cpu;
   run.objective = VerifiedObjective(problem, *nlp);
   return run;
 }
@@ -195,13 +199,14 @@ std::string Number(std::optional<double> x) {
 }
 
 // CPU seconds of a run to its first formulation-feasible iterate within 1 %
-// of the reference; unset when it never got there.
+// of the reference, the making of its start included (a run from Vigil's
+// plan is charged Vigil's solve); unset when it never got there.
 std::optional<double> CpuToReference(const Run& run, double reference) {
   if (!run.objective) return std::nullopt;
   const double target = reference + kNearReference * std::abs(reference);
   for (const IpoptIterate& it : run.history) {
     if (it.violation <= kFormulationTolerance && it.objective <= target) {
-      return it.time.cpu;
+      return run.start_cpu + it.time.cpu;
     }
   }
   return std::nullopt;
@@ -224,13 +229,15 @@ bool HasChoices(const Problem& problem) {
 // Vigil's own solve from the straight line (the scenario's options, one
 // thread): a start whose route round the zones and past the other agents
 // IPOPT's faces then follow.
-Trajectory VigilPlan(Scenario* scenario) {
+Start VigilPlan(Scenario* scenario) {
   SolverOptions options = scenario->solver;
   options.num_threads = 1;
-  Trajectory q = scenario->problem.StraightLine();
+  Start start{"vigil", scenario->problem.StraightLine()};
   SolverSummary summary;
-  Solve(options, &scenario->problem, &q, &summary);
-  return q;
+  const Stopwatch clock;
+  Solve(options, &scenario->problem, &start.q, &summary);
+  start.cpu = clock.Read().cpu;
+  return start;
 }
 
 // The scenario, and the generator's reference trajectory when generated.
@@ -247,7 +254,7 @@ int Main(int argc, char** argv) {
   Scenario scenario = Load(args, &generator_reference);
   const Problem& problem = scenario.problem;
   std::vector<Start> starts = {{"straight", problem.StraightLine()}};
-  starts.push_back({"vigil", VigilPlan(&scenario)});
+  starts.push_back(VigilPlan(&scenario));
   if (generator_reference)
     starts.push_back({"generator", *generator_reference});
   const double start_objective = Cost(problem, starts.front().q);
@@ -285,11 +292,15 @@ int Main(int argc, char** argv) {
       Number(cpu_to_reference).c_str(), args.cpu_limit);
   for (size_t i = 0; i < runs.size(); ++i) {
     const Run& r = runs[i];
+    const std::optional<double> t =
+        reference ? CpuToReference(r, *reference) : std::nullopt;
     std::printf(
         "%s{\"start\": \"%s\", \"pins\": \"%s\", \"status\": \"%s\", "
-        "\"iterations\": %d, \"cpu\": %.3f, \"objective\": %s}",
+        "\"iterations\": %d, \"cpu\": %.3f, \"start_cpu\": %.3f, "
+        "\"objective\": %s, \"cpu_to_reference\": %s}",
         i ? ", " : "", r.start.c_str(), r.pins.c_str(), r.status.c_str(),
-        r.iterations, r.cpu, Number(r.objective).c_str());
+        r.iterations, r.cpu, r.start_cpu, Number(r.objective).c_str(),
+        Number(t).c_str());
   }
   std::printf("]}\n");
   return 0;

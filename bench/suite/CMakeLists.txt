@@ -4,7 +4,7 @@
 if(NOT VIGIL_BUILD_TESTS OR NOT TARGET vigil_cli)
   return()
 endif()
-find_program(VIGIL_SUITE_PYTHON NAMES python3)
+find_program(VIGIL_SUITE_PYTHON NAMES python3 HINTS /usr/bin)
 if(NOT VIGIL_SUITE_PYTHON)
   message(STATUS "python3 not found: the suite smoke test is not registered")
   return()

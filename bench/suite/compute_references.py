@@ -9,7 +9,7 @@ For every feasible problem of the manifest up to --max-size agent-steps
 (agents x steps; default 9000, i.e. up to 30x300), one problem at a time,
 runs the tool with a CPU cap per IPOPT run (4 s up to 120 agent-steps and
 for the hand-written problems, 20 s up to 1000, 60 s up to 9000, 300 s
-beyond; both pinnings up to 1000, the closest pinning only beyond) and stores its JSON under the problem's id in
+beyond; both pinnings up to 120, the closest pinning only beyond) and stores its JSON under the problem's id in
 bench/results/references.json, after each problem (an interrupted run keeps
 what it finished; without --redo, problems already there are skipped).
 """
@@ -45,7 +45,7 @@ def command(tool, problem):
         cmd.append(os.path.normpath(os.path.join(HERE, problem["scenario"])))
         if problem.get("witness"):
             cmd += ["--witness", os.path.join(HERE, problem["witness"])]
-    pins = "both" if size(problem) <= 1000 else "closest"
+    pins = "both" if size(problem) <= 120 else "closest"
     return cmd + ["--cpu-limit", str(cpu_cap(problem)), "--pins", pins]
 
 

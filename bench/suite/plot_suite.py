@@ -11,7 +11,8 @@ Writes, in the figures folder:
   time solver s needs to reach a verified feasible point within 1 % of the
   reference objective (Vigil: its whole solve when its final plan qualifies,
   else infinity; IPOPT: the CPU time of its first formulation-feasible
-  iterate that qualifies, in the fastest of its runs).  rho_s(tau) is the
+  iterate that qualifies, in the fastest of its runs, where a run started
+  from Vigil's plan is charged Vigil's solve as well).  rho_s(tau) is the
   fraction of problems with t(p, s) <= tau min_s t(p, s).
 * suite-ratios.png: the distribution of Vigil's objective / reference on the
   problems where Vigil's plan verifies.
