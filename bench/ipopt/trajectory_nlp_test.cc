@@ -341,6 +341,7 @@ TEST_P(AllKindsTest, FeasiblePointsOfTheFormulationAreVerified) {
   Ipopt::SmartPtr<Ipopt::TNLP> owner = nlp;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   SetPeerIpoptOptions(nlp->smallest_radius(), 5.0, GetRawPtr(app->Options()));
+  app->Options()->SetIntegerValue("max_iter", 150);  // a feasible point, fast
   ASSERT_EQ(app->Initialize(), Ipopt::Solve_Succeeded);
   nlp->StartClock();
   app->OptimizeTNLP(owner);
