@@ -99,7 +99,7 @@ def zone_box(dim, name, lo, hi, **kw):
     return z
 
 
-def rotated_zone(dim, name, c, half, angle_normal):
+def rotated_zone(dim, name, c, half):
     """A square rotated by 45 degrees, as half-spaces (inside: n.p < o)."""
     import math
     r = math.sqrt(0.5)
@@ -112,7 +112,6 @@ def rotated_zone(dim, name, c, half, angle_normal):
     if dim == 3:
         hs.append({"normal": [0.0, 0.0, 1.0], "offset": 2.5})
         hs.append({"normal": [0.0, 0.0, -1.0], "offset": -0.5})
-    del angle_normal
     return {"name": name, "halfspaces": hs}
 
 
@@ -137,7 +136,7 @@ def kinds(dim):
     if dim == 2:
         b["obstacles"] = [{"name": "poly", "polygon": [[3, 3.5], [6.5, 3], [7, 6], [4, 7]]}]
     else:
-        b["obstacles"] = [rotated_zone(dim, "diamond", (c, c), 1.2, None)]
+        b["obstacles"] = [rotated_zone(dim, "diamond", (c, c), 1.2)]
     out.append(("zone-rotated", "a rotated convex zone", b))
     b = base(dim)
     b["obstacles"] = [zone_box(dim, "pad", (c - 1, c - 1), (c + 1, c + 1), margin=0.3)]
@@ -409,16 +408,16 @@ def main():
     rows = []
     dims = (2, 3)
     for dim in dims:
-        for name, doc, sc in kinds(dim) + special(dim):
-            pid = f"{name}-{dim}d"
-            rel = f"problems/kinds/{pid}.yaml" if (name, doc, sc) in kinds(dim) else \
-                f"problems/special/{pid}.yaml"
-            write(os.path.join(HERE, rel), scenario_yaml(pid, doc, sc))
-            cls = "kind alone" if name not in ("mixed",) else "kinds mixed"
-            if rel.startswith("problems/special"):
-                cls = "special"
-            rows.append({"id": pid, "class": f"{cls} {dim}-D", "scenario": rel,
-                         "expect": "feasible", "tier": "small"})
+        for folder, family in (("kinds", kinds(dim)), ("special", special(dim))):
+            for name, doc, sc in family:
+                pid = f"{name}-{dim}d"
+                rel = f"problems/{folder}/{pid}.yaml"
+                write(os.path.join(HERE, rel), scenario_yaml(pid, doc, sc))
+                cls = {"kinds": "kind alone", "special": "special"}[folder]
+                if name == "mixed":
+                    cls = "kinds mixed"
+                rows.append({"id": pid, "class": f"{cls} {dim}-D", "scenario": rel,
+                             "expect": "feasible", "tier": "small"})
         for name, doc, build in NEAR:
             for slack, tag in ((SLACK, "near"), (-SLACK, "over")):
                 sc, wit, cul = build(dim, slack)
