@@ -875,7 +875,13 @@ std::string UnparsableYaml(const std::string& text, bool json) {
       }
       previous = c;
       if (c == '&' || c == '!') {  // node properties: a node follows
-        while (i + 1 < line.size() && line[i + 1] != ' ') ++i;
+        // A tag or anchor never holds a flow indicator (YAML 1.2,
+        // ns-tag-char and ns-anchor-char): "{a: !1}" closes its mapping.
+        while (i + 1 < line.size() &&
+               std::string_view(" \t,[]{}").find(line[i + 1]) ==
+                   std::string_view::npos) {
+          ++i;
+        }
         continue;
       }
       if (depth == 0 && c == '-' && line.substr(i, 3) == "---") {
