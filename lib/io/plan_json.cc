@@ -177,6 +177,10 @@ class Field {
     if (internal::HasControlCharacters(text, false)) {
       Fail("control characters are not allowed in names");
     }
+    if (text.size() > internal::kMaxNameBytes) {
+      Fail("names have at most " + std::to_string(internal::kMaxNameBytes) +
+           " bytes");
+    }
     return text;
   }
   // Fails on keys outside `allowed`: a misspelt field is not ignored.

@@ -104,6 +104,26 @@ bool IsWellFormedUtf8(const std::string& text) {
   return true;
 }
 
+namespace {
+
+// The UTF-8 sequence starting at text[i] is a bidirectional formatting
+// control: U+061C, U+200E, U+200F, U+202A..U+202E or U+2066..U+2069.
+// They reorder what a terminal or viewer shows around them, so a name
+// could display as another.
+bool IsBidiControlAt(const std::string& text, size_t i) {
+  const auto at = [&](size_t k) {
+    return k < text.size() ? static_cast<unsigned char>(text[k]) : 0;
+  };
+  if (at(i) == 0xd8 && at(i + 1) == 0x9c) return true;  // U+061C
+  if (at(i) != 0xe2) return false;
+  const unsigned char b1 = at(i + 1), b2 = at(i + 2);
+  return (b1 == 0x80 &&
+          (b2 == 0x8e || b2 == 0x8f || (b2 >= 0xaa && b2 <= 0xae))) ||
+         (b1 == 0x81 && b2 >= 0xa6 && b2 <= 0xa9);
+}
+
+}  // namespace
+
 bool HasControlCharacters(const std::string& text, bool allow_newline_and_tab) {
   for (size_t i = 0; i < text.size(); ++i) {
     const auto c = static_cast<unsigned char>(text[i]);
@@ -114,6 +134,7 @@ bool HasControlCharacters(const std::string& text, bool allow_newline_and_tab) {
         static_cast<unsigned char>(text[i + 1]) < 0xa0) {
       return true;
     }
+    if (IsBidiControlAt(text, i)) return true;
   }
   return false;
 }

@@ -21,11 +21,18 @@ std::string PrintableLines(const std::string& text);
 // megabyte is not echoed in full.
 std::string Excerpt(const std::string& text, size_t max_bytes = 64);
 
+// Longest name (agents, zones, constraints, the scenario) and longest
+// free text (a description) a scenario or plan may hold, in bytes.
+inline constexpr size_t kMaxNameBytes = 256;
+inline constexpr size_t kMaxTextBytes = 65536;
+
 // True when `text` is well-formed UTF-8 (RFC 3629).
 bool IsWellFormedUtf8(const std::string& text);
 
-// True when `text` has a C0 control, DEL or a C1 control (U+0080..U+009F);
-// newline and tab do not count when `allow_newline_and_tab`.
+// True when `text` has a C0 control, DEL, a C1 control (U+0080..U+009F) or
+// a bidirectional formatting control (U+061C, U+200E, U+200F,
+// U+202A..U+202E, U+2066..U+2069); newline and tab do not count when
+// `allow_newline_and_tab`.
 bool HasControlCharacters(const std::string& text, bool allow_newline_and_tab);
 
 // `text` with every character XML 1.0 forbids (C0 controls but tab,

@@ -311,6 +311,11 @@ std::string YamlField::CheckedText(bool multiline) const {
          (multiline ? " (except newline and tab)" : "") + ", got " +
          TypeName(node_));
   }
+  const size_t limit = multiline ? kMaxTextBytes : kMaxNameBytes;
+  if (text.size() > limit) {
+    Fail("expected at most " + std::to_string(limit) + " bytes, got " +
+         std::to_string(text.size()));
+  }
   return text;
 }
 

@@ -83,6 +83,21 @@ TEST(HasControlCharacters, FindsC0DelAndC1) {
   EXPECT_TRUE(HasControlCharacters("two\nlines\x1b", true));
 }
 
+TEST(HasControlCharacters, FindsBidirectionalFormattingControls) {
+  // U+061C, U+200E, U+200F, U+202A, U+202E, U+2066, U+2069.
+  for (const char* bad :
+       {"a\xd8\x9c", "a\xe2\x80\x8e", "a\xe2\x80\x8f", "a\xe2\x80\xaa",
+        "a\xe2\x80\xae", "a\xe2\x81\xa6", "a\xe2\x81\xa9"}) {
+    EXPECT_TRUE(HasControlCharacters(bad, true)) << bad;
+  }
+  // Their neighbours are ordinary text: U+061B, U+200D (joiner), U+2029 is
+  // not in the list but U+2010 (hyphen), U+2065 (unassigned) and U+206A.
+  for (const char* fine : {"a\xd8\x9b", "a\xe2\x80\x8d", "a\xe2\x80\x90",
+                           "a\xe2\x80\xaf", "a\xe2\x81\xa5", "a\xe2\x81\xaa"}) {
+    EXPECT_FALSE(HasControlCharacters(fine, false)) << fine;
+  }
+}
+
 TEST(XmlSafeText, ReplacesWhatXmlForbids) {
   EXPECT_EQ(XmlSafeText("r\x01"
                         "1\x1b[2J"),

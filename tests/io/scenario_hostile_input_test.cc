@@ -105,6 +105,12 @@ std::vector<Case> TextCases() {
        "agents[0].name"},
       {"C1InName", With("name: r1", "name: \"r\\x9b31m\""), "agents[0].name"},
       {"NewlineInName", With("name: r1", "name: \"r\\n1\""), "agents[0].name"},
+      {"RightToLeftOverrideInName", With("name: r1", "name: \"r\\u202e1\""),
+       "agents[0].name"},
+      {"IsolateInDescription", Plus("description: \"a\\u2066b\"\n"),
+       "description"},
+      {"NameOverTheLengthCap",
+       With("name: r1", "name: r" + std::string(256, 'x')), "agents[0].name"},
       {"EscapeInDescription", Plus("description: \"a\\eb\"\n"), "description"},
       {"EscapeInObstacleName",
        Plus("obstacles: [{name: \"z\\x07\", box: {min: [1, 1], max: [2, "
