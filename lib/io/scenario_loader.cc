@@ -1,4 +1,6 @@
 // LoadScenario: scenario file -> checked Problem, options and start.
+#include <yaml-cpp/eventhandler.h>
+
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -912,6 +914,52 @@ std::string UnparsableYaml(const std::string& text, bool json) {
 
 }  // namespace
 
+namespace {
+
+// Sees only where documents start: the parse that finds a second document
+// needs no nodes.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (count_++ == 1) second_ = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  const YAML::Mark& second() const { return second_; }
+
+ private:
+  int count_ = 0;
+  YAML::Mark second_ = YAML::Mark::null_mark();
+};
+
+// The first document of `text`, and an error when a second one follows.
+// Not YAML::LoadAll: where a node should start but a token cannot (a stray
+// ','), yaml-cpp's parser reports an empty document without consuming the
+// token, and LoadAll's loop then collects empty documents until the memory
+// is gone.  Two document reads at most are always bounded.
+YAML::Node FirstDocument(const std::string& text, const std::string& file) {
+  YAML::Node first = YAML::Load(text);
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  if (parser.HandleNextDocument(starts) && parser.HandleNextDocument(starts)) {
+    internal::YamlField(YAML::Node(), "", &file, starts.second())
+        .Fail("a second YAML document: a scenario file holds one");
+  }
+  return first;
+}
+
+}  // namespace
+
 Scenario ParseScenario(const std::string& text,
                        const std::filesystem::path& source,
                        const LoadOptions& options) {
@@ -929,23 +977,19 @@ Scenario ParseScenario(const std::string& text,
         ScenarioError::Kind::kBadData,
         internal::PrintableText(file) + ": YAML syntax error: " + problem);
   }
-  std::vector<YAML::Node> documents;
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(text);
+    document = FirstDocument(text, file);
   } catch (const YAML::Exception& error) {
     // Through YamlField so that the quoted input is escaped to one line.
     internal::YamlField(YAML::Node(), "", &file, error.mark)
         .Fail("YAML syntax error: " + internal::Excerpt(error.msg, 200));
   }
-  if (documents.size() > 1) {
-    internal::YamlField(documents[1], "", &file)
-        .Fail("a second YAML document: a scenario file holds one");
-  }
-  if (documents.empty() || !documents[0].IsDefined() || documents[0].IsNull()) {
+  if (!document.IsDefined() || document.IsNull()) {
     throw ScenarioError(ScenarioError::Kind::kBadData,
                         file + ": empty scenario file");
   }
-  return Loader(documents[0], source, options).Load();
+  return Loader(document, source, options).Load();
 }
 
 Scenario LoadScenario(const std::filesystem::path& path,
