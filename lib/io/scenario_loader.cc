@@ -953,7 +953,9 @@ YAML::Node FirstDocument(const std::string& text, const std::string& file) {
   DocumentStarts starts;
   if (parser.HandleNextDocument(starts) && parser.HandleNextDocument(starts)) {
     internal::YamlField(YAML::Node(), "", &file, starts.second())
-        .Fail("a second YAML document: a scenario file holds one");
+        .Fail(
+            "text after the first YAML document (a second document or a stray "
+            "','): a scenario file holds one");
   }
   return first;
 }
