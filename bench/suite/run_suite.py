@@ -42,6 +42,12 @@ FIELDS = ("id", "class", "expect", "status", "exit_code", "iterations",
           "reported_culprits", "culprit_named", "check")
 
 
+# `vigil solve`'s exit code for a scenario it refuses (docs/cli.md), and the
+# status a row gets when an infeasible problem is refused at load.
+EXIT_BAD_SCENARIO = 65
+REJECTED = "REJECTED_AT_LOAD"
+
+
 def child_cpu():
     r = resource.getrusage(resource.RUSAGE_CHILDREN)
     return r.ru_utime + r.ru_stime
@@ -102,6 +108,10 @@ def ratio_and_improvement(objective, start, reference):
 
 def check(problem, row):
     """The smoke's assertions; '' when they hold, else what failed."""
+    if row["status"] == REJECTED:
+        return "" if row["culprit_named"] else (
+            "refused at load without naming a culprit " +
+            str(problem["culprits"]))
     if row["exit_code"] not in (0, 1):
         return f"vigil solve exited {row['exit_code']}"
     if row["status"] == "CONVERGED" and not row["verified"]:
@@ -182,6 +192,12 @@ def solve(problem, vigil, work, plans, references, args):
         row["violation"] = (p.get("violations") or {}).get("worst")
     else:
         row["stderr"] = err.strip()[-500:]
+        if rc == EXIT_BAD_SCENARIO and problem["expect"] == "infeasible":
+            # Refused at load (e.g. goals closer than the separation): the
+            # error message names the field at fault.
+            row["status"] = REJECTED
+            row["reported_culprits"] = [c for c in problem["culprits"]
+                                        if c in row["stderr"]]
     if problem["expect"] == "infeasible":
         row["culprit_named"] = bool(set(row["reported_culprits"]) &
                                     set(problem["culprits"]))
@@ -212,8 +228,8 @@ def class_table(rows):
     for name, rs in classes.items():
         ok = sum(r["status"] == "CONVERGED" and r["verified"] for r in rs)
         inf = [r for r in rs if r["expect"] == "infeasible"]
-        named = sum(r["status"] == "INFEASIBLE" and bool(r["culprit_named"])
-                    for r in inf)
+        named = sum(r["status"] in ("INFEASIBLE", REJECTED) and
+                    bool(r["culprit_named"]) for r in inf)
         its = [r["iterations"] for r in rs if r["iterations"] is not None]
         cpu = [r["cpu_seconds"] for r in rs]
         ratios = [r["ratio"] for r in rs if r["ratio"] is not None]
@@ -303,8 +319,8 @@ def main():
     feas = [r for r in rows if r["expect"] == "feasible"]
     conv = sum(r.get("status") == "CONVERGED" and r.get("verified") for r in feas)
     inf = [r for r in rows if r["expect"] == "infeasible"]
-    named = sum(r.get("status") == "INFEASIBLE" and bool(r.get("culprit_named"))
-                for r in inf)
+    named = sum(r.get("status") in ("INFEASIBLE", REJECTED) and
+                bool(r.get("culprit_named")) for r in inf)
     ratios = [r["ratio"] for r in rows if r.get("ratio") is not None]
     print(f"\n{len(rows)} problems; feasible converged and verified {conv}/{len(feas)}; "
           f"infeasible reported with a culprit {named}/{len(inf)}; "
