@@ -443,10 +443,10 @@ TEST(AcceptanceTunnel, ZoneOnSegmentsCentredOnTheInitialPathIsPassedRound) {
   ExpectPassedRound(/*segments=*/true);
 }
 
-// The tunnel proper: the zone on positions only.  Finding A4: at
-// fe85895 this feasible problem ended INFEASIBLE with the travel bound
-// violated by 0.5 m (the halves of the path pushed out through opposite
-// faces); the initial repair of 9cef99c routes the guess round the zone.
+// The tunnel proper: the zone on positions only, centred on the straight
+// line.  Without the initial repair this feasible problem ended INFEASIBLE
+// with the travel bound violated by 0.5 m (the halves of the path pushed
+// out through opposite faces); the repair routes the guess round the zone.
 TEST(AcceptanceTunnel, ZoneOnPositionsCentredOnTheInitialPathIsPassedRound) {
   ExpectPassedRound(/*segments=*/false);
 }
@@ -549,9 +549,10 @@ TEST(AcceptanceDamping, RetriesAreBoundedByMaxDampingRetries) {
 
 // A q-step whose every factorisation failed took no step: the start was
 // never shown to be stationary, so the solve must not end kConverged with
-// the objective's gradient still large (finding A3, fixed in fbf7944: it
-// ended CONVERGED after 1 iteration).  The curvature here breaks
-// AddCurvature's PSD contract, which is what makes every factorisation fail.
+// the objective's gradient still large (counting such a q-step as
+// stationary ended the solve CONVERGED after 1 iteration).  The curvature here
+// breaks AddCurvature's PSD contract, which is what makes every factorisation
+// fail.
 TEST(AcceptanceDamping, FailedFactorisationsAreNotStationarity) {
   Problem problem = IndefiniteProblem(1e14);
   Trajectory q = problem.StraightLine();
@@ -715,7 +716,7 @@ TEST(AcceptanceOptions, EveryRuleNamesFieldValueAndRule) {
     c.set(&options);
     EXPECT_EQ(options.Validate(), c.expected) << c.field;
   }
-  // The field of an empty callback is its index (finding A10).
+  // The field of an empty callback is its index.
   SolverOptions options;
   options.callbacks.push_back(
       [](const IterationSummary&) { return CallbackResult::kContinue; });

@@ -97,7 +97,7 @@ bounds: {min: [0, 0], max: [2, 2]}
 
 TEST(EdgeCases, HorizonOneWithAnUnreachableGoalIsInfeasible) {
   // 2 m in one step of at most 1 m: nothing to optimise, travel violated,
-  // and still the culprit is named (finding R2).
+  // and still the culprit is named.
   const Outcome out = SolveText(std::string(kHeader) + R"(horizon: 1
 max_step: 1.0
 agents: [{name: a, start: [0, 0], goal: [2, 0]}]
@@ -335,10 +335,10 @@ INSTANTIATE_TEST_SUITE_P(TinyToHuge, ScaledCoordinates,
                                            std::pair{1e3, 0.0},
                                            std::pair{1e6, 0.0},
                                            std::pair{1.0, 1e6}));
-// Micrometres: the solve does not converge yet (finding R5,
-// tests/robustness/pending/translated_problem_test.cc), but it must not call
-// the problem infeasible either (nor 1e6 m from the origin): the detector's
-// evidence is unit-free and translation invariant.
+// Micrometres: the ADMM solve does not converge yet (max_rho = 1e8 is 1e-4
+// in unit-scale terms, too weak against the objective), but it must not
+// call the problem infeasible either (nor 1e6 m from the origin): the
+// detector's evidence is unit-free and translation invariant.
 class ScaledCoordinatesNoFalseAlarm
     : public ::testing::TestWithParam<std::pair<double, double>> {};
 

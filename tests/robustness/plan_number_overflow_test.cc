@@ -1,4 +1,4 @@
-// Finding R1 (docs/robustness.md): a number literal that overflows a
+// A number literal that overflows a
 // double (1e999) is rejected by PlanFromJson as a PlanError naming the file,
 // not let out as nlohmann::json::out_of_range.
 #include <gtest/gtest.h>
