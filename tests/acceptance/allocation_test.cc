@@ -1,7 +1,8 @@
 // The Jacobian of all D is assembled sparse from the functors (offsets into
 // the final storage computed once; no allocation per iteration).  After a
-// first iteration has sized every buffer, the q-step's inner loop (evaluation, Jacobian and normal-matrix
-// assembly, CHOLMOD factorisation and solve, trial steps) allocates nothing.
+// first iteration has sized every buffer, the q-step's inner loop
+// (evaluation, Jacobian and normal-matrix assembly, CHOLMOD factorisation
+// and solve, trial steps) allocates nothing.
 // Heap allocations are counted by tests/support/heap_counter.cc (malloc too,
 // except under AddressSanitizer, where only operator new is counted).
 #include <gtest/gtest.h>
