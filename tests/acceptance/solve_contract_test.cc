@@ -1,5 +1,4 @@
-// Acceptance audit of issue 3 (docs: /work/notes/issue3_audit.md): the
-// parts of Solve()'s contract that no other test proved, checked through
+// The parts of Solve()'s contract that no other test proved, checked through
 // the public API as a user would, with feasibility measured by vigil::Verify
 // on the returned trajectory.
 #include <gtest/gtest.h>

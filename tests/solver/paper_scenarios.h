@@ -1,5 +1,5 @@
 // The paper's experiments (section VII) as problems, with the authors' exact
-// setup (see /work/shared/fixtures/README.md).
+// setup (the authors' saved runs are described in the fixtures' README).
 #ifndef VIGIL_TESTS_SOLVER_PAPER_SCENARIOS_H_
 #define VIGIL_TESTS_SOLVER_PAPER_SCENARIOS_H_
 
