@@ -462,15 +462,18 @@ void Loader::ReadSeparation(Problem* problem) {
 // separation's size, so only neighbouring cells are compared.
 void Loader::CheckSeparatedEnds(const YamlField& separation,
                                 double distance) const {
+  constexpr double kMaxCell = 1e15;  // well inside long long's range
   for (const char* end : {"start", "goal"}) {
     std::unordered_map<std::string, std::vector<const FixedPoint*>> cells;
     auto key = [&](const Eigen::VectorXd& p, const Eigen::Vector3i& shift) {
       std::string k;
       for (int d = 0; d < p.size(); ++d) {
-        k +=
-            std::to_string(static_cast<long long>(std::floor(p[d] / distance)) +
-                           shift[d]) +
-            ",";
+        // Clamped so that the cast and the shift cannot overflow (a point
+        // 1e300 m out, or a subnormal separation); clamped cells merge,
+        // which only adds comparisons.
+        const double cell =
+            std::clamp(std::floor(p[d] / distance), -kMaxCell, kMaxCell);
+        k += std::to_string(static_cast<long long>(cell) + shift[d]) + ",";
       }
       return k;
     };

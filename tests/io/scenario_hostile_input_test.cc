@@ -231,6 +231,15 @@ TEST(HostileInput, NullSaysItIsNullNotMissing) {
   }
 }
 
+// The check that starts and goals keep the separation hashes points into
+// cells of the separation's size: with a subnormal separation every cell
+// index overflows (undefined behaviour, caught by UBSan in CI).
+TEST(HostileInput, ASubnormalSeparationIsHandled) {
+  const Scenario scenario =
+      ParseScenario(Plus("separation: 5e-324\n"), "s.yaml");
+  EXPECT_EQ(scenario.problem.num_agents(), 2);
+}
+
 TEST(HostileInput, ASecondDocumentIsRejected) {
   EXPECT_THROW(ParseScenario(Plus("---\nhorizon: 3\n"), "s.yaml"),
                ScenarioError);
