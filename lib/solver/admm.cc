@@ -53,6 +53,7 @@ Admm::Admm(const SolverOptions& options, Problem* problem,
       num_constraints_(problem->num_constraints()),
       layout_(*problem),
       q_step_(*problem, layout_, inner_options_, &times_),
+      penalty_(PenaltyRule::FromSolverOptions(options)),
       detector_(options.infeasibility_window, options.infeasibility_threshold,
                 options.adaptive_rho, options.max_rho),
       guard_(options.divergence_factor, options.divergence_iterations,
@@ -440,10 +441,12 @@ Admm::Next Admm::Iterate(int k) {
     ScopedTimer timer(&times_.penalty);
     // After a failed polish the residuals are within their tolerances but
     // the plan is not feasible: the violated constraints' rho is raised.
-    AdaptPenalty(
-        options_, residuals_, *rows_, StartingRho(),
-        polish_failed_ ? ConstraintViolations() : std::span<const double>(),
-        &rho_, &u_, &previous_primal_, k);
+    penalty_.Update(
+        k,
+        PenaltyRule::Measurement::Of(
+            residuals_, polish_failed_ ? ConstraintViolations()
+                                       : std::span<const double>()),
+        *rows_, StartingRho(), &rho_, &u_);
   }
   RefreshTerms();
   return Next::kContinue;

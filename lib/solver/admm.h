@@ -12,6 +12,7 @@
 #include "solver/infeasibility_detector.h"
 #include "solver/iterate_guard.h"
 #include "solver/normal_matrix.h"
+#include "solver/penalty.h"
 #include "solver/phase_timer.h"
 #include "solver/q_step.h"
 #include "solver/reachability.h"
@@ -93,10 +94,11 @@ class Admm {
   std::unique_ptr<NormalMatrix> normal_;
   SparseCholesky cholesky_;
   QStepSolver q_step_;
+  PenaltyRule penalty_;
   ResidualMeter residuals_;
   InfeasibilityDetector detector_;
   Reachability reachability_;
-  std::vector<double> z_, z_prev_, u_, rho_, target_, previous_primal_;
+  std::vector<double> z_, z_prev_, u_, rho_, target_;
   std::vector<double> violations_;  // verifier, per constraint
   Trajectory last_finite_;
   std::vector<double> verified_;    // the positions report_ was measured on

@@ -1,7 +1,8 @@
 vigil_add_test(solver_unit_test sparse_assembly_test.cc reachability_test.cc
                initial_repair_test.cc
                q_step_test.cc levenberg_marquardt_damping_test.cc
-               quasi_newton_correction_test.cc safeguarded_penalty_test.cc)
+               quasi_newton_correction_test.cc safeguarded_penalty_test.cc
+               penalty_rule_test.cc)
 vigil_add_test(solver_behaviour_test solver_behaviour_test.cc
                infeasibility_test.cc)
 vigil_add_test(solver_outer_test outer_invariance_test.cc
