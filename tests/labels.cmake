@@ -89,8 +89,7 @@ endfunction()
 # contract: the public entry points end to end (a solve through the library
 # or the `vigil` command, checked by the verifier), the installed package,
 # the example and the benchmark smoke runs.
-vigil_label(contract acceptance_test)
-vigil_label(unit acceptance_test "^AcceptanceResiduals\\.")
+vigil_label(contract solve_contract_test)
 vigil_label(contract solver_behaviour_test)
 vigil_label(contract edge_cases_test)
 vigil_label(contract determinism_test)

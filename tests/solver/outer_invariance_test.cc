@@ -8,13 +8,13 @@
 #include <memory>
 #include <string>
 
-#include "acceptance/acceptance_problems.h"
+#include "support/small_problems.h"
 #include "vigil/vigil.h"
 
 namespace vigil {
 namespace {
 
-using acceptance::MakeAgent;
+using testing::MakeAgent;
 
 // Three agents, a zone, a meeting and a waypoint on an information map,
 // every length multiplied by `a`, the objective by `c`.

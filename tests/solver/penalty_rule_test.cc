@@ -6,9 +6,9 @@
 
 #include <vector>
 
-#include "acceptance/acceptance_problems.h"
-#include "acceptance/solver_structure.h"
 #include "solver/penalty.h"
+#include "support/small_problems.h"
+#include "support/solver_structure.h"
 
 namespace vigil::internal {
 namespace {
@@ -17,8 +17,8 @@ namespace {
 // rows.
 Problem FourConstraints() {
   Problem problem(2, 8, 0.7);
-  problem.AddAgent(acceptance::MakeAgent("a", {0, 0}, {4, 4}));
-  problem.AddAgent(acceptance::MakeAgent("b", {4, 0}, {0, 4}));
+  problem.AddAgent(testing::MakeAgent("a", {0, 0}, {4, 4}));
+  problem.AddAgent(testing::MakeAgent("b", {4, 0}, {0, 4}));
   problem.AddBounds("map", Eigen::Vector2d(-1, -1), Eigen::Vector2d(5, 5));
   problem.AddZone("box", ConvexZone::Box(Eigen::Vector2d(1.5, 1.5),
                                          Eigen::Vector2d(2.5, 2.5)));

@@ -9,9 +9,9 @@
 
 #include <vector>
 
-#include "acceptance_problems.h"
-#include "solver_structure.h"
 #include "support/heap_counter.h"
+#include "support/small_problems.h"
+#include "support/solver_structure.h"
 
 using vigil::test_support::allocations;
 using vigil::test_support::counting;
@@ -24,15 +24,15 @@ namespace {
 // information objective (curvature blocks).
 Problem EveryKind() {
   Problem problem(2, 40, 0.7);
-  problem.AddAgent(acceptance::MakeAgent("a", {0, 0}, {8, 8}));
-  problem.AddAgent(acceptance::MakeAgent("b", {8, 0}, {0, 8}));
+  problem.AddAgent(testing::MakeAgent("a", {0, 0}, {8, 8}));
+  problem.AddAgent(testing::MakeAgent("b", {8, 0}, {0, 8}));
   problem.AddBounds("map", Eigen::Vector2d(-1, -1), Eigen::Vector2d(9, 9));
   problem.AddZone(
       "box", ConvexZone::Box(Eigen::Vector2d(3, 3), Eigen::Vector2d(5, 5)));
   problem.AddMeeting("meet", 0, 1, StepWindow{15, 25}, 0.3);
   problem.AddWaypoint("visit", Eigen::Vector2d(6, 2), 0.2, StepWindow{0, 40});
-  acceptance::AddPathEnergy(&problem);
-  acceptance::AddInformation(&problem, {0, 0}, {8, 8});
+  testing::AddPathEnergy(&problem);
+  testing::AddInformation(&problem, {0, 0}, {8, 8});
   return problem;
 }
 

@@ -1,7 +1,7 @@
 // The structure Solve() builds (stacked Jacobian, ADMM rows), for the
-// acceptance tests that check one internal rule at a time.
-#ifndef VIGIL_TESTS_ACCEPTANCE_SOLVER_STRUCTURE_H_
-#define VIGIL_TESTS_ACCEPTANCE_SOLVER_STRUCTURE_H_
+// tests that check one internal rule at a time.
+#ifndef VIGIL_TESTS_SUPPORT_SOLVER_STRUCTURE_H_
+#define VIGIL_TESTS_SUPPORT_SOLVER_STRUCTURE_H_
 
 #include <memory>
 #include <random>
@@ -75,4 +75,4 @@ struct Structure {
 
 }  // namespace vigil::internal
 
-#endif  // VIGIL_TESTS_ACCEPTANCE_SOLVER_STRUCTURE_H_
+#endif  // VIGIL_TESTS_SUPPORT_SOLVER_STRUCTURE_H_

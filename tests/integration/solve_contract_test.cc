@@ -15,14 +15,14 @@
 #include <thread>
 #include <vector>
 
-#include "acceptance_problems.h"
+#include "support/small_problems.h"
 
 namespace vigil {
 namespace {
 
-using acceptance::AddPathEnergy;
-using acceptance::DetourProblem;
-using acceptance::MakeAgent;
+using testing::AddPathEnergy;
+using testing::DetourProblem;
+using testing::MakeAgent;
 
 // One parsed line of the per-iteration progress log.
 struct LogLine {
@@ -101,7 +101,7 @@ TEST(AcceptanceLog, OffByDefault) {
 // the total); the factorisation count covers every accepted step.
 TEST(AcceptanceSummary, TimePerPhaseAndFactorisationCount) {
   Problem problem = DetourProblem();
-  acceptance::AddInformation(&problem, {0, -1}, {8, 3});
+  testing::AddInformation(&problem, {0, -1}, {8, 3});
   Trajectory q = problem.StraightLine();
   SolverSummary summary;
   Solve(SolverOptions(), &problem, &q, &summary);
@@ -638,7 +638,7 @@ TEST(AcceptanceThreads, ObjectiveAndJacobianGetTheThreads) {
 SolverSummary SolveDetourWithThreads(int threads, Trajectory* q) {
   Problem problem = DetourProblem();
   problem.AddSeparation("apart", 0.1);
-  acceptance::AddInformation(&problem, {0, -1}, {8, 3});
+  testing::AddInformation(&problem, {0, -1}, {8, 3});
   *q = problem.StraightLine();
   SolverOptions options;
   options.num_threads = threads;

@@ -1,7 +1,7 @@
-// Small problems for the acceptance audit of issue 3 (the ADMM solver),
-// built through the public API only.
-#ifndef VIGIL_TESTS_ACCEPTANCE_ACCEPTANCE_PROBLEMS_H_
-#define VIGIL_TESTS_ACCEPTANCE_ACCEPTANCE_PROBLEMS_H_
+// Small problems for the solver's contract and rule tests, built through
+// the public API only.
+#ifndef VIGIL_TESTS_SUPPORT_SMALL_PROBLEMS_H_
+#define VIGIL_TESTS_SUPPORT_SMALL_PROBLEMS_H_
 
 #include <cmath>
 #include <memory>
@@ -10,9 +10,7 @@
 #include "support/path_energy.h"
 #include "vigil/vigil.h"
 
-namespace vigil::acceptance {
-
-using testing::AddPathEnergy;
+namespace vigil::testing {
 
 inline Agent MakeAgent(const std::string& name, Eigen::Vector2d start,
                        Eigen::Vector2d goal) {
@@ -46,6 +44,6 @@ inline void AddInformation(Problem* problem, Eigen::Vector2d lo,
   problem->AddObjectiveTerm(std::make_unique<InformationObjective>(info));
 }
 
-}  // namespace vigil::acceptance
+}  // namespace vigil::testing
 
-#endif  // VIGIL_TESTS_ACCEPTANCE_ACCEPTANCE_PROBLEMS_H_
+#endif  // VIGIL_TESTS_SUPPORT_SMALL_PROBLEMS_H_

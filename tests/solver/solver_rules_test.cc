@@ -8,14 +8,14 @@
 #include <random>
 #include <vector>
 
-#include "acceptance_problems.h"
 #include "solver/residuals.h"
-#include "solver_structure.h"
+#include "support/small_problems.h"
+#include "support/solver_structure.h"
 
 namespace vigil::internal {
 namespace {
 
-using acceptance::MakeAgent;
+using testing::MakeAgent;
 
 // Separable constraints only (travel, bounds, zone), so that J~ = J.
 Problem SeparableProblem() {
@@ -38,7 +38,7 @@ double Norm(const std::vector<double>& v) {
 // eps_abs sqrt(m_c) + eps_rel max(|w_c|, |z_c|); s = |sum_c rho_c J_c^T
 // (z_c - z_c_prev)| with tolerance eps_abs sqrt(n) + eps_rel |sum_c rho_c
 // J_c^T u_c|.
-TEST(AcceptanceResiduals, MatchTheDocumentedFormulas) {
+TEST(ResidualMeter, MatchesTheDocumentedFormulas) {
   Problem problem = SeparableProblem();
   Structure s(&problem);
   const int m = s.rows->num_rows();
@@ -100,11 +100,11 @@ TEST(AcceptanceResiduals, MatchTheDocumentedFormulas) {
 // The q-step (docs/algorithm.md "Acceptance"): a step is accepted only on
 // an actual decrease of F, so every q-step ends at most where it started,
 // and the damping it leaves is within [1e-12, 1e12].
-TEST(AcceptanceQStep, AcceptedStepsDecreaseTheAugmentedLagrangian) {
+TEST(QStep, AcceptedStepsDecreaseTheAugmentedLagrangian) {
   Problem problem = SeparableProblem();
   problem.AddMeeting("meet", 0, 1, StepWindow{3, 5}, 0.3);
-  acceptance::AddInformation(&problem, {0, 0}, {4, 4});
-  acceptance::AddPathEnergy(&problem);
+  testing::AddInformation(&problem, {0, 0}, {4, 4});
+  testing::AddPathEnergy(&problem);
   Structure s(&problem);
   NormalMatrix normal(*s.jacobian, s.layout);
   SparseCholesky cholesky;
