@@ -9,6 +9,7 @@
 
 #include "solver/normal_matrix.h"
 #include "solver/stacked_jacobian.h"
+#include "solver/structure_builder.h"
 #include "solver/variable_layout.h"
 #include "vigil/generator.h"
 #include "vigil/scenario.h"
@@ -21,7 +22,7 @@ struct BenchProblem {
   Trajectory straight;   // the straight-line start
 };
 
-// The generated scenario family of issue "scale and speed" at one size;
+// The generated scenario family of the scale benchmarks at one size;
 // area_scale multiplies the map's area (4 = side doubled).  Cached, since
 // Google Benchmark calls a benchmark function several times.
 inline BenchProblem& GetProblem(int agents, int steps, double area_scale = 1.0,
@@ -45,8 +46,9 @@ inline BenchProblem& GetProblem(int agents, int steps, double area_scale = 1.0,
   return *slot;
 }
 
-// The stacked constraint Jacobian and normal matrix of a generated problem,
-// at its straight-line start (separation and similar terms updated first).
+// The solver's stacked Jacobian and normal matrix of a generated problem
+// (its functions as the solver stacks them), at its straight-line start
+// (separation and similar terms updated first).
 struct Assembled {
   explicit Assembled(BenchProblem& p)
       : problem(p.scenario.problem),
@@ -59,12 +61,8 @@ struct Assembled {
   }
   static std::vector<const StencilFunction*> Functions(Problem* problem,
                                                        const Trajectory& q) {
-    std::vector<const StencilFunction*> functions;
-    for (int c = 0; c < problem->num_constraints(); ++c) {
-      problem->mutable_constraint(c).UpdateTerms(q);
-      functions.push_back(&problem->constraint(c));
-    }
-    return functions;
+    internal::UpdateConstraintTerms(problem, q);
+    return internal::StackedFunctions(*problem);
   }
   void Assemble() {
     normal.Assemble(jacobian, values, weights, curvature.data(), layout);

@@ -21,4 +21,5 @@ target_sources(vigil PRIVATE
   sparse_cholesky.cc
   stacked_jacobian.cc
   stop_condition.cc
+  structure_builder.cc
   variable_layout.cc)

@@ -9,6 +9,7 @@
 #include "solver/initial_repair.h"
 #include "solver/penalty.h"
 #include "solver/polish.h"
+#include "solver/structure_builder.h"
 #include "vigil/memory_estimate.h"
 
 namespace vigil::internal {
@@ -178,20 +179,11 @@ double Admm::RhoMean() const {
 
 void Admm::BuildStructure() {
   ScopedTimer timer(&times_.analysis);
-  std::vector<const StencilFunction*> functions;
-  for (int c = 0; c < num_constraints_; ++c) {
-    functions.push_back(&problem_.constraint(c));
-  }
-  for (int i = 0; i < problem_.num_objective_terms(); ++i) {
-    if (const StencilFunction* r = problem_.objective_term(i).residuals()) {
-      functions.push_back(r);
-    }
-  }
-  jacobian_ = std::make_unique<StackedJacobian>(std::move(functions), layout_,
-                                                options_.num_threads);
-  rows_ =
-      std::make_unique<AdmmConstraints>(problem_, *jacobian_, reachability_);
-  auto normal = std::make_unique<NormalMatrix>(*jacobian_, layout_);
+  SolverStructure built = BuildSolverStructure(problem_, layout_, reachability_,
+                                               options_.num_threads);
+  jacobian_ = std::move(built.jacobian);
+  rows_ = std::move(built.rows);
+  std::unique_ptr<NormalMatrix> normal = std::move(built.normal);
   // Appended terms often fall inside the existing pattern (a zone term
   // on a segment whose positions are already coupled by travel terms):
   // the symbolic factorisation is then still valid.
@@ -211,10 +203,7 @@ void Admm::BuildStructure() {
 // existing terms keep their z and u, new rows start at z = P(D), u = 0.
 void Admm::RefreshTerms() {
   ScopedTimer timer(&times_.terms);
-  bool added = false;
-  for (int c = 0; c < num_constraints_; ++c) {
-    added |= problem_.mutable_constraint(c).UpdateTerms(q_);
-  }
+  const bool added = UpdateConstraintTerms(&problem_, q_);
   if (!added && jacobian_) return;
   verified_.clear();  // a constraint's measure may read its terms
   std::vector<int> old_begin, old_end;
@@ -441,12 +430,11 @@ Admm::Next Admm::Iterate(int k) {
     ScopedTimer timer(&times_.penalty);
     // After a failed polish the residuals are within their tolerances but
     // the plan is not feasible: the violated constraints' rho is raised.
-    penalty_.Update(
-        k,
-        PenaltyRule::Measurement::Of(
-            residuals_, polish_failed_ ? ConstraintViolations()
-                                       : std::span<const double>()),
-        *rows_, StartingRho(), &rho_, &u_);
+    penalty_.Update(k,
+                    PenaltyRule::Measurement::Of(
+                        residuals_, polish_failed_ ? ConstraintViolations()
+                                                   : std::span<const double>()),
+                    *rows_, StartingRho(), &rho_, &u_);
   }
   RefreshTerms();
   return Next::kContinue;

@@ -13,6 +13,7 @@
 #include "solver/admm_constraints.h"
 #include "solver/reachability.h"
 #include "solver/stacked_jacobian.h"
+#include "solver/structure_builder.h"
 #include "solver/variable_layout.h"
 #include "vigil/vigil.h"
 
@@ -56,12 +57,8 @@ struct Bound {
   }
   static std::vector<const StencilFunction*> Functions(Problem* problem,
                                                        const Trajectory& q) {
-    std::vector<const StencilFunction*> functions;
-    for (int c = 0; c < problem->num_constraints(); ++c) {
-      problem->mutable_constraint(c).UpdateTerms(q);
-      functions.push_back(&problem->constraint(c));
-    }
-    return functions;
+    UpdateConstraintTerms(problem, q);
+    return StackedFunctions(*problem);
   }
   Eigen::MatrixXd DenseBase() const {
     Eigen::MatrixXd out = Eigen::MatrixXd::Zero(normal.size(), normal.size());

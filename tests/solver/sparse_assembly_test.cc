@@ -11,6 +11,7 @@
 #include "solver/normal_matrix.h"
 #include "solver/sparse_cholesky.h"
 #include "solver/stacked_jacobian.h"
+#include "solver/structure_builder.h"
 #include "solver/variable_layout.h"
 #include "vigil/vigil.h"
 
@@ -41,14 +42,6 @@ Trajectory RandomTrajectory(const Problem& problem, unsigned seed) {
   return q;
 }
 
-std::vector<const StencilFunction*> Constraints(const Problem& problem) {
-  std::vector<const StencilFunction*> out;
-  for (int c = 0; c < problem.num_constraints(); ++c) {
-    out.push_back(&problem.constraint(c));
-  }
-  return out;
-}
-
 Eigen::MatrixXd DenseJacobian(const StackedJacobian& jacobian,
                               const StackedValues& values) {
   Eigen::MatrixXd dense =
@@ -64,11 +57,9 @@ Eigen::MatrixXd DenseJacobian(const StackedJacobian& jacobian,
 TEST(StackedJacobian, MatchesCentralDifferencesOfAllConstraints) {
   Problem problem = MixedProblem();
   Trajectory q = RandomTrajectory(problem, 7);
-  for (int c = 0; c < problem.num_constraints(); ++c) {
-    problem.mutable_constraint(c).UpdateTerms(q);
-  }
+  UpdateConstraintTerms(&problem, q);
   const VariableLayout layout(problem);
-  const StackedJacobian jacobian(Constraints(problem), layout, 1);
+  const StackedJacobian jacobian(StackedFunctions(problem), layout, 1);
   StackedValues values;
   jacobian.Evaluate(q, true, &values);
   const Eigen::MatrixXd analytic = DenseJacobian(jacobian, values);
@@ -97,7 +88,7 @@ TEST(StackedJacobian, MatchesCentralDifferencesOfAllConstraints) {
 TEST(StackedJacobian, FixedPositionsHaveNoColumnsAndRowsFollowFunctions) {
   const Problem problem = MixedProblem();
   const VariableLayout layout(problem);
-  const StackedJacobian jacobian(Constraints(problem), layout, 1);
+  const StackedJacobian jacobian(StackedFunctions(problem), layout, 1);
   EXPECT_EQ(jacobian.num_columns(), problem.num_variables());
   int rows = 0;
   for (int f = 0; f < jacobian.num_functions(); ++f) {
@@ -115,8 +106,8 @@ TEST(StackedJacobian, ThreadCountDoesNotChangeValues) {
   Problem problem = MixedProblem();
   const Trajectory q = RandomTrajectory(problem, 11);
   const VariableLayout layout(problem);
-  const StackedJacobian one(Constraints(problem), layout, 1);
-  const StackedJacobian four(Constraints(problem), layout, 4);
+  const StackedJacobian one(StackedFunctions(problem), layout, 1);
+  const StackedJacobian four(StackedFunctions(problem), layout, 4);
   StackedValues a, b;
   one.Evaluate(q, true, &a);
   four.Evaluate(q, true, &b);
@@ -128,7 +119,7 @@ TEST(NormalMatrix, MatchesDenseWeightedProductPlusCurvature) {
   Problem problem = MixedProblem();
   const Trajectory q = RandomTrajectory(problem, 3);
   const VariableLayout layout(problem);
-  const StackedJacobian jacobian(Constraints(problem), layout, 1);
+  const StackedJacobian jacobian(StackedFunctions(problem), layout, 1);
   StackedValues values;
   jacobian.Evaluate(q, true, &values);
   std::vector<double> weights(jacobian.num_terms());

@@ -1,20 +1,19 @@
-// The structure Solve() builds (stacked Jacobian, ADMM rows), for the
-// tests that check one internal rule at a time.
+// The structure Solve() builds (stacked Jacobian, ADMM rows; the solver's
+// own builder), evaluated at a perturbed trajectory, for the tests that
+// check one internal rule at a time.
 #ifndef VIGIL_TESTS_SUPPORT_SOLVER_STRUCTURE_H_
 #define VIGIL_TESTS_SUPPORT_SOLVER_STRUCTURE_H_
 
 #include <memory>
 #include <random>
+#include <utility>
 #include <vector>
 
-#include "solver/admm_constraints.h"
 #include "solver/normal_matrix.h"
 #include "solver/phase_timer.h"
 #include "solver/q_step.h"
-#include "solver/reachability.h"
 #include "solver/sparse_cholesky.h"
-#include "solver/stacked_jacobian.h"
-#include "solver/variable_layout.h"
+#include "solver/structure_builder.h"
 #include "vigil/vigil.h"
 
 namespace vigil::internal {
@@ -28,21 +27,11 @@ struct Structure {
     std::normal_distribution<double> noise(0.0, 0.4);
     for (double& x : q.data()) x += noise(rng);
     problem.ApplyFixedPositions(&q);
-    for (int c = 0; c < problem.num_constraints(); ++c) {
-      problem.mutable_constraint(c).UpdateTerms(q);
-    }
-    std::vector<const StencilFunction*> functions;
-    for (int c = 0; c < problem.num_constraints(); ++c) {
-      functions.push_back(&problem.constraint(c));
-    }
-    for (int i = 0; i < problem.num_objective_terms(); ++i) {
-      if (const StencilFunction* r = problem.objective_term(i).residuals()) {
-        functions.push_back(r);
-      }
-    }
-    jacobian =
-        std::make_unique<StackedJacobian>(functions, layout, num_threads);
-    rows = std::make_unique<AdmmConstraints>(problem, *jacobian, reachability);
+    UpdateConstraintTerms(&problem, q);
+    SolverStructure built =
+        BuildSolverStructure(problem, layout, reachability, num_threads);
+    jacobian = std::move(built.jacobian);
+    rows = std::move(built.rows);
     jacobian->Evaluate(q, true, &values);
     rows->Transform(&values, true, &w);
   }
