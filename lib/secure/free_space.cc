@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <utility>
 
+#include "common/shortest_paths.h"
 #include "constraints/segment_zone_clip.h"
 #include "vigil/constraints.h"
 
@@ -64,13 +66,13 @@ void FreeSpace::BuildGraph() {
       }
     }
   }
-  for (int k = 0; k < n; ++k) {  // Floyd-Warshall: the graph is small
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j) {
-        between_[i * n + j] = std::min(
-            between_[i * n + j], between_[i * n + k] + between_[k * n + j]);
-      }
-    }
+  // The edges, then the shortest paths from each vertex along them.
+  const std::vector<double> edges = between_;
+  for (int i = 0; i < n; ++i) {
+    const ShortestPathTree tree = ShortestPaths(
+        n, i, -1, [&](int from, int to) { return edges[from * n + to]; });
+    std::copy(tree.distance.begin(), tree.distance.end(),
+              between_.begin() + static_cast<std::ptrdiff_t>(i) * n);
   }
 }
 

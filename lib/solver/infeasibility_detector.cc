@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <utility>
 
+#include "common/vector_norms.h"
+
 namespace vigil::internal {
 namespace {
 
@@ -21,12 +23,6 @@ double Sign(int row, int pattern) {
   x *= 0x94d049bb133111ebULL;
   x ^= x >> 31;
   return (x & 1) != 0 ? 1.0 : -1.0;
-}
-
-double Norm(const std::vector<double>& v) {
-  double sq = 0.0;
-  for (const double x : v) sq += x * x;
-  return std::sqrt(sq);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "common/shortest_paths.h"
 #include "constraints/segment_zone_clip.h"
 #include "vigil/constraints.h"
 
@@ -45,28 +46,14 @@ Polyline Detour(const ConvexZone& zone, const std::vector<Point>& corners,
                 const Point& a, const Point& b) {
   std::vector<Point> nodes = {a, b};
   nodes.insert(nodes.end(), corners.begin(), corners.end());
-  const int n = static_cast<int>(nodes.size());
-  std::vector<double> distance(n, kInfinity);
-  std::vector<int> previous(n, -1);
-  std::vector<bool> done(n, false);
-  distance[0] = 0.0;
-  for (int round = 0; round < n; ++round) {
-    int i = -1;
-    for (int k = 0; k < n; ++k) {
-      if (!done[k] && (i < 0 || distance[k] < distance[i])) i = k;
-    }
-    if (i < 0 || distance[i] == kInfinity || i == 1) break;
-    done[i] = true;
-    for (int k = 0; k < n; ++k) {
-      if (done[k] || SegmentMeetsOpenZone(zone, nodes[i], nodes[k])) continue;
-      const double d = distance[i] + (nodes[k] - nodes[i]).norm();
-      if (d < distance[k]) distance[k] = d, previous[k] = i;
-    }
-  }
-  if (distance[1] == kInfinity) return {};
+  const ShortestPathTree tree =
+      ShortestPaths(static_cast<int>(nodes.size()), 0, 1, [&](int i, int k) {
+        return SegmentMeetsOpenZone(zone, nodes[i], nodes[k])
+                   ? kInfinity
+                   : (nodes[k] - nodes[i]).norm();
+      });
   Polyline path;
-  for (int i = 1; i >= 0; i = previous[i]) path.push_back(nodes[i]);
-  std::reverse(path.begin(), path.end());
+  for (const int i : PathTo(tree, 1)) path.push_back(nodes[i]);
   return path;
 }
 

@@ -5,6 +5,8 @@
 #include <string>
 #include <utility>
 
+#include "common/vector_norms.h"
+
 namespace vigil::internal {
 namespace {
 
@@ -19,14 +21,6 @@ LevenbergMarquardtDamping::Options DampingOptions(
   out.reject_floor = options.max_inner_evaluations > 0 ? 1e-3 : 0.0;
   return out;
 }
-
-double Dot(std::span<const double> a, std::span<const double> b) {
-  double sum = 0.0;
-  for (size_t i = 0; i < a.size(); ++i) sum += a[i] * b[i];
-  return sum;
-}
-
-double Norm(std::span<const double> a) { return std::sqrt(Dot(a, a)); }
 
 }  // namespace
 

@@ -3,17 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/vector_norms.h"
+
 namespace vigil::internal {
-namespace {
-
-double SquaredNorm(const std::vector<double>& v) {
-  double sum = 0.0;
-  for (const double x : v) sum += x * x;
-  return sum;
-}
-
-}  // namespace
-
 // Adds one_ into *sum over constraint c's columns, zeroes them again and
 // returns |one_|^2.  Touching only c's columns keeps Compute linear in the
 // problem's size (it zeroed and summed all n entries per constraint: at

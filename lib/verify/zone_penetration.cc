@@ -5,16 +5,12 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/vector_norms.h"
+
 namespace vigil::internal {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-double Dot(const double* a, const double* b, int m) {
-  double sum = 0.0;
-  for (int i = 0; i < m; ++i) sum += a[i] * b[i];
-  return sum;
-}
 
 }  // namespace
 
@@ -40,10 +36,11 @@ ZonePenetration::ZonePenetration(const std::vector<Eigen::VectorXd>& normals,
 }
 
 double ZonePenetration::Point(const double* p) const {
+  const std::size_t n = dimension_;
   double depth = kInfinity;
   for (int k = 0; k < num_faces(); ++k) {
-    depth = std::min(
-        depth, offsets_[k] - Dot(&normals_[k * dimension_], p, dimension_));
+    depth = std::min(depth,
+                     offsets_[k] - Dot({&normals_[k * dimension_], n}, {p, n}));
   }
   return std::max(0.0, depth);
 }
@@ -60,11 +57,12 @@ bool ZonePenetration::Clip(const double* p0, const double* p1, double* lo,
   *lo = 0.0;
   *hi = 1.0;
   bool inside = true;
+  const std::size_t size = dimension_;
   for (int k = 0; k < num_faces(); ++k) {
     const double* n = &normals_[k * dimension_];
     double g = 0.0;
     for (int i = 0; i < dimension_; ++i) g += n[i] * (p1[i] - p0[i]);
-    c_[k] = offsets_[k] - Dot(n, p0, dimension_);
+    c_[k] = offsets_[k] - Dot({n, size}, {p0, size});
     g_[k] = g;
     // Face k is positive where c_k - g_k s > 0.
     if (g > 0.0) {
