@@ -104,6 +104,8 @@ vigil_label(contract package.build_consumer)
 vigil_label(contract package.run_consumer)
 vigil_label(contract bench.objective_smoke)
 vigil_label(contract bench.solver_smoke)
+vigil_label(contract bench.suite_smoke)
+vigil_label(contract bench.suite_manifest)
 # Real solves in programs that are otherwise unit tests: the peak memory of
 # solves against the estimate, and the IPOPT peer's own solve.
 vigil_label(contract memory_estimate_test "^MemoryEstimate\\.WithinAFactor")
