@@ -13,18 +13,6 @@
 namespace vigil::internal {
 namespace {
 
-// Four separable constraints (travel a, travel b, map, box), for their ADMM
-// rows.
-Problem FourConstraints() {
-  Problem problem(2, 8, 0.7);
-  problem.AddAgent(testing::MakeAgent("a", {0, 0}, {4, 4}));
-  problem.AddAgent(testing::MakeAgent("b", {4, 0}, {0, 4}));
-  problem.AddBounds("map", Eigen::Vector2d(-1, -1), Eigen::Vector2d(5, 5));
-  problem.AddZone("box", ConvexZone::Box(Eigen::Vector2d(1.5, 1.5),
-                                         Eigen::Vector2d(2.5, 2.5)));
-  return problem;
-}
-
 ConstraintResidual Residual(double primal, double dual = 0.0) {
   ConstraintResidual r;
   r.primal = primal;
@@ -37,7 +25,7 @@ ConstraintResidual Residual(double primal, double dual = 0.0) {
 // The rule as the default SolverOptions set it, applied to one structure.
 class PenaltyRuleTest : public ::testing::Test {
  protected:
-  PenaltyRuleTest() : problem_(FourConstraints()), s_(&problem_) {}
+  PenaltyRuleTest() : problem_(testing::SeparableProblem()), s_(&problem_) {}
 
   int rows() const { return s_.rows->num_rows(); }
 

@@ -15,18 +15,7 @@
 namespace vigil::internal {
 namespace {
 
-using testing::MakeAgent;
-
-// Separable constraints only (travel, bounds, zone), so that J~ = J.
-Problem SeparableProblem() {
-  Problem problem(2, 8, 0.7);
-  problem.AddAgent(MakeAgent("a", {0, 0}, {4, 4}));
-  problem.AddAgent(MakeAgent("b", {4, 0}, {0, 4}));
-  problem.AddBounds("map", Eigen::Vector2d(-1, -1), Eigen::Vector2d(5, 5));
-  problem.AddZone("box", ConvexZone::Box(Eigen::Vector2d(1.5, 1.5),
-                                         Eigen::Vector2d(2.5, 2.5)));
-  return problem;
-}
+using testing::SeparableProblem;
 
 double Norm(const std::vector<double>& v) {
   double sq = 0.0;

@@ -21,6 +21,18 @@ inline Agent MakeAgent(const std::string& name, Eigen::Vector2d start,
   return agent;
 }
 
+// Four separable constraints (travel of a and b, keep-in bounds, a box
+// zone), so that the ADMM rows are the stacked rows (J~ = J).
+inline Problem SeparableProblem() {
+  Problem problem(2, 8, 0.7);
+  problem.AddAgent(MakeAgent("a", {0, 0}, {4, 4}));
+  problem.AddAgent(MakeAgent("b", {4, 0}, {0, 4}));
+  problem.AddBounds("map", Eigen::Vector2d(-1, -1), Eigen::Vector2d(5, 5));
+  problem.AddZone("box", ConvexZone::Box(Eigen::Vector2d(1.5, 1.5),
+                                         Eigen::Vector2d(2.5, 2.5)));
+  return problem;
+}
+
 // Two agents around a box, meeting on the way, inside keep-in bounds.
 inline Problem DetourProblem() {
   Problem problem(2, 30, 0.5);
