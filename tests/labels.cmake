@@ -89,8 +89,7 @@ endfunction()
 # contract: the public entry points end to end (a solve through the library
 # or the `vigil` command, checked by the verifier), the installed package,
 # the example and the benchmark smoke runs.
-vigil_label(contract acceptance_test)
-vigil_label(unit acceptance_test "^Acceptance(Residuals|Penalty)\\.")
+vigil_label(contract solve_contract_test)
 vigil_label(contract solver_behaviour_test)
 vigil_label(contract edge_cases_test)
 vigil_label(contract determinism_test)
@@ -105,6 +104,8 @@ vigil_label(contract package.build_consumer)
 vigil_label(contract package.run_consumer)
 vigil_label(contract bench.objective_smoke)
 vigil_label(contract bench.solver_smoke)
+vigil_label(contract bench.suite_smoke)
+vigil_label(contract bench.suite_manifest)
 # Real solves in programs that are otherwise unit tests: the peak memory of
 # solves against the estimate, and the IPOPT peer's own solve.
 vigil_label(contract memory_estimate_test "^MemoryEstimate\\.WithinAFactor")

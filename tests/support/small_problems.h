@@ -1,7 +1,7 @@
-// Small problems for the acceptance audit of issue 3 (the ADMM solver),
-// built through the public API only.
-#ifndef VIGIL_TESTS_ACCEPTANCE_ACCEPTANCE_PROBLEMS_H_
-#define VIGIL_TESTS_ACCEPTANCE_ACCEPTANCE_PROBLEMS_H_
+// Small problems for the solver's contract and rule tests, built through
+// the public API only.
+#ifndef VIGIL_TESTS_SUPPORT_SMALL_PROBLEMS_H_
+#define VIGIL_TESTS_SUPPORT_SMALL_PROBLEMS_H_
 
 #include <cmath>
 #include <memory>
@@ -10,9 +10,7 @@
 #include "support/path_energy.h"
 #include "vigil/vigil.h"
 
-namespace vigil::acceptance {
-
-using testing::AddPathEnergy;
+namespace vigil::testing {
 
 inline Agent MakeAgent(const std::string& name, Eigen::Vector2d start,
                        Eigen::Vector2d goal) {
@@ -21,6 +19,18 @@ inline Agent MakeAgent(const std::string& name, Eigen::Vector2d start,
   agent.start = start;
   agent.goal = Eigen::VectorXd(goal);
   return agent;
+}
+
+// Four separable constraints (travel of a and b, keep-in bounds, a box
+// zone), so that the ADMM rows are the stacked rows (J~ = J).
+inline Problem SeparableProblem() {
+  Problem problem(2, 8, 0.7);
+  problem.AddAgent(MakeAgent("a", {0, 0}, {4, 4}));
+  problem.AddAgent(MakeAgent("b", {4, 0}, {0, 4}));
+  problem.AddBounds("map", Eigen::Vector2d(-1, -1), Eigen::Vector2d(5, 5));
+  problem.AddZone("box", ConvexZone::Box(Eigen::Vector2d(1.5, 1.5),
+                                         Eigen::Vector2d(2.5, 2.5)));
+  return problem;
 }
 
 // Two agents around a box, meeting on the way, inside keep-in bounds.
@@ -46,6 +56,6 @@ inline void AddInformation(Problem* problem, Eigen::Vector2d lo,
   problem->AddObjectiveTerm(std::make_unique<InformationObjective>(info));
 }
 
-}  // namespace vigil::acceptance
+}  // namespace vigil::testing
 
-#endif  // VIGIL_TESTS_ACCEPTANCE_ACCEPTANCE_PROBLEMS_H_
+#endif  // VIGIL_TESTS_SUPPORT_SMALL_PROBLEMS_H_
