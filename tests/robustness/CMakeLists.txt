@@ -1,4 +1,4 @@
-# Robustness (issue 6): hostile and degenerate input, determinism, the
+# Robustness: hostile and degenerate input, determinism, the
 # memory estimate and the infeasibility confusion matrix.  See
 # docs/robustness.md.
 vigil_add_test(fuzz_regressions_test fuzz_regressions_test.cc)

@@ -1,4 +1,4 @@
-// Determinism (issue 6): the same scenario and options give a
+// Determinism: the same scenario and options give a
 // byte-identical plan JSON, the "timing" object aside, from run to run and
 // for num_threads 1 and 2; through the library (MakePlan + PlanToJson) and
 // through `vigil solve`.

@@ -1,4 +1,4 @@
-// Degenerate but legal (or clearly illegal) problems (issue 6).  Each one
+// Degenerate but legal (or clearly illegal) problems.  Each one
 // either solves, and then the independent verifier confirms the result, or
 // is rejected with a message naming the field or the constraint.
 #include <gtest/gtest.h>

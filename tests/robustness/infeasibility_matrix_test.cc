@@ -1,4 +1,4 @@
-// The infeasibility confusion matrix (issue 6): generated feasible problems
+// The infeasibility confusion matrix: generated feasible problems
 // (feasible by construction: the generator's reference trajectory) and
 // problems made infeasible in different ways, solved with the default
 // options.  The bar: no false alarm (a feasible problem reported

@@ -1,5 +1,5 @@
 // Non-finite numbers anywhere in the input are rejected with the field's
-// path (issue 6): every number of a scenario that uses every numeric field
+// path: every number of a scenario that uses every numeric field
 // is replaced in turn by .nan, .inf and -.inf; plans get null (JSON's
 // stand-in for NaN) and out-of-range literals in their positions; the
 // library's own entry points refuse NaN too.
