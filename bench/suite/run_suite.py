@@ -5,7 +5,8 @@
 
 Every problem of the tier (manifest.json: smoke < small < full) is solved
 from the straight line with default options and one thread
-(`vigil solve SCENARIO -o PLAN --straight-line --threads 1`); the plan is
+(`vigil solve SCENARIO -o PLAN --straight-line --threads 1`, plus
+`--method M` when given); the plan is
 then checked by the independent verifier (`vigil verify`).  One JSON row per
 problem goes to OUT/results.jsonl and OUT/results.csv (default
 bench/results/<tier>/), and a table per problem class to stdout.
@@ -171,6 +172,8 @@ def solve(problem, vigil, work, plans, references, args):
         cmd += ["--straight-line"]
     if args.time_limit:
         cmd += ["--time-limit", str(args.time_limit)]
+    if args.method:
+        cmd += ["--method", args.method]
     rc, out, err, cpu, wall = run(cmd, timeout=args.timeout)
     row = {"id": problem["id"], "class": problem["class"],
            "expect": problem["expect"], "exit_code": rc, "status": None,
@@ -268,6 +271,9 @@ def main():
     ap.add_argument("--only", help="run only the problems whose id contains this")
     ap.add_argument("--time-limit", type=float,
                     help="solver time limit per problem, seconds (the same for all)")
+    ap.add_argument("--method", choices=("admm", "augmented_lagrangian"),
+                    help="solver method for every problem (vigil solve "
+                    "--method; default: each scenario's solver.method)")
     ap.add_argument("--timeout", type=float,
                     help="kill a solve after this many wall seconds")
     ap.add_argument("--keep", help="keep generated scenarios and plans in this folder")

@@ -192,6 +192,53 @@ TEST_F(Cli, NotConvergedStillWritesThePlan) {
   EXPECT_TRUE(plan.contains("information"));
 }
 
+// A small map with a meeting: both methods converge, along different
+// iterates.
+constexpr char kMapWithMeeting[] = R"(format: vigil-scenario/1
+name: map-meeting
+dimension: 2
+horizon: 16
+max_step: 0.6
+agents:
+  - {name: a, start: [0, 0], goal: [4, 4]}
+  - {name: b, start: [4, 0], goal: [0, 4]}
+map: {grid: {min: [0, 0], max: [4, 4], spacing: 1.0}}
+bounds: {min: [0, 0], max: [4, 4]}
+meetings:
+  - {name: m, agents: [a, b], window: [6, 10], distance: 0.3}
+)";
+
+// --method overrides the scenario's solver.method: the solve equals the
+// one of a scenario that sets that method itself.
+TEST_F(Cli, MethodOverridesTheScenario) {
+  const std::string base = kMapWithMeeting;
+  const auto admm = Write("admm.yaml", base + "solver: {method: admm}\n");
+  const auto al =
+      Write("al.yaml", base + "solver: {method: augmented_lagrangian}\n");
+  const auto solve = [&](const fs::path& scenario,
+                         std::vector<std::string> extra, const char* plan) {
+    std::vector<std::string> args = {"solve", scenario.string(), "-o",
+                                     Path(plan).string(), "--straight-line"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    EXPECT_EQ(Run(args), 0) << err_;
+    return ReadJson(Path(plan));
+  };
+  const auto own_al = solve(al, {}, "al.json");
+  const auto own_admm = solve(admm, {}, "admm.json");
+  const auto to_al =
+      solve(admm, {"--method", "augmented_lagrangian"}, "1.json");
+  const auto to_admm = solve(al, {"--method", "admm"}, "2.json");
+  EXPECT_EQ(to_al["agents"], own_al["agents"]);
+  EXPECT_EQ(to_al["iterations"], own_al["iterations"]);
+  EXPECT_EQ(to_admm["agents"], own_admm["agents"]);
+  EXPECT_EQ(to_admm["iterations"], own_admm["iterations"]);
+  EXPECT_NE(own_al["agents"], own_admm["agents"]);
+  EXPECT_EQ(Run({"solve", al.string(), "-o", Path("3.json").string(),
+                 "--method", "newton"}),
+            64);
+  EXPECT_FALSE(fs::exists(Path("3.json")));
+}
+
 TEST_F(Cli, MaxMemoryRefusesWithoutWriting) {
   const auto scenario = Write("long.yaml", kLong);
   // Refused by the loader, from the sizes alone.

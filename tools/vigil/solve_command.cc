@@ -30,6 +30,7 @@ struct SolveArgs {
   bool secure = false;
   std::optional<int> secure_budget;
   std::string secure_method = "both";
+  std::optional<std::string> method;  // admm | augmented_lagrangian
   std::optional<int> threads, max_iterations;
   std::optional<double> time_limit;
   std::optional<std::uint64_t> max_memory;
@@ -166,6 +167,11 @@ int RunSolve(const SolveArgs& args) {
   CheckFiles(args, &scenario);
   if (args.secure) RequireObservationModel(scenario, "solve --secure");
   SolverOptions options = scenario.solver;
+  if (args.method) {
+    options.method = *args.method == "admm"
+                         ? SolverMethod::kAdmm
+                         : SolverMethod::kAugmentedLagrangian;  // CLI11 checked
+  }
   if (args.max_iterations) options.max_iterations = *args.max_iterations;
   if (args.threads) options.num_threads = *args.threads;
   if (args.time_limit) options.time_limit_seconds = *args.time_limit;
@@ -240,6 +246,11 @@ Runner AddSolveCommand(CLI::App* app) {
                    "Threads for the solver (at most " +
                        std::to_string(kMaxThreads) + ")")
       ->check(IntegerIn(1, kMaxThreads));
+  solve
+      ->add_option("--method", args->method,
+                   "Override solver.method: admm (the paper's ADMM) or "
+                   "augmented_lagrangian (docs/algorithm.md)")
+      ->check(CLI::IsMember({"admm", "augmented_lagrangian"}));
   solve
       ->add_option("--max-iterations", args->max_iterations,
                    "Override solver.max_iterations")
