@@ -138,6 +138,11 @@ class WaypointConstraint : public Constraint {
   const std::vector<int>& agents() const { return agents_; }
   // Whether terms come from UpdateTerms (see above).
   bool broad_phase() const { return broad_phase_; }
+  // Term t (a segment) then measures the distance to its part
+  // q_j + s (q_{j+1} - q_j), lo <= s <= hi only (0 <= lo <= hi <= 1; the
+  // whole segment by default): the solver's presolve keeps a segment to
+  // the part the travel bounds can bring within the radius.
+  void RestrictSegment(int t, double lo, double hi);
 
  private:
   // Segments (or the one position) of the window per agent.
@@ -155,6 +160,8 @@ class WaypointConstraint : public Constraint {
   bool broad_phase_ = false;
   // Bit (index in agents_ x units_per_agent + unit) set when it has a term.
   std::vector<unsigned long long> has_term_;
+  // Per term: the measured part [lo, hi] of its segment (empty: all whole).
+  std::vector<std::array<double, 2>> segment_parts_;
 };
 
 // Introspection meeting (Eq. 32): |q_{a,j} - q_{b,j}| <= distance for some

@@ -37,6 +37,23 @@ struct SegmentDistance {
   }
 };
 
+// Distance from the point to the part [lo, hi] of the segment x.
+template <int kDim>
+struct SegmentPartDistance {
+  const double* point;
+  double lo, hi;
+  template <typename T>
+  void operator()(const T* x, T* d) const {
+    T a[kDim], b[kDim], p[kDim];
+    for (int i = 0; i < kDim; ++i) {
+      a[i] = x[i] + lo * (x[kDim + i] - x[i]);
+      b[i] = x[i] + hi * (x[kDim + i] - x[i]);
+      p[i] = T(point[i]);
+    }
+    d[0] = internal::PointSegmentDistance<kDim>(a, b, p);
+  }
+};
+
 }  // namespace
 
 WaypointConstraint::WaypointConstraint(std::string name, Eigen::VectorXd point,
@@ -151,11 +168,27 @@ bool WaypointConstraint::UpdateTerms(const Trajectory& q) {
   return added;
 }
 
-void WaypointConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
+void WaypointConstraint::RestrictSegment(int t, double lo, double hi) {
+  if (window_.first == window_.last || t < 0 || t >= num_terms() ||
+      !(0.0 <= lo && lo <= hi && hi <= 1.0)) {
+    throw std::invalid_argument("waypoint '" + name() +
+                                "': RestrictSegment needs a segment term and "
+                                "0 <= lo <= hi <= 1");
+  }
+  segment_parts_.resize(num_terms(), {0.0, 1.0});
+  segment_parts_[t] = {lo, hi};
+}
+
+void WaypointConstraint::EvaluateTerm(int t, const double* x, double* d,
                                       double* jacobian) const {
   if (window_.first == window_.last) {
     internal::EvaluateForDimension<PointDistance, 1, 0>(
         dimension(), x, d, jacobian, point_.data());
+  } else if (t < static_cast<int>(segment_parts_.size()) &&
+             segment_parts_[t] != std::array<double, 2>{0.0, 1.0}) {
+    internal::EvaluateForDimension<SegmentPartDistance, 2, 0>(
+        dimension(), x, d, jacobian, point_.data(), segment_parts_[t][0],
+        segment_parts_[t][1]);
   } else {
     internal::EvaluateForDimension<SegmentDistance, 2, 0>(
         dimension(), x, d, jacobian, point_.data());

@@ -29,6 +29,9 @@ class Admm {
  public:
   Admm(const SolverOptions& options, Problem* problem, Trajectory* trajectory,
        SolverSummary* summary, SolverState* state);
+  ~Admm();
+  Admm(const Admm&) = delete;
+  Admm& operator=(const Admm&) = delete;
   void Run();
   // Copies the phase clocks and the total time into the summary; called
   // once Run() returned, so that they include its last statements.

@@ -1,6 +1,7 @@
 #include "solver/reachability.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace vigil::internal {
 namespace {
@@ -52,6 +53,28 @@ bool WaypointTermReachable(const Problem& problem, const WaypointConstraint& w,
   return ok;
 }
 
+// The reachable part of segment j..j+1 of agent a: the point
+// q_j + s (q_{j+1} - q_j) is within (j + s) v of the start and (T - j - s) v
+// of the goal (convexity of the norm), so it can be within r of p only for
+// s in [lo, hi]; lo > hi: nowhere.  No finite positive bound: all of it.
+SegmentPart ReachableSegmentPart(const Problem& problem,
+                                 const WaypointConstraint& w, int agent, int j,
+                                 double slack) {
+  const Agent& a = problem.agent(agent);
+  const double v = problem.max_step(agent);
+  SegmentPart part;
+  if (!(std::isfinite(v) && v > 0.0)) return part;
+  const double reach = w.radius() + slack;
+  part.lo = (Distance(w.point(), a.start) - reach) / v - j;
+  if (a.goal) {
+    part.hi =
+        problem.horizon() - j - (Distance(w.point(), *a.goal) - reach) / v;
+  }
+  part.lo = std::max(part.lo, 0.0);
+  part.hi = std::min(part.hi, 1.0);
+  return part;
+}
+
 // Terms in the order WaypointConstraint adds them: per agent, one position
 // (first == last) or the segments j..j+1, first <= j < last.
 std::vector<unsigned char> ReachableWaypointTerms(const Problem& problem,
@@ -66,7 +89,11 @@ std::vector<unsigned char> ReachableWaypointTerms(const Problem& problem,
       continue;
     }
     for (int j = window.first; j < window.last; ++j) {
-      out.push_back(WaypointTermReachable(problem, w, agent, j, j + 1, slack));
+      out.push_back(
+          WaypointTermReachable(problem, w, agent, j, j + 1, slack) &&
+                  ReachableSegmentPart(problem, w, agent, j, slack).reachable()
+              ? 1
+              : 0);
     }
   }
   return out;
@@ -129,9 +156,34 @@ std::vector<unsigned char> ReachableTerms(const Problem& problem,
   return out;
 }
 
+std::vector<SegmentPart> ReachableSegmentParts(const Problem& problem,
+                                               const Constraint& constraint,
+                                               double slack) {
+  const auto* w = dynamic_cast<const WaypointConstraint*>(&constraint);
+  if (w == nullptr || w->broad_phase() ||
+      w->window().first == w->window().last) {
+    return {};
+  }
+  std::vector<SegmentPart> out;
+  for (const int agent : w->agents()) {
+    for (int j = w->window().first; j < w->window().last; ++j) {
+      out.push_back(ReachableSegmentPart(problem, *w, agent, j, slack));
+    }
+  }
+  if (static_cast<int>(out.size()) != constraint.num_terms()) out.clear();
+  return out;
+}
+
 Reachability::Reachability(const Problem& problem, double slack) {
   for (int c = 0; c < problem.num_constraints(); ++c) {
     const Constraint& constraint = problem.constraint(c);
+    const std::vector<SegmentPart> parts =
+        ReachableSegmentParts(problem, constraint, slack);
+    for (int t = 0; t < static_cast<int>(parts.size()); ++t) {
+      if (parts[t].reachable() && parts[t].partial()) {
+        partial_segments_.push_back({c, t, parts[t]});
+      }
+    }
     std::vector<unsigned char> flags =
         ReachableTerms(problem, constraint, slack);
     const int kept =
@@ -147,6 +199,20 @@ Reachability::Reachability(const Problem& problem, double slack) {
     num_excluded_ += kept > 0 ? excluded : 0;
     restricted_.push_back(kept > 0 && excluded > 0 ? 1 : 0);
     admissible_.push_back(std::move(flags));
+  }
+}
+
+void Reachability::RestrictSegments(Problem* problem) const {
+  for (const PartialSegment& s : partial_segments_) {
+    static_cast<WaypointConstraint&>(problem->mutable_constraint(s.constraint))
+        .RestrictSegment(s.term, s.part.lo, s.part.hi);
+  }
+}
+
+void Reachability::RestoreSegments(Problem* problem) const {
+  for (const PartialSegment& s : partial_segments_) {
+    static_cast<WaypointConstraint&>(problem->mutable_constraint(s.constraint))
+        .RestrictSegment(s.term, 0.0, 1.0);
   }
 }
 

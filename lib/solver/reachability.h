@@ -41,6 +41,22 @@ std::vector<unsigned char> ReachableTerms(const Problem& problem,
                                           const Constraint& constraint,
                                           double slack);
 
+// The part s in [lo, hi] of a segment q_j + s (q_{j+1} - q_j) that the
+// travel bounds can bring within a waypoint's radius (see
+// ReachableSegmentPart in reachability.cc: every point of the segment is
+// within (j + s) v of the start and (T - j - s) v of the goal).
+struct SegmentPart {
+  double lo = 0.0, hi = 1.0;
+  bool reachable() const { return lo <= hi; }
+  bool partial() const { return lo > 0.0 || hi < 1.0; }
+};
+
+// Per term of a WaypointConstraint on segments (not broad phase), the
+// reachable part of its segment; empty for any other constraint.
+std::vector<SegmentPart> ReachableSegmentParts(const Problem& problem,
+                                               const Constraint& constraint,
+                                               double slack);
+
 // A constraint none of whose terms is reachable.
 struct UnreachableConstraint {
   int constraint = 0;
@@ -66,6 +82,15 @@ class Reachability {
   // was excluded.
   const std::string& note(int c) const;
 
+  // Restricts each reachable waypoint segment term to its reachable part
+  // (WaypointConstraint::RestrictSegment), so that the term's distance and
+  // its pull act on the part a feasible trajectory can use: a segment
+  // whose near end is out of reach otherwise pulls that end, against the
+  // travel bounds.  No feasible trajectory is lost.  RestoreSegments
+  // measures whole segments again.
+  void RestrictSegments(Problem* problem) const;
+  void RestoreSegments(Problem* problem) const;
+
   // z <- the projection of v (constraint c's rows) onto the union of its
   // admissible members; excluded terms keep their value.  scratch holds
   // num_rows() doubles.  v and z may alias.  Excluded terms are moved out
@@ -80,6 +105,11 @@ class Reachability {
   std::vector<UnreachableConstraint> unreachable_;
   std::vector<std::string> notes_;  // per constraint
   int num_excluded_ = 0;
+  struct PartialSegment {
+    int constraint = 0, term = 0;
+    SegmentPart part;
+  };
+  std::vector<PartialSegment> partial_segments_;
 };
 
 }  // namespace vigil::internal

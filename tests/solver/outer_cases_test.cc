@@ -52,11 +52,14 @@ TEST_P(FeasibleCase, ConvergesWithTheAugmentedLagrangian) {
   EXPECT_LE(Verify(s.problem, q).worst, 1e-6);
 }
 
-// separation-free-end still ends INFEASIBLE (docs/algorithm.md, "Known
-// limitations"): only its witness is checked.
+// separation-free-end: the free-end agent reaches the waypoint's radius
+// at step 19 at the earliest; the segment 18..19, whose near end (step 18)
+// is out of reach, pulled that end and stalled against the travel bound
+// (INFEASIBLE).  The presolve keeps the segment to its reachable part.
 INSTANTIATE_TEST_SUITE_P(Cases, FeasibleCase,
                          ::testing::Values("three-d-separation",
-                                           "zero-radius-distance"));
+                                           "zero-radius-distance",
+                                           "separation-free-end"));
 
 // Whatever the method, a long ADMM run of the zero-radius case never
 // returns an iterate that left the problem: it ends kDiverged with the

@@ -229,5 +229,101 @@ TEST(Reachability, WaypointProjectionChoosesAmongReachableSegmentsOnly) {
   }
 }
 
+// The geometry above: the point of segment j at parameter s is within
+// (j + s) 0.5 of the start and (10 - j - s) 0.5 of the goal, so it can be
+// within 0.1 of (2.5, 0) only for 4.8 - j <= s <= 7.2 - j (the slack moves
+// each bound by slack / 0.5).  Segment 4 keeps [0.8, 1], 7 keeps [0, 0.2];
+// a free end leaves the upper bound at 1.
+TEST(Reachability, WaypointSegmentsKeepTheirReachablePart) {
+  Problem problem(2, 10, 0.5);
+  problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(1, 0)));
+  problem.AddAgent(MakeAgent("b", {0, 0}, {}));
+  problem.AddWaypoint("visit", Eigen::Vector2d(2.5, 0), 0.1, StepWindow{0, 10},
+                      0);
+  problem.AddWaypoint("free", Eigen::Vector2d(2.5, 0), 0.1, StepWindow{0, 10},
+                      1);
+  const auto parts = [&](const std::string& name) {
+    return ReachableSegmentParts(problem, *problem.FindConstraint(name),
+                                 kSlack);
+  };
+  const std::vector<SegmentPart> visit = parts("visit");
+  ASSERT_EQ(visit.size(), 10u);
+  const double shift = kSlack / 0.5;
+  EXPECT_FALSE(visit[3].reachable());
+  EXPECT_NEAR(visit[4].lo, 0.8 - shift, 1e-12);
+  EXPECT_EQ(visit[4].hi, 1.0);
+  EXPECT_FALSE(visit[5].partial());
+  EXPECT_FALSE(visit[6].partial());
+  EXPECT_EQ(visit[7].lo, 0.0);
+  EXPECT_NEAR(visit[7].hi, 0.2 + shift, 1e-12);
+  EXPECT_FALSE(visit[8].reachable());
+  const std::vector<SegmentPart> free_end = parts("free");
+  ASSERT_EQ(free_end.size(), 10u);
+  EXPECT_NEAR(free_end[4].lo, 0.8 - shift, 1e-12);
+  EXPECT_EQ(free_end[9].hi, 1.0);
+  EXPECT_FALSE(free_end[9].partial());
+  // Positions, not segments, have no parts.
+  problem.AddWaypoint("at5", Eigen::Vector2d(2.5, 0), 0.1, StepWindow{5, 5}, 0);
+  EXPECT_TRUE(parts("at5").empty());
+  EXPECT_TRUE(parts("travel/a").empty());
+}
+
+// A restricted term measures the distance to its part of the segment:
+// segment (0, 0) -> (2, 0), point (0, 1): 1 to the whole segment, sqrt(2)
+// to its part [0.5, 1] (nearest point (1, 0)); the Jacobian matches
+// central differences.
+TEST(Reachability, RestrictedSegmentTermMeasuresItsPart) {
+  Problem problem(2, 10, 0.5);
+  problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(1, 0)));
+  WaypointConstraint& w = problem.AddWaypoint("visit", Eigen::Vector2d(0, 1),
+                                              0.1, StepWindow{0, 10}, 0);
+  const double x[4] = {0, 0, 2, 0};
+  double d = 0.0, jacobian[4];
+  w.EvaluateTerm(3, x, &d, jacobian);
+  EXPECT_DOUBLE_EQ(d, 1.0);
+  w.RestrictSegment(3, 0.5, 1.0);
+  w.EvaluateTerm(3, x, &d, jacobian);
+  EXPECT_DOUBLE_EQ(d, std::sqrt(2.0));
+  const double y[4] = {0.3, -0.2, 1.7, 0.4};
+  w.EvaluateTerm(3, y, &d, jacobian);
+  for (int i = 0; i < 4; ++i) {
+    double plus[4], minus[4], dp = 0.0, dm = 0.0;
+    std::copy_n(y, 4, plus);
+    std::copy_n(y, 4, minus);
+    plus[i] += 1e-6;
+    minus[i] -= 1e-6;
+    w.EvaluateTerm(3, plus, &dp, nullptr);
+    w.EvaluateTerm(3, minus, &dm, nullptr);
+    EXPECT_NEAR(jacobian[i], (dp - dm) / 2e-6, 1e-7) << i;
+  }
+  w.EvaluateTerm(2, x, &d, nullptr);  // other terms stay whole
+  EXPECT_DOUBLE_EQ(d, 1.0);
+  w.RestrictSegment(3, 0.0, 1.0);
+  w.EvaluateTerm(3, x, &d, nullptr);
+  EXPECT_DOUBLE_EQ(d, 1.0);
+  EXPECT_THROW(w.RestrictSegment(3, 0.6, 0.5), std::invalid_argument);
+  EXPECT_THROW(w.RestrictSegment(10, 0.0, 1.0), std::invalid_argument);
+}
+
+// The augmented Lagrangian's solve measures restricted parts and leaves
+// the problem's terms whole.
+TEST(Reachability, SolveRestoresWholeSegments) {
+  Problem problem(2, 10, 0.5);
+  problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(1, 0)));
+  WaypointConstraint& w = problem.AddWaypoint("visit", Eigen::Vector2d(2.5, 0),
+                                              0.1, StepWindow{0, 10}, 0);
+  ASSERT_TRUE(Reachability(problem, kSlack).restricted(1));
+  Trajectory q = problem.StraightLine();
+  SolverOptions options;
+  options.method = SolverMethod::kAugmentedLagrangian;
+  SolverSummary summary;
+  Solve(options, &problem, &q, &summary);
+  EXPECT_EQ(summary.status, SolverStatus::kConverged) << summary.message;
+  const double x[4] = {3.0, 0.0, 5.0, 0.0};  // segment 4's near end counts
+  double d = 0.0;
+  w.EvaluateTerm(4, x, &d, nullptr);
+  EXPECT_DOUBLE_EQ(d, 0.5);
+}
+
 }  // namespace
 }  // namespace vigil::internal
