@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <ostream>
 
@@ -23,6 +24,8 @@ SolverOptions InnerOptions(const SolverOptions& options) {
   SolverOptions inner = options;
   if (options.method == SolverMethod::kAugmentedLagrangian) {
     inner.proximal_weight = 0.0;
+    if (const char* e = std::getenv("VIGIL_AL_PROX"))
+      inner.proximal_weight = std::atof(e);
   }
   return inner;
 }
@@ -128,14 +131,14 @@ double Admm::LengthScale() const {
   return count > 0 ? sum / count : 1.0;
 }
 
-// offsets[c] = first ADMM row of constraint c, offsets[C] = all rows.
-std::vector<int> Admm::RowOffsets() const {
-  std::vector<int> offsets(num_constraints_ + 1, 0);
+// row_offsets_[c] = first ADMM row of constraint c, [C] = all rows; set
+// when the structure is built, so that no iteration allocates them.
+void Admm::UpdateRowOffsets() {
+  row_offsets_.assign(num_constraints_ + 1, 0);
   for (int c = 0; c < num_constraints_; ++c) {
-    offsets[c] = rows_->row_begin(c);
+    row_offsets_[c] = rows_->row_begin(c);
   }
-  offsets[num_constraints_] = constraint_rows();
-  return offsets;
+  row_offsets_[num_constraints_] = constraint_rows();
 }
 
 // The mean diagonal entry of J_r^T J_r at q_, J_r the Jacobian of the
@@ -193,6 +196,7 @@ void Admm::BuildStructure() {
                                                 options_.num_threads);
   rows_ =
       std::make_unique<AdmmConstraints>(problem_, *jacobian_, reachability_);
+  UpdateRowOffsets();
   auto normal = std::make_unique<NormalMatrix>(*jacobian_, layout_);
   // Appended terms often fall inside the existing pattern (a zone term
   // on a segment whose positions are already coupled by travel terms):
@@ -475,6 +479,7 @@ void Admm::VerifyIterate() {
     report_ = Verify(problem_, q_);
   }
   verified_ = q_.data();
+  verified_objective_ = std::numeric_limits<double>::quiet_NaN();
   stop_.set_reserve(times_.verifier - before + objective_seconds_);
 }
 
@@ -625,7 +630,8 @@ bool Admm::CallbacksAskToStop(int k) {
 // Records iterate k; true (the solve ended kDiverged) when the iterates
 // left the problem's scale.
 bool Admm::Diverged(int k) {
-  if (!guard_.Record(k, q_, q_step_.current().objective, report_.worst)) {
+  verified_objective_ = q_step_.current().objective;  // q_ was just verified
+  if (!guard_.Record(k, q_, verified_objective_, report_.worst)) {
     return false;
   }
   char line[160];
@@ -650,14 +656,23 @@ void Admm::ReturnBestIterate(SolverStatus status) {
     return;
   }
   if (!guard_.has_feasible()) return;
-  const bool feasible =
-      Verify(problem_, q_).worst <= options_.feasibility_tolerance;
-  if (feasible &&
-      ObjectiveAt(problem_, q_, options_) <= guard_.best_feasible_objective()) {
+  // The last iterate's verification and objective, as the guard recorded
+  // them, unless q_ changed since (polished, or stopped inside a q-step).
+  if (q_.data() != verified_) VerifyIterate();
+  if (report_.worst <= options_.feasibility_tolerance &&
+      VerifiedObjective() <= guard_.best_feasible_objective()) {
     return;
   }
   q_ = guard_.best_feasible();
   summary_.best_feasible_iteration = guard_.best_feasible_iteration();
+}
+
+// The objective at verified_ (== q_), evaluated only when not known.
+double Admm::VerifiedObjective() {
+  if (std::isnan(verified_objective_)) {
+    verified_objective_ = ObjectiveAt(problem_, q_, options_);
+  }
+  return verified_objective_;
 }
 
 void Admm::Finish(SolverStatus status, const std::string& message) {
@@ -676,8 +691,8 @@ void Admm::Finish(SolverStatus status, const std::string& message) {
   if (!summary_.warm_start.empty() && summary_.warm_start != "used") {
     summary_.message += "; warm start " + summary_.warm_start;
   }
-  summary_.final_objective = ObjectiveAt(problem_, q_, options_);
   if (q_.data() != verified_) VerifyIterate();
+  summary_.final_objective = VerifiedObjective();
   const VerificationReport& report = report_;
   const std::span<const double> violations = ConstraintViolations();
   summary_.worst_violation = report.worst;

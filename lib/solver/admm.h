@@ -62,7 +62,8 @@ class Admm {
   bool Diverged(int k);
   void ReturnBestIterate(SolverStatus status);
   double LengthScale() const;
-  std::vector<int> RowOffsets() const;
+  void UpdateRowOffsets();
+  double VerifiedObjective();
   // The safeguarded augmented Lagrangian (admm_safeguarded.cc).
   void StartSafeguarded();
   Next IterateSafeguarded(int k);
@@ -102,8 +103,10 @@ class Admm {
   std::vector<double> z_, z_prev_, u_, rho_, target_, previous_primal_;
   std::vector<double> violations_;  // verifier, per constraint
   Trajectory last_finite_;
-  std::vector<double> verified_;    // the positions report_ was measured on
-  double objective_seconds_ = 0.0;  // one objective evaluation, measured
+  std::vector<double> verified_;     // the positions report_ was measured on
+  double verified_objective_ = 0.0;  // f at verified_; NaN: not evaluated
+  std::vector<int> row_offsets_;     // see UpdateRowOffsets
+  double objective_seconds_ = 0.0;   // one objective evaluation, measured
   VerificationReport report_;
   int last_polish_iteration_ = -1000000;
   int acceptable_count_ = 0;

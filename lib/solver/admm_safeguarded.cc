@@ -84,8 +84,7 @@ Admm::Next Admm::IterateSafeguarded(int k) {
   const QStepResult step = RunQStep(&limits);
   if (AcceptStep(k, step) == Next::kStop) return Next::kStop;
   UpdateDuals();  // u = w + u - P(w + u): the first-order multiplier update
-  const std::vector<int> offsets = RowOffsets();
-  SafeguardMultipliers(offsets, rho_,
+  SafeguardMultipliers(row_offsets_, rho_,
                        options_.multiplier_bound * gradient_scale_, u_);
   {
     ScopedTimer timer(&times_.residuals);
@@ -110,7 +109,7 @@ Admm::Next Admm::IterateSafeguarded(int k) {
   {
     ScopedTimer timer(&times_.penalty);
     GrowPenalties(rule, residuals_.constraints(), ConstraintViolations(),
-                  offsets, &previous_infeasibility_, &rho_, &u_);
+                  row_offsets_, &previous_infeasibility_, &rho_, &u_);
   }
   RefreshTerms();
   return Next::kContinue;
