@@ -209,6 +209,15 @@ struct SolverOptions {
   // per-position curvature blocks miss (limited-memory BFGS, compact form,
   // solved by Woodbury on the sparse factorisation).  0 turns it off.
   int quasi_newton_memory = 0;
+  // The q-step's model of rho/2 dist(v, B)^2 for constraints whose sets are
+  // balls centred at 0 (travel bounds, meetings): true adds the exact
+  // tangential curvature rho |e| / |v| (I - n n^T) to the normal part, the
+  // multipliers' share of the Lagrangian's Hessian, which the normal part
+  // alone misses (docs/q-step.md).  Off by default: with the augmented
+  // Lagrangian it lowers the small suite's median objective ratio from
+  // 1.024 to 1.007 and the inner steps, but one regression case
+  // (three-d-separation) then ends INFEASIBLE.
+  bool ball_tangential_curvature = false;
   // Objective evaluations per q-step, hence per ADMM iteration: the start
   // point (when not reused), the curvature pass and every trial point.
   // 0 = no limit (max_inner_iterations and max_damping_retries bound them).
@@ -278,7 +287,7 @@ struct SolverSummary {
   // The returned trajectory is an earlier verified-feasible iterate with a
   // lower objective than the last one (its iteration), or -1.
   int best_feasible_iteration = -1;
-  int inner_iterations = 0;       // accepted Levenberg-Marquardt steps in total
+  int inner_iterations = 0;  // accepted Levenberg-Marquardt steps in total
   // Objective evaluations of the q-steps (value and gradient, or curvature),
   // in total and in the ADMM iteration that used the most.
   int objective_evaluations = 0, max_iteration_objective_evaluations = 0;

@@ -63,6 +63,7 @@ const std::vector<Field>& Fields() {
       {"initial_damping", &SolverOptions::initial_damping},
       {"max_damping_retries", &SolverOptions::max_damping_retries},
       {"quasi_newton_memory", &SolverOptions::quasi_newton_memory},
+      {"ball_tangential_curvature", &SolverOptions::ball_tangential_curvature},
       {"max_inner_evaluations", &SolverOptions::max_inner_evaluations},
       {"max_memory_bytes", &SolverOptions::max_memory_bytes},
       {"num_threads", &SolverOptions::num_threads},

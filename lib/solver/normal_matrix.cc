@@ -73,21 +73,25 @@ void NormalMatrix::Assemble(const StackedJacobian& jacobian,
                             std::span<const double> term_weights,
                             std::span<const unsigned char> rank_one,
                             const double* rows, const double* curvature,
-                            const VariableLayout& layout) {
+                            const VariableLayout& layout,
+                            std::span<const double> full_weights) {
   std::fill(base_.begin(), base_.end(), 0.0);
   for (int g = 0; g < jacobian.num_terms(); ++g) {
-    const double w = term_weights[g];
-    if (w == 0.0) continue;
+    double w = term_weights[g];
     const auto& term = jacobian.term(g);
     const int k = term.num_columns;
     const int* offsets = pair_offsets_.data() + term_pair_begin_[g];
     if (!rank_one.empty() && rank_one[g] != 0) {
       const double* r = rows + term.column_begin;
-      for (int j = 0; j < k; ++j) {
-        for (int i = 0; i <= j; ++i) base_[*offsets++] += w * r[i] * r[j];
+      if (w != 0.0) {
+        for (int j = 0; j < k; ++j) {
+          for (int i = 0; i <= j; ++i)
+            base_[offsets[i + j * (j + 1) / 2]] += w * r[i] * r[j];
+        }
       }
-      continue;
+      w = full_weights.empty() ? 0.0 : full_weights[g];
     }
+    if (w == 0.0) continue;
     const double* block = values.jacobian.data() + term.block_begin;
     for (int j = 0; j < k; ++j) {
       for (int i = 0; i <= j; ++i) {

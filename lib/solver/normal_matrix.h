@@ -35,11 +35,14 @@ class NormalMatrix {
                 const VariableLayout& layout);
   // As above, but a term g with rank_one[g] != 0 adds w_g r_g r_g^T, with
   // r_g the row of its num_columns values at rows[term.column_begin]
-  // (the Gauss-Newton matrix of a distance along one normal).
+  // (the Gauss-Newton matrix of a distance along one normal), plus
+  // full_weights[g] J_g^T J_g when full_weights is given (the tangential
+  // curvature of the distance to a ball).
   void Assemble(const StackedJacobian& jacobian, const StackedValues& values,
                 std::span<const double> term_weights,
                 std::span<const unsigned char> rank_one, const double* rows,
-                const double* curvature, const VariableLayout& layout);
+                const double* curvature, const VariableLayout& layout,
+                std::span<const double> full_weights = {});
 
   // base += value * I (a proximal term); values follow.
   void AddToDiagonal(double value);

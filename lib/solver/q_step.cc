@@ -5,6 +5,8 @@
 #include <string>
 #include <utility>
 
+#include "vigil/constraints.h"
+
 namespace vigil::internal {
 namespace {
 
@@ -84,6 +86,15 @@ void QStepSolver::Bind(const StackedJacobian* jacobian,
   rank_one_.assign(jacobian->num_terms(), 0);
   for (int g = 0; g < jacobian->num_terms(); ++g) {
     rank_one_[g] = jacobian->term(g).function < num_constraints_ ? 1 : 0;
+  }
+  ball_.assign(num_constraints_, 0);
+  for (int c = 0; options_.ball_tangential_curvature && c < num_constraints_;
+       ++c) {
+    const Constraint& constraint = problem_.constraint(c);
+    ball_[c] = dynamic_cast<const TravelBoundConstraint*>(&constraint) ||
+                       dynamic_cast<const MeetingConstraint*>(&constraint)
+                   ? 1
+                   : 0;
   }
   damping_scale_.assign(layout_.num_variables(), 0.0);
   current_valid_ = false;
@@ -192,6 +203,7 @@ void QStepSolver::PenaltyCurvature(std::span<const double> rho,
                                    PointEvaluation* out) const {
   const int num_terms = jacobian_->num_terms();
   out->term_weights.assign(num_terms, 1.0);
+  out->tangent_weights.assign(num_terms, 0.0);
   out->normal_rows.resize(jacobian_->num_term_columns());
   for (int g = 0; g < num_terms; ++g) {
     const auto& term = jacobian_->term(g);
@@ -215,6 +227,14 @@ void QStepSolver::PenaltyCurvature(std::span<const double> rho,
       continue;
     }
     out->term_weights[g] = rho[c];
+    if (ball_[c]) {
+      const double* v = out->shifted.data() + (e - out->residual.data());
+      double vv = 0.0;
+      for (int r = 0; r < term.rows; ++r) vv += v[r] * v[r];
+      const double ratio = std::min(1.0, std::sqrt(sq / vv));
+      out->term_weights[g] = rho[c] * (1.0 - ratio);
+      out->tangent_weights[g] = rho[c] * ratio;
+    }
     const double inv = 1.0 / std::sqrt(sq);
     for (int i = 0; i < k; ++i) {
       double sum = 0.0;
@@ -404,7 +424,7 @@ void QStepSolver::AssembleModel(std::span<const double> rho) {
   ScopedTimer timer(&times_->normal_assembly);
   normal_->Assemble(*jacobian_, current_.stacked, current_.term_weights,
                     rank_one_, current_.normal_rows.data(), curvature_.data(),
-                    layout_);
+                    layout_, current_.tangent_weights);
   normal_->AddToDiagonal(proximal_);
   DampingScale(rho);
   if (quasi_newton_.memory() == 0) return;

@@ -42,7 +42,11 @@ struct PointEvaluation {
   std::vector<double> residual;  // w + u - P(w + u) on ADMM rows
   std::vector<double> penalty_gradient;
   std::vector<double> term_weights;  // rho_c on violated terms, else 0
-  std::vector<double> normal_rows;   // n^T J per term (term columns)
+  // rho_c |e| / |v| on violated terms of balls centred at 0 (else 0): the
+  // tangential curvature of rho_c / 2 dist(v, ball)^2, whose normal part
+  // term_weights then holds as rho_c (1 - |e| / |v|).
+  std::vector<double> tangent_weights;
+  std::vector<double> normal_rows;  // n^T J per term (term columns)
   double total() const { return objective + penalty; }
 };
 
@@ -191,6 +195,9 @@ class QStepSolver {
   bool use_correction_ = false;  // in the current damped solve
   EvaluateOptions evaluate_options_;
   std::vector<unsigned char> rank_one_;  // constraint terms: n^T J rows
+  // Per constraint: its terms' sets are balls centred at 0 (travel bounds,
+  // meetings), whose distance has a known tangential curvature.
+  std::vector<unsigned char> ball_;
   // Scratch, sized once.
   std::vector<double> damping_scale_;
   mutable std::vector<double> trajectory_gradient_;

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "solver/admm_constraints.h"
@@ -72,6 +73,30 @@ struct Bound {
       }
     }
     return out;
+  }
+  // The Hessian of F at q by central differences of its gradient.
+  Eigen::MatrixXd HessianOfF(const Trajectory& q, std::span<const double> rho,
+                             std::span<const double> u) const {
+    const int n = layout.num_variables();
+    std::vector<double> x(n);
+    layout.Gather(q, x.data());
+    Eigen::MatrixXd hessian(n, n);
+    const double h = 1e-6;
+    Trajectory shifted = q;
+    PointEvaluation plus, minus;
+    for (int i = 0; i < n; ++i) {
+      std::vector<double> y = x;
+      y[i] = x[i] + h;
+      layout.Scatter(y.data(), &shifted);
+      solver.Evaluate(shifted, true, rho, u, &plus);
+      y[i] = x[i] - h;
+      layout.Scatter(y.data(), &shifted);
+      solver.Evaluate(shifted, true, rho, u, &minus);
+      for (int r = 0; r < n; ++r) {
+        hessian(r, i) = (plus.gradient[r] - minus.gradient[r]) / (2 * h);
+      }
+    }
+    return hessian;
   }
 
   PhaseTimes times;
@@ -155,24 +180,7 @@ TEST(QStep, ModelEqualsTheHessianOfFForLinearConstraints) {
   const Eigen::MatrixXd model = bound.DenseBase();
 
   const int n = bound.layout.num_variables();
-  std::vector<double> x(n);
-  bound.layout.Gather(q, x.data());
-  Eigen::MatrixXd hessian(n, n);
-  const double h = 1e-6;
-  Trajectory shifted = q;
-  PointEvaluation plus, minus;
-  for (int i = 0; i < n; ++i) {
-    std::vector<double> y = x;
-    y[i] = x[i] + h;
-    bound.layout.Scatter(y.data(), &shifted);
-    bound.solver.Evaluate(shifted, true, rho, u, &plus);
-    y[i] = x[i] - h;
-    bound.layout.Scatter(y.data(), &shifted);
-    bound.solver.Evaluate(shifted, true, rho, u, &minus);
-    for (int r = 0; r < n; ++r) {
-      hessian(r, i) = (plus.gradient[r] - minus.gradient[r]) / (2 * h);
-    }
-  }
+  const Eigen::MatrixXd hessian = bound.HessianOfF(q, rho, u);
   // Some rows violated, some not: both branches of the model are checked.
   const double penalty_part =
       (model - options.proximal_weight * Eigen::MatrixXd::Identity(n, n))
@@ -182,6 +190,39 @@ TEST(QStep, ModelEqualsTheHessianOfFForLinearConstraints) {
   ASSERT_LT((model.diagonal().array() == options.proximal_weight).count(), n);
   ASSERT_GT((model.diagonal().array() == options.proximal_weight).count(), 0);
   EXPECT_LE((model - hessian).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+// The travel bounds are balls centred at 0: outside, the Hessian of
+// rho/2 dist(v, B_R)^2 is rho ((1 - R/|v|) I + (R/|v|) n n^T).  With
+// ball_tangential_curvature the model holds it exactly (F then has the
+// model as its Hessian, with every segment too long); without, it keeps
+// the normal part rho n n^T only and differs across the normals.
+// Dropping the tangential part, or putting it on the normal, fails here.
+TEST(QStep, ModelHoldsTheBallsTangentialCurvatureWhenAsked) {
+  Problem problem(2, 6, 0.2);
+  problem.AddAgent({"a", Eigen::Vector2d(0, 0), Eigen::Vector2d(3, 2), {}});
+  problem.AddAgent({"b", Eigen::Vector2d(3, 0), {}, {}});
+  Trajectory q = problem.StraightLine();
+  std::mt19937 rng(4);
+  std::normal_distribution<double> noise(0.0, 0.5);
+  for (double& x : q.data()) x += noise(rng);
+  problem.ApplyFixedPositions(&q);
+  const auto max_error = [&](bool tangential) {
+    SolverOptions options;
+    options.ball_tangential_curvature = tangential;
+    options.proximal_weight = 0.0;
+    Bound bound(&problem, q, options);
+    const std::vector<double> rho(problem.num_constraints(), 1.7);
+    std::vector<double> u(bound.rows.num_rows());
+    for (double& x : u) x = 0.01 * noise(rng);
+    EXPECT_TRUE(bound.solver.BuildModel(rho, u, q));
+    const Eigen::MatrixXd model = bound.DenseBase();
+    const Eigen::MatrixXd hessian = bound.HessianOfF(q, rho, u);
+    EXPECT_GT(hessian.norm(), 1.0);
+    return (model - hessian).cwiseAbs().maxCoeff();
+  };
+  EXPECT_LE(max_error(true), 1e-5);
+  EXPECT_GT(max_error(false), 0.1);
 }
 
 // With an objective the model adds exactly its curvature blocks
