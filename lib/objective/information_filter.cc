@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "common/parallel_for.h"
 
@@ -113,6 +114,13 @@ LocationScratch* InformationWorkspace::Scratch(int count, int n) {
   return scratch.data();
 }
 
+bool InformationWorkspace::HoldsEventsOf(const Trajectory& q) const {
+  const std::vector<double>& x = q.data();
+  return memo.events && memo.num_agents == q.num_agents() &&
+         memo.horizon == q.horizon() && memo.q.size() == x.size() &&
+         std::memcmp(memo.q.data(), x.data(), x.size() * sizeof(double)) == 0;
+}
+
 InformationFilter::InformationFilter(const InformationModel& model,
                                      const Trajectory& q, int num_threads,
                                      InformationWorkspace* workspace)
@@ -132,9 +140,35 @@ InformationFilter::InformationFilter(const InformationModel& model,
   last_step_ = model.measure_goal ? horizon : horizon - 1;
   num_steps_ = std::max(0, last_step_ - first_step_ + 1);
   num_positions_ = static_cast<int64_t>(q.num_agents()) * num_steps_;
-  CollectEvents();
+  InformationWorkspace::Memo& memo = workspace->memo;
+  if (!workspace->HoldsEventsOf(q)) {
+    memo.events = memo.forward_current = false;  // until both are rebuilt
+    CollectEvents();
+    memo.q.assign(q.data().begin(), q.data().end());
+    memo.num_agents = q.num_agents();
+    memo.horizon = horizon;
+    memo.events = true;
+  }
+  if (!memo.forward_current) {
+    ForwardAndStatistics();
+  } else {
+    min_ = memo.min;
+    max_ = memo.max;
+    mean_ = memo.mean;
+    softmin_ = memo.softmin;
+  }
+}
+
+void InformationFilter::ForwardAndStatistics() {
+  InformationWorkspace::Memo& memo = workspace_.memo;
+  memo.forward_current = false;
   Forward();
   ComputeStatistics();
+  memo.min = min_;
+  memo.max = max_;
+  memo.mean = mean_;
+  memo.softmin = softmin_;
+  memo.forward_current = true;
 }
 
 InformationStatistics InformationFilter::Statistics() const {
@@ -353,8 +387,8 @@ inline void PullBack(double y, int m, double q, double* a, double* b,
 }  // namespace
 
 void InformationFilter::Reverse(double* gradient, double* blocks) {
-  if (reversed_) Forward();  // the joint pass overwrote the forward values
-  reversed_ = true;
+  // The joint pass overwrites the forward values.
+  if (!workspace_.memo.forward_current) ForwardAndStatistics();
   ComputeWeights();
   const int n_loc = model_.num_locations;
   if (model_.fusion == Fusion::kPerAgent) {
@@ -369,6 +403,7 @@ void InformationFilter::Reverse(double* gradient, double* blocks) {
   }
   const bool second_order = blocks != nullptr;
   if (second_order) Fit(&second_, loc_.size());
+  workspace_.memo.forward_current = false;
   FilterState* state = workspace_.Scratch(1, n_loc);
   ParallelFor(num_threads_, n_loc, [&](int64_t lo, int64_t hi, int) {
     ReverseJoint(static_cast<int>(lo), static_cast<int>(hi), second_order,

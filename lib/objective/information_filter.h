@@ -90,8 +90,22 @@ struct InformationWorkspace {
   std::vector<int> map_stamp;            // per-agent fusion: summing the maps
   std::vector<LocationScratch> scratch;  // one per chunk
 
+  // The trajectory whose events the buffers hold, so that a filter at the
+  // same positions (the curvature after the gradient at an accepted trial
+  // point) skips collecting them and, while `forward_current`, the forward
+  // pass: the same arithmetic on the same inputs, so the same bits.
+  struct Memo {
+    std::vector<double> q;  // positions, bit for bit
+    int num_agents = -1, horizon = -1;
+    bool events = false;           // begin / loc hold the events of q
+    bool forward_current = false;  // aux / dinfo / final_map: forward of q
+    double min = 0, max = 0, mean = 0, softmin = 0;  // of final_map
+  } memo;
+
   // The first `count` scratch states, reset for n locations.
   LocationScratch* Scratch(int count, int n);
+  // Whether the events held are those of q.
+  bool HoldsEventsOf(const Trajectory& q) const;
 };
 
 // One evaluation at trajectory q.  The constructor collects the events and
@@ -127,6 +141,8 @@ class InformationFilter {
   // K G at event ev of position x; sets dinfo_[ev].
   double EventInfo(int64_t ev, const double* x);
   void CollectEvents();
+  // Forward() and ComputeStatistics(), recorded in the workspace's memo.
+  void ForwardAndStatistics();
   void Forward();
   void ForwardAgent(int agent, FilterState* state);
   void SumAgentMaps();
@@ -156,7 +172,6 @@ class InformationFilter {
   std::vector<double>& weights_;
 
   double min_ = 0, max_ = 0, mean_ = 0, softmin_ = 0;
-  bool reversed_ = false;
 };
 
 }  // namespace vigil::internal

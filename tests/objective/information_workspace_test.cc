@@ -117,6 +117,34 @@ TEST_P(InformationWorkspaceTest, ReusedWorkspaceGivesFreshBits) {
   EXPECT_FALSE(SameBits(fresh, other));  // the check can fail
 }
 
+// The workspace remembers the positions it last collected events for; a
+// trajectory changed in place (same object, one coordinate moved) must not
+// be served the old events or forward values, and the curvature right
+// after the gradient at the same positions (the reuse) gives the bits of a
+// fresh objective's.
+TEST_P(InformationWorkspaceTest, ReuseFollowsThePositionsNotTheObject) {
+  const Case c = GetParam();
+  Trajectory q = RandomTrajectory(c.dim, 7);
+  const InformationObjective reused(Options(c));
+  Outputs before = Sized(q);
+  EvaluateAll(reused, q, 1, &before);
+  q.at(2, 15)[0] += 0.25;
+  Outputs moved = Sized(q), fresh = Sized(q);
+  EvaluateAll(reused, q, 1, &moved);
+  EvaluateAll(InformationObjective(Options(c)), q, 1, &fresh);
+  EXPECT_TRUE(SameBits(fresh, moved));
+  EXPECT_FALSE(SameBits(before, moved));  // the move changes the results
+
+  std::vector<double> alone(q.data().size() * q.dimension(), 0.0);
+  InformationObjective(Options(c)).AddCurvature(q, alone.data());
+  std::vector<double> gradient(q.data().size(), 0.0);
+  std::vector<double> after(alone.size(), 0.0);
+  reused.Evaluate(q, gradient.data());
+  reused.AddCurvature(q, after.data());
+  EXPECT_EQ(0, std::memcmp(alone.data(), after.data(),
+                           alone.size() * sizeof(double)));
+}
+
 TEST_P(InformationWorkspaceTest, ConcurrentCallersMatchSerial) {
   const Case c = GetParam();
   const InformationObjective objective(Options(c));
