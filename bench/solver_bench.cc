@@ -1,7 +1,7 @@
 // The solver's phases on generated scenarios (zones, meetings, waypoints,
 // map with a 3 m sensor range): Jacobian evaluation, normal-matrix assembly,
 // CHOLMOD's one-time analysis and its numeric factorisation, one ADMM
-// iteration, and a complete solve.
+// iteration, the verifier, and a complete solve.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -154,6 +154,23 @@ void BM_CompleteSolve(benchmark::State& state) {
   state.SetLabel(std::string(ToString(summary.status)));
 }
 
+// The independent verifier on the straight-line start: every measure of
+// every constraint (the zones' once dominated at scale).
+void BM_Verify(benchmark::State& state) {
+  BenchProblem& p = GetProblem(state.range(0), state.range(1));
+  double worst = 0.0;
+  for (auto _ : state) {
+    worst = Verify(p.scenario.problem, p.straight).worst;
+    benchmark::DoNotOptimize(worst);
+  }
+  state.counters["worst_violation"] = worst;
+  state.counters["s_per_agent_step"] =
+      benchmark::Counter(static_cast<double>(p.scenario.problem.num_agents()) *
+                             p.scenario.problem.horizon(),
+                         benchmark::Counter::kIsIterationInvariantRate |
+                             benchmark::Counter::kInvert);
+}
+
 #define VIGIL_SIZES             \
   ArgNames({"agents", "steps"}) \
       ->Args({3, 40})           \
@@ -169,6 +186,7 @@ BENCHMARK(BM_NormalAssembly)->VIGIL_SIZES;
 BENCHMARK(BM_CholmodAnalysis)->VIGIL_SIZES->Iterations(1);
 BENCHMARK(BM_CholmodFactorization)->VIGIL_SIZES;
 BENCHMARK(BM_AdmmIteration)->VIGIL_SIZES->Iterations(1);
+BENCHMARK(BM_Verify)->VIGIL_SIZES;
 BENCHMARK(BM_CompleteSolve)
     ->ArgNames({"agents", "steps"})
     ->Args({3, 40})

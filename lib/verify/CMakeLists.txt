@@ -10,6 +10,7 @@ target_sources(vigil PRIVATE
   measure_visits.cc
   measure_zone.cc
   segment_distance.cc
+  segment_grid.cc
   separation_sweep.cc
   verification_report.cc
   verify.cc

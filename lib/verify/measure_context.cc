@@ -43,6 +43,12 @@ void MeasureContext::SetNonFinite(int agent, int step,
                 std::to_string(step);
 }
 
+const SegmentGrid& MeasureContext::Grid(bool segments) const {
+  std::unique_ptr<SegmentGrid>& grid = grids_[segments ? 1 : 0];
+  if (!grid) grid = std::make_unique<SegmentGrid>(q_, segments);
+  return *grid;
+}
+
 std::string FormatNumber(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%.6g", value);

@@ -3,9 +3,11 @@
 #ifndef VIGIL_VERIFY_MEASURE_CONTEXT_H_
 #define VIGIL_VERIFY_MEASURE_CONTEXT_H_
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "verify/segment_grid.h"
 #include "vigil/problem.h"
 #include "vigil/trajectory.h"
 #include "vigil/verifier.h"
@@ -34,10 +36,18 @@ class MeasureContext {
   // Marks `row` infinitely violated because of (agent, step).
   void SetNonFinite(int agent, int step, ConstraintViolation* row) const;
 
+  // The grid over every segment (or position), built on first use and
+  // shared by the measures of all zones; positions must be finite.
+  const SegmentGrid& Grid(bool segments) const;
+  // Scratch for a measure's candidate list (one measure at a time).
+  std::vector<int64_t>& candidates() const { return candidates_; }
+
  private:
   const Problem& problem_;
   const Trajectory& q_;
-  std::vector<unsigned char> finite_;  // per (agent, step)
+  std::vector<unsigned char> finite_;              // per (agent, step)
+  mutable std::unique_ptr<SegmentGrid> grids_[2];  // positions, segments
+  mutable std::vector<int64_t> candidates_;
 };
 
 // Short number for details: "0.3", "1.25e-07", "inf".

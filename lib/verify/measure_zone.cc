@@ -1,4 +1,7 @@
 // Zones: penetration of positions and segments into the inflated zone.
+#include <cstdint>
+#include <vector>
+
 #include "verify/measures.h"
 #include "verify/zone_penetration.h"
 
@@ -16,19 +19,26 @@ ConstraintViolation MeasureZone(const MeasureContext& ctx,
   const bool segments = c.options().segments && ctx.horizon() > 0;
   ZonePenetration zone(c.zone().normals(), c.zone().offsets(),
                        c.options().margin);
+  // Only segments (positions) listed in grid cells that can meet the zone
+  // can penetrate it; they are measured in the order of the plain loop
+  // over agents and steps, so the same one is reported.
+  const SegmentGrid& grid = ctx.Grid(segments);
+  std::vector<int64_t>& candidates = ctx.candidates();
+  grid.Candidates([&zone](const double* lo,
+                          const double* hi) { return zone.MayEnter(lo, hi); },
+                  &candidates);
   double s_at_worst = 0.0;
-  for (int a = 0; a < ctx.num_agents(); ++a) {
-    const int last = segments ? ctx.horizon() - 1 : ctx.horizon();
-    for (int j = 0; j <= last; ++j) {
-      const SegmentPoint depth =
-          segments ? zone.Segment(ctx.q().at(a, j), ctx.q().at(a, j + 1))
-                   : SegmentPoint{zone.Point(ctx.q().at(a, j)), 0.0};
-      if (depth.distance > row.violation) {
-        row.violation = depth.distance;
-        row.agent = a;
-        row.step = j;
-        s_at_worst = depth.s;
-      }
+  for (const int64_t id : candidates) {
+    const int a = static_cast<int>(id / grid.items_per_agent());
+    const int j = static_cast<int>(id % grid.items_per_agent());
+    const SegmentPoint depth =
+        segments ? zone.Segment(ctx.q().at(a, j), ctx.q().at(a, j + 1))
+                 : SegmentPoint{zone.Point(ctx.q().at(a, j)), 0.0};
+    if (depth.distance > row.violation) {
+      row.violation = depth.distance;
+      row.agent = a;
+      row.step = j;
+      s_at_worst = depth.s;
     }
   }
   const std::string margin =

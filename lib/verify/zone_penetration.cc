@@ -48,6 +48,22 @@ double ZonePenetration::Point(const double* p) const {
   return std::max(0.0, depth);
 }
 
+bool ZonePenetration::MayEnter(const double* lo, const double* hi) const {
+  for (int k = 0; k < num_faces(); ++k) {
+    const double* n = &normals_[k * dimension_];
+    double lowest = 0.0;  // min of n . p over the box
+    for (int i = 0; i < dimension_; ++i) {
+      if (n[i] > 0.0) {
+        lowest += n[i] * lo[i];
+      } else if (n[i] < 0.0) {
+        lowest += n[i] * hi[i];
+      }
+    }
+    if (!(offsets_[k] - lowest > 0.0)) return false;
+  }
+  return true;
+}
+
 double ZonePenetration::DepthAt(double s) const {
   double depth = kInfinity;
   for (int k = 0; k < num_faces(); ++k)

@@ -31,6 +31,10 @@ class ZonePenetration {
   int dimension() const { return dimension_; }
   int num_faces() const { return static_cast<int>(offsets_.size()); }
 
+  // False when the closed box [lo, hi] lies wholly on the outer side of
+  // one face, so that no point or segment in it penetrates; true
+  // otherwise (conservative: the box may still miss the zone).
+  bool MayEnter(const double* lo, const double* hi) const;
   // Depth of position p (0 when outside the inflated zone).
   double Point(const double* p) const;
   // Deepest penetration along p0 -> p1 and the s in [0, 1] attaining it
