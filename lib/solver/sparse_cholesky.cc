@@ -5,12 +5,21 @@
 #include <algorithm>
 #include <chrono>
 #include <iterator>
+#include <tuple>
+#include <utility>
 
 namespace vigil::internal {
 
 struct SparseCholesky::Impl {
   cholmod_common common;
+  // The caller's matrix (upper triangle), for the ordering's analysis.
   cholmod_sparse* matrix = nullptr;
+  // P A P^T in the triangle CHOLMOD factorises in place (lower for a
+  // supernodal factor, upper for a simplicial one), refilled from the
+  // caller's values through `source`; its factor has the natural ordering.
+  cholmod_sparse* permuted = nullptr;
+  std::vector<int> source;       // permuted->x[t] = values[source[t]]
+  std::vector<int> permutation;  // new -> old, the ordering's
   cholmod_factor* factor = nullptr;
   cholmod_dense* rhs = nullptr;
   cholmod_dense* solution = nullptr;
@@ -35,6 +44,9 @@ struct SparseCholesky::Impl {
   }
   void Release() {
     if (matrix) cholmod_free_sparse(&matrix, &common);
+    if (permuted) cholmod_free_sparse(&permuted, &common);
+    source.clear();
+    permutation.clear();
     if (factor) cholmod_free_factor(&factor, &common);
     if (rhs) cholmod_free_dense(&rhs, &common);
     if (solution) cholmod_free_dense(&solution, &common);
@@ -116,7 +128,7 @@ SparseCholesky::SparseCholesky() : impl_(std::make_unique<Impl>()) {}
 SparseCholesky::~SparseCholesky() = default;
 
 int SparseCholesky::size() const {
-  return impl_->matrix ? static_cast<int>(impl_->matrix->nrow) : 0;
+  return impl_->permuted ? static_cast<int>(impl_->permuted->nrow) : 0;
 }
 
 bool SparseCholesky::Analyze(int n, const int* col_ptr, const int* row_index,
@@ -152,6 +164,80 @@ bool SparseCholesky::Analyze(int n, const int* col_ptr, const int* row_index,
   figures_.flops = m.common.fl;
   figures_.factor_nonzeros = m.common.lnz;
   figures_.ordering = OrderingName(m.factor->ordering);
+  return AnalyzePermuted();
+}
+
+// CHOLMOD's factorisation of a permuted matrix first builds P A P^T (in a
+// newly allocated matrix, every call); of a matrix in the natural ordering
+// in the triangle it factorises (lower when supernodal, upper when
+// simplicial) it reads the input directly.  So the chosen ordering's
+// matrix is built once here, with a map from the caller's values, and
+// analysed again in the natural ordering without postordering: the same
+// elimination tree, supernodes and arithmetic, without the copy.
+bool SparseCholesky::AnalyzePermuted() {
+  Impl& m = *impl_;
+  const int n = static_cast<int>(m.matrix->nrow);
+  const int* perm = static_cast<const int*>(m.factor->Perm);
+  m.permutation.assign(perm, perm + n);
+  const bool lower = m.factor->is_super;
+  if (!BuildPermuted(lower)) return false;
+  const auto saved = std::make_pair(m.common.supernodal, m.common.postorder);
+  m.common.supernodal = lower ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
+  m.common.postorder = 0;
+  m.common.nmethods = 1;
+  m.common.method[0].ordering = CHOLMOD_NATURAL;
+  cholmod_free_factor(&m.factor, &m.common);
+  m.factor = cholmod_analyze(m.permuted, &m.common);
+  std::tie(m.common.supernodal, m.common.postorder) = saved;
+  if (!m.factor || m.common.status < CHOLMOD_OK ||
+      m.factor->ordering != CHOLMOD_NATURAL) {
+    last_error_ = "cholmod_analyze of the permuted matrix failed, status " +
+                  std::to_string(m.common.status);
+    return false;
+  }
+  cholmod_free_sparse(&m.matrix, &m.common);
+  return true;
+}
+
+// m.permuted = P A P^T, A the caller's upper triangle in m.matrix, in the
+// lower (or upper) triangle with sorted columns, and m.source.
+bool SparseCholesky::BuildPermuted(bool lower) {
+  Impl& m = *impl_;
+  const int n = static_cast<int>(m.matrix->nrow);
+  const int* col_ptr = static_cast<const int*>(m.matrix->p);
+  const int* row_index = static_cast<const int*>(m.matrix->i);
+  const int nnz = col_ptr[n];
+  std::vector<int> inverse(n);
+  for (int k = 0; k < n; ++k) inverse[m.permutation[k]] = k;
+  // Entry t of A lands at (row[t], col[t]) of P A P^T's kept triangle.
+  std::vector<int> row(nnz), col(nnz);
+  for (int j = 0; j < n; ++j) {
+    for (int t = col_ptr[j]; t < col_ptr[j + 1]; ++t) {
+      const int a = inverse[row_index[t]], b = inverse[j];
+      row[t] = lower ? std::max(a, b) : std::min(a, b);
+      col[t] = lower ? std::min(a, b) : std::max(a, b);
+    }
+  }
+  m.permuted = cholmod_allocate_sparse(n, n, nnz, /*sorted=*/1, /*packed=*/1,
+                                       lower ? -1 : 1, CHOLMOD_REAL, &m.common);
+  if (!m.permuted) {
+    last_error_ = "cholmod: out of memory allocating the permuted matrix";
+    return false;
+  }
+  int* p = static_cast<int*>(m.permuted->p);
+  int* i = static_cast<int*>(m.permuted->i);
+  std::fill_n(p, n + 1, 0);
+  for (int t = 0; t < nnz; ++t) ++p[col[t] + 1];
+  for (int j = 0; j < n; ++j) p[j + 1] += p[j];
+  m.source.resize(nnz);
+  std::vector<int> next(p, p + n);
+  for (int t = 0; t < nnz; ++t) m.source[next[col[t]]++] = t;
+  for (int j = 0; j < n; ++j) {
+    std::sort(m.source.begin() + p[j], m.source.begin() + p[j + 1],
+              [&row](int s, int t) { return row[s] < row[t]; });
+    for (int k = p[j]; k < p[j + 1]; ++k) i[k] = row[m.source[k]];
+  }
+  std::fill_n(static_cast<double*>(m.permuted->x), nnz, 0.0);
   return true;
 }
 
@@ -206,10 +292,10 @@ FactorizationResult SparseCholesky::Factorize(const double* values) {
     last_error_ = "Factorize before a successful Analyze";
     return FactorizationResult::kFailure;
   }
-  const size_t nnz = static_cast<const int*>(m.matrix->p)[m.matrix->ncol];
-  std::copy_n(values, nnz, static_cast<double*>(m.matrix->x));
+  double* x = static_cast<double*>(m.permuted->x);
+  for (size_t t = 0; t < m.source.size(); ++t) x[t] = values[m.source[t]];
   const auto start = std::chrono::steady_clock::now();
-  const int ok = cholmod_factorize(m.matrix, m.factor, &m.common);
+  const int ok = cholmod_factorize(m.permuted, m.factor, &m.common);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
           .count();
@@ -234,15 +320,17 @@ bool SparseCholesky::Solve(const double* b, double* x) {
     last_error_ = "Solve without a successful factorisation";
     return false;
   }
-  const size_t n = m.matrix->nrow;
-  std::copy_n(b, n, static_cast<double*>(m.rhs->x));
+  const size_t n = m.permuted->nrow;
+  double* rhs = static_cast<double*>(m.rhs->x);
+  for (size_t k = 0; k < n; ++k) rhs[k] = b[m.permutation[k]];
   if (!cholmod_solve2(CHOLMOD_A, m.factor, m.rhs, nullptr, &m.solution, nullptr,
                       &m.work_y, &m.work_e, &m.common)) {
     last_error_ =
         "cholmod_solve2 failed, status " + std::to_string(m.common.status);
     return false;
   }
-  std::copy_n(static_cast<const double*>(m.solution->x), n, x);
+  const double* y = static_cast<const double*>(m.solution->x);
+  for (size_t k = 0; k < n; ++k) x[m.permutation[k]] = y[k];
   return true;
 }
 

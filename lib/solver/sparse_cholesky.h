@@ -69,6 +69,8 @@ class SparseCholesky {
   struct Impl;
   bool AnalyzeWithMethods(const std::vector<int>* permutation);
   bool KeepFewestFlops(const std::vector<int>& permutation);
+  bool AnalyzePermuted();
+  bool BuildPermuted(bool lower);
 
   std::unique_ptr<Impl> impl_;
   std::string last_error_;
