@@ -3,6 +3,7 @@
 #ifndef VIGIL_OBJECTIVE_H_
 #define VIGIL_OBJECTIVE_H_
 
+#include <atomic>
 #include <string>
 
 namespace vigil {
@@ -12,6 +13,12 @@ class StencilFunction;
 
 struct EvaluateOptions {
   int num_threads = 1;  // results must be bit-identical for any value
+  // When not null and set (during or before the call), the caller no
+  // longer needs the result: an evaluation may stop early and return an
+  // unspecified cost, gradient or curvature, which the caller discards.
+  // The solver passes its stop flag here, so that a stop request does not
+  // wait for a whole evaluation.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 class ObjectiveTerm {

@@ -122,11 +122,13 @@ bool InformationWorkspace::HoldsEventsOf(const Trajectory& q) const {
 }
 
 InformationFilter::InformationFilter(const InformationModel& model,
-                                     const Trajectory& q, int num_threads,
+                                     const Trajectory& q,
+                                     const EvaluateOptions& options,
                                      InformationWorkspace* workspace)
     : model_(model),
       q_(q),
-      num_threads_(std::max(1, num_threads)),
+      num_threads_(std::max(1, options.num_threads)),
+      cancel_(options.cancel),
       workspace_(*workspace),
       begin_(workspace->begin),
       loc_(workspace->loc),
@@ -164,6 +166,7 @@ void InformationFilter::ForwardAndStatistics() {
   memo.forward_current = false;
   Forward();
   ComputeStatistics();
+  if (Cancelled()) return;  // a partial pass: not to be reused
   memo.min = min_;
   memo.max = max_;
   memo.mean = mean_;
@@ -249,7 +252,7 @@ void InformationFilter::Forward() {
     const int n = q_.num_agents();
     FilterState* states = workspace_.Scratch(NumChunks(num_threads_, n), n_loc);
     ParallelFor(num_threads_, n, [&](int64_t b, int64_t e, int chunk) {
-      for (int64_t a = b; a < e; ++a) {
+      for (int64_t a = b; a < e && !Cancelled(); ++a) {
         ForwardAgent(static_cast<int>(a), &states[chunk]);
       }
     });
@@ -317,7 +320,7 @@ void InformationFilter::ForwardJoint(int lo, int hi, FilterState* state) {
   }
   const bool dense = !model_.footprint.has_range();
   const int n = q_.num_agents();
-  for (int s = 0; s < num_steps_; ++s) {
+  for (int s = 0; s < num_steps_ && !Cancelled(); ++s) {
     const int j = first_step_ + s;
     for (int a = 0; a < n; ++a) {
       const int64_t p = static_cast<int64_t>(a) * num_steps_ + s;
@@ -395,7 +398,7 @@ void InformationFilter::Reverse(double* gradient, double* blocks) {
     const int n = q_.num_agents();
     FilterState* states = workspace_.Scratch(NumChunks(num_threads_, n), n_loc);
     ParallelFor(num_threads_, n, [&](int64_t b, int64_t e, int chunk) {
-      for (int64_t a = b; a < e; ++a) {
+      for (int64_t a = b; a < e && !Cancelled(); ++a) {
         ReverseAgent(static_cast<int>(a), &states[chunk], gradient, blocks);
       }
     });
@@ -458,7 +461,7 @@ void InformationFilter::ReverseJoint(int lo, int hi, bool second_order,
   }
   const double q = model_.process_noise;
   const bool dense = !model_.footprint.has_range();
-  for (int s = num_steps_ - 1; s >= 0; --s) {
+  for (int s = num_steps_ - 1; s >= 0 && !Cancelled(); --s) {
     const int j = first_step_ + s;
     for (int ag = q_.num_agents() - 1; ag >= 0; --ag) {
       const int64_t p = static_cast<int64_t>(ag) * num_steps_ + s;
@@ -479,7 +482,7 @@ void InformationFilter::ReverseJoint(int lo, int hi, bool second_order,
 void InformationFilter::GatherJoint(double* gradient, double* blocks) {
   const int dim = model_.dimension;
   ParallelFor(num_threads_, num_positions_, [&](int64_t b, int64_t e, int) {
-    for (int64_t p = b; p < e; ++p) {
+    for (int64_t p = b; p < e && !Cancelled(); ++p) {
       PositionTerms terms(model_, Position(p), blocks != nullptr);
       for (int64_t ev = begin_[p]; ev < begin_[p + 1]; ++ev) {
         const int l = loc_[ev];

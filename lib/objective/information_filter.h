@@ -9,12 +9,14 @@
 #ifndef VIGIL_OBJECTIVE_INFORMATION_FILTER_H_
 #define VIGIL_OBJECTIVE_INFORMATION_FILTER_H_
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
 #include "objective/location_index.h"
 #include "objective/sensor_footprint.h"
 #include "vigil/information_objective.h"
+#include "vigil/objective.h"
 #include "vigil/trajectory.h"
 
 namespace vigil::internal {
@@ -115,8 +117,12 @@ struct InformationWorkspace {
 // safe.
 class InformationFilter {
  public:
+  // options.cancel, once set, cuts the forward and reverse passes short
+  // (between agents, or steps of the joint filter): the results are then
+  // unspecified, and the workspace no longer claims to hold a forward pass.
   InformationFilter(const InformationModel& model, const Trajectory& q,
-                    int num_threads, InformationWorkspace* workspace);
+                    const EvaluateOptions& options,
+                    InformationWorkspace* workspace);
 
   const std::vector<double>& final_map() const { return final_map_; }
   InformationStatistics Statistics() const;
@@ -130,6 +136,9 @@ class InformationFilter {
  private:
   using FilterState = LocationScratch;
 
+  bool Cancelled() const {
+    return cancel_ != nullptr && cancel_->load(std::memory_order_relaxed);
+  }
   const double* Position(int64_t p) const;
   int64_t PositionOffset(int64_t p) const;
   const double* Location(int l) const {
@@ -158,6 +167,7 @@ class InformationFilter {
   const InformationModel& model_;
   const Trajectory& q_;
   int num_threads_;
+  const std::atomic<bool>* cancel_;
   int first_step_, last_step_, num_steps_;  // measured steps j0..j1
   int64_t num_positions_;                   // agents x measured steps
 

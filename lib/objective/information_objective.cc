@@ -101,8 +101,7 @@ double InformationObjective::Evaluate(const Trajectory& q, double* gradient,
                                       const EvaluateOptions& options) const {
   impl_->CheckShape(q);
   BorrowedWorkspace workspace(&impl_->workspaces);
-  internal::InformationFilter filter(impl_->model, q, options.num_threads,
-                                     workspace.get());
+  internal::InformationFilter filter(impl_->model, q, options, workspace.get());
   if (gradient) filter.AddGradient(gradient);
   return filter.Cost();
 }
@@ -111,8 +110,7 @@ void InformationObjective::AddCurvature(const Trajectory& q, double* blocks,
                                         const EvaluateOptions& options) const {
   impl_->CheckShape(q);
   BorrowedWorkspace workspace(&impl_->workspaces);
-  internal::InformationFilter filter(impl_->model, q, options.num_threads,
-                                     workspace.get());
+  internal::InformationFilter filter(impl_->model, q, options, workspace.get());
   filter.AddCurvature(blocks);
 }
 
@@ -120,8 +118,7 @@ std::vector<double> InformationObjective::FinalInformation(
     const Trajectory& q, const EvaluateOptions& options) const {
   impl_->CheckShape(q);
   BorrowedWorkspace workspace(&impl_->workspaces);
-  return internal::InformationFilter(impl_->model, q, options.num_threads,
-                                     workspace.get())
+  return internal::InformationFilter(impl_->model, q, options, workspace.get())
       .final_map();
 }
 
@@ -129,8 +126,7 @@ InformationStatistics InformationObjective::Statistics(
     const Trajectory& q, const EvaluateOptions& options) const {
   impl_->CheckShape(q);
   BorrowedWorkspace workspace(&impl_->workspaces);
-  return internal::InformationFilter(impl_->model, q, options.num_threads,
-                                     workspace.get())
+  return internal::InformationFilter(impl_->model, q, options, workspace.get())
       .Statistics();
 }
 

@@ -438,6 +438,7 @@ std::optional<QStepTermination> QStepSolver::Step(std::span<const double> rho,
     if (StopRequested()) return QStepTermination::kStopped;
     const Trial trial = TryStep(rho, u, *q, result);
     ++trials;
+    if (StopRequested()) return QStepTermination::kStopped;  // maybe cut short
     if (trial.finite && damping_.Accepts(trial.actual, trial.predicted)) {
       AcceptTrial(trial.actual / trial.predicted, q);
       return std::nullopt;

@@ -122,7 +122,12 @@ class QStepSolver {
                 PointEvaluation* out) const;
 
   // Checked before every factorisation and trial evaluation; null = never.
-  void SetStopCondition(StopCondition* stop) { stop_ = stop; }
+  // Its flag also cancels objective evaluations under way (a cancelled
+  // evaluation is discarded: the q-step then ends stopped).
+  void SetStopCondition(StopCondition* stop) {
+    stop_ = stop;
+    evaluate_options_.cancel = stop != nullptr ? stop->flag() : nullptr;
+  }
 
   // The evaluation at the trajectory Run() returned.
   const PointEvaluation& current() const { return current_; }

@@ -36,6 +36,8 @@ class StopCondition {
 
   double elapsed_seconds() const;
   double time_limit_seconds() const { return limit_; }
+  // The asynchronous stop flag (may be null), for work that polls it itself.
+  const std::atomic<bool>* flag() const { return flag_; }
   StopReason reason() const { return reason_; }
   // What stopped the solve, for the summary's message; empty when nothing.
   const std::string& message() const { return message_; }

@@ -3,6 +3,7 @@ vigil_add_test(objective_test
   information_curvature_test.cc
   information_fixture_test.cc
   information_gradient_test.cc
+  information_cancel_test.cc
   information_options_test.cc
   information_reference_test.cc
   information_threads_test.cc
