@@ -10,12 +10,7 @@ ConstraintViolation MeasureBounds(const MeasureContext& ctx,
                                   const BoundsConstraint& c) {
   ConstraintViolation row;
   const int m = ctx.dimension();
-  for (int a = 0; a < ctx.num_agents(); ++a) {
-    if (const int bad = ctx.FirstNonFinite(a, 0, ctx.horizon()); bad >= 0) {
-      ctx.SetNonFinite(a, bad, &row);
-      return row;
-    }
-  }
+  if (ctx.SetFirstNonFinite(&row)) return row;
   for (int a = 0; a < ctx.num_agents(); ++a) {
     for (int j = 0; j <= ctx.horizon(); ++j) {
       const double* p = ctx.q().at(a, j);

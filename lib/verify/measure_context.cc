@@ -23,8 +23,18 @@ MeasureContext::MeasureContext(const Problem& problem, const Trajectory& q)
       for (int i = 0; i < dimension(); ++i)
         ok = ok && std::isfinite(q.at(a, j)[i]);
       finite_[static_cast<size_t>(a) * (horizon() + 1) + j] = ok;
+      if (!ok && first_bad_agent_ < 0) {
+        first_bad_agent_ = a;
+        first_bad_step_ = j;
+      }
     }
   }
+}
+
+bool MeasureContext::SetFirstNonFinite(ConstraintViolation* row) const {
+  if (first_bad_agent_ < 0) return false;
+  SetNonFinite(first_bad_agent_, first_bad_step_, row);
+  return true;
 }
 
 int MeasureContext::FirstNonFinite(int agent, int first, int last) const {

@@ -35,6 +35,9 @@ class MeasureContext {
   int FirstNonFinite(int agent, int first, int last) const;
   // Marks `row` infinitely violated because of (agent, step).
   void SetNonFinite(int agent, int step, ConstraintViolation* row) const;
+  // Marks `row` as above for the first non-finite position, agent-major
+  // (found once, not per constraint); false when every position is finite.
+  bool SetFirstNonFinite(ConstraintViolation* row) const;
 
   // The grid over every segment (or position), built on first use and
   // shared by the measures of all zones; positions must be finite.
@@ -45,8 +48,9 @@ class MeasureContext {
  private:
   const Problem& problem_;
   const Trajectory& q_;
-  std::vector<unsigned char> finite_;              // per (agent, step)
-  mutable std::unique_ptr<SegmentGrid> grids_[2];  // positions, segments
+  std::vector<unsigned char> finite_;               // per (agent, step)
+  int first_bad_agent_ = -1, first_bad_step_ = -1;  // agent-major
+  mutable std::unique_ptr<SegmentGrid> grids_[2];   // positions, segments
   mutable std::vector<int64_t> candidates_;
 };
 

@@ -9,12 +9,7 @@ namespace vigil::internal {
 ConstraintViolation MeasureSeparation(const MeasureContext& ctx,
                                       const SeparationConstraint& c) {
   ConstraintViolation row;
-  for (int a = 0; a < ctx.num_agents(); ++a) {
-    if (const int bad = ctx.FirstNonFinite(a, 0, ctx.horizon()); bad >= 0) {
-      ctx.SetNonFinite(a, bad, &row);
-      return row;
-    }
-  }
+  if (ctx.SetFirstNonFinite(&row)) return row;
   SeparationSweep sweep;
   const PairApproach closest = sweep.Closest(ctx.q(), c.distance());
   row.violation = std::max(0.0, c.distance() - closest.distance);

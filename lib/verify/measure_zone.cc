@@ -10,12 +10,7 @@ namespace vigil::internal {
 ConstraintViolation MeasureZone(const MeasureContext& ctx,
                                 const ZoneConstraint& c) {
   ConstraintViolation row;
-  for (int a = 0; a < ctx.num_agents(); ++a) {
-    if (const int bad = ctx.FirstNonFinite(a, 0, ctx.horizon()); bad >= 0) {
-      ctx.SetNonFinite(a, bad, &row);
-      return row;
-    }
-  }
+  if (ctx.SetFirstNonFinite(&row)) return row;
   const bool segments = c.options().segments && ctx.horizon() > 0;
   ZonePenetration zone(c.zone().normals(), c.zone().offsets(),
                        c.options().margin);

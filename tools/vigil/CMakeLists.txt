@@ -1,6 +1,7 @@
 # `vigil`: solve, verify, audit and render scenarios from the command line.
 add_executable(vigil_cli
   audit_command.cc
+  command_clock.cc
   command_files.cc
   command_guard.cc
   generate_command.cc

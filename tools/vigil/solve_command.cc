@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 
+#include "command_clock.h"
 #include "command_files.h"
 #include "commands.h"
 #include "exit_codes.h"
@@ -85,14 +86,18 @@ Trajectory InitialTrajectory(const SolveArgs& args, Scenario* scenario,
 // observation model.
 int SolvePlain(const SolveArgs& args, const SolverOptions& options,
                Scenario* scenario, Trajectory* q, SolverState* state,
-               SolverSummary* summary, Plan* plan, ProgressLine* progress) {
+               SolverSummary* summary, Plan* plan, ProgressLine* progress,
+               CommandClock* clock) {
   Solve(options, &scenario->problem, q, summary, state);
   if (progress) progress->End();
+  clock->Mark("solve");
   if (summary->status == SolverStatus::kInvalidInput) return kExitDataError;
   if (summary->status == SolverStatus::kMemoryLimit) return kExitMemoryLimit;
   *plan = MakePlan(scenario->name, scenario->dt, scenario->problem, *q, summary,
                    state);
+  clock->Mark("plan");
   plan->audit = AuditScenario(*scenario, *q);
+  clock->Mark("audit");
   if (args.verbose) std::cerr << summary->FullReport() << "\n";
   std::cout << summary->BriefReport() << "\n";
   if (plan->audit) {
@@ -106,7 +111,8 @@ int SolvePlain(const SolveArgs& args, const SolverOptions& options,
 // --secure: solve, audit, add meetings, solve again (SecureSolve).
 int SolveSecure(const SolveArgs& args, const SolverOptions& options,
                 Scenario* scenario, Trajectory* q, SolverState* state,
-                SolverSummary* summary, Plan* plan, ProgressLine* progress) {
+                SolverSummary* summary, Plan* plan, ProgressLine* progress,
+                CommandClock* clock) {
   SecureSolveOptions secure;
   if (args.secure_budget) secure.budget = *args.secure_budget;
   secure.method = *ParseSecureMethod(args.secure_method);  // CLI11 checked it
@@ -114,11 +120,13 @@ int SolveSecure(const SolveArgs& args, const SolverOptions& options,
   SecureSolve(options, *scenario->observation, scenario->protected_zones,
               secure, &scenario->problem, q, &result, state);
   if (progress) progress->End();
+  clock->Mark("secure solve");
   *summary = result.solver;
   if (summary->status == SolverStatus::kInvalidInput) return kExitDataError;
   if (summary->status == SolverStatus::kMemoryLimit) return kExitMemoryLimit;
   *plan = MakePlan(scenario->name, scenario->dt, scenario->problem, *q, summary,
                    state);
+  clock->Mark("plan");
   plan->audit = result.audit;
   plan->secure_meetings = result.meetings;
   if (args.verbose) {
@@ -158,11 +166,13 @@ void WarnIfWarmStartIgnored(const SolverSummary& summary) {
 }
 
 int RunSolve(const SolveArgs& args) {
+  CommandClock clock;
   CheckFiles(args, nullptr);
   LoadOptions load;
   if (args.max_memory)
     load.max_memory_bytes = static_cast<double>(*args.max_memory);
   Scenario scenario = LoadScenario(args.scenario, load);
+  clock.Mark("load");
   CheckFiles(args, &scenario);
   if (args.secure) RequireObservationModel(scenario, "solve --secure");
   SolverOptions options = scenario.solver;
@@ -180,6 +190,7 @@ int RunSolve(const SolveArgs& args) {
 
   SolverState state;
   Trajectory q = InitialTrajectory(args, &scenario, &state);
+  clock.Mark("start");
   const StopOnSignal stop;
   options.stop_flag = stop.flag();
   std::optional<ProgressLine> progress;
@@ -190,10 +201,11 @@ int RunSolve(const SolveArgs& args) {
   ProgressLine* line = progress ? &*progress : nullptr;
   SolverSummary summary;
   Plan plan;
-  const int code = args.secure ? SolveSecure(args, options, &scenario, &q,
-                                             &state, &summary, &plan, line)
-                               : SolvePlain(args, options, &scenario, &q,
-                                            &state, &summary, &plan, line);
+  const int code = args.secure
+                       ? SolveSecure(args, options, &scenario, &q, &state,
+                                     &summary, &plan, line, &clock)
+                       : SolvePlain(args, options, &scenario, &q, &state,
+                                    &summary, &plan, line, &clock);
   if (code == kExitDataError || code == kExitMemoryLimit) {
     std::cerr << "vigil solve: " << args.scenario << ": " << summary.message
               << "\n";
@@ -201,12 +213,19 @@ int RunSolve(const SolveArgs& args) {
   }
   WarnIfWarmStartIgnored(summary);
   WritePlan(plan, args.output);
-  if (args.csv) WriteFileAtomically(*args.csv, PlanToCsv(plan));
+  clock.Mark("write");
+  if (args.csv) {
+    WriteFileAtomically(*args.csv, PlanToCsv(plan));
+    clock.Mark("csv");
+  }
   if (args.svg) {
     const AuditReport* audit =
         args.secure && plan.audit ? &*plan.audit : nullptr;
     WritePlanFigure(scenario, plan, q, args.animate, audit, *args.svg);
+    clock.Mark("figure");
   }
+  if (args.verbose)
+    std::cerr << "vigil solve: time: " << clock.Report() << "\n";
   if (stop.requested()) {
     std::cerr << "vigil solve: stopped by signal " << stop.signal()
               << "; plan written to " << args.output << "\n";
