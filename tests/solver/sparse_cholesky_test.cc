@@ -138,22 +138,23 @@ void ExpectSameBits(const std::vector<std::vector<double>>& x,
   }
 }
 
-TEST(SparseCholeskyPermuted, SimplicialMatchesCholmodBitForBit) {
-  const UpperCsc a = RandomSpd(300, 0, 1);  // a band: simplicial
+// The default ordering on `a`, whose factor CHOLMOD makes supernodal or
+// not as `super` says.
+void ExpectDefaultMatchesCholmod(const UpperCsc& a, bool super) {
   const auto sets = TwoValueSets(a);
   const auto b = RightHandSide(a.n);
-  const auto [expected, super] = Reference(a, sets, b, -1);
-  EXPECT_FALSE(super);
+  const auto [expected, was_super] = Reference(a, sets, b, -1);
+  EXPECT_EQ(was_super, super);
   ExpectSameBits(Ours(a, sets, b, Ordering::kDefault), expected);
 }
 
+TEST(SparseCholeskyPermuted, SimplicialMatchesCholmodBitForBit) {
+  ExpectDefaultMatchesCholmod(RandomSpd(300, 0, 1), false);  // a band
+}
+
 TEST(SparseCholeskyPermuted, SupernodalMatchesCholmodBitForBit) {
-  const UpperCsc a = RandomSpd(600, 4, 2);  // random couplings fill in
-  const auto sets = TwoValueSets(a);
-  const auto b = RightHandSide(a.n);
-  const auto [expected, super] = Reference(a, sets, b, -1);
-  EXPECT_TRUE(super);
-  ExpectSameBits(Ours(a, sets, b, Ordering::kDefault), expected);
+  // Random couplings fill in.
+  ExpectDefaultMatchesCholmod(RandomSpd(600, 4, 2), true);
 }
 
 TEST(SparseCholeskyPermuted, EachOrderingMatchesCholmod) {
