@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "common/parallel_for.h"
 
@@ -113,12 +114,21 @@ LocationScratch* InformationWorkspace::Scratch(int count, int n) {
   return scratch.data();
 }
 
+bool InformationWorkspace::HoldsEventsOf(const Trajectory& q) const {
+  const std::vector<double>& x = q.data();
+  return memo.events && memo.num_agents == q.num_agents() &&
+         memo.horizon == q.horizon() && memo.q.size() == x.size() &&
+         std::memcmp(memo.q.data(), x.data(), x.size() * sizeof(double)) == 0;
+}
+
 InformationFilter::InformationFilter(const InformationModel& model,
-                                     const Trajectory& q, int num_threads,
+                                     const Trajectory& q,
+                                     const EvaluateOptions& options,
                                      InformationWorkspace* workspace)
     : model_(model),
       q_(q),
-      num_threads_(std::max(1, num_threads)),
+      num_threads_(std::max(1, options.num_threads)),
+      cancel_(options.cancel),
       workspace_(*workspace),
       begin_(workspace->begin),
       loc_(workspace->loc),
@@ -132,9 +142,36 @@ InformationFilter::InformationFilter(const InformationModel& model,
   last_step_ = model.measure_goal ? horizon : horizon - 1;
   num_steps_ = std::max(0, last_step_ - first_step_ + 1);
   num_positions_ = static_cast<int64_t>(q.num_agents()) * num_steps_;
-  CollectEvents();
+  InformationWorkspace::Memo& memo = workspace->memo;
+  if (!workspace->HoldsEventsOf(q)) {
+    memo.events = memo.forward_current = false;  // until both are rebuilt
+    CollectEvents();
+    memo.q.assign(q.data().begin(), q.data().end());
+    memo.num_agents = q.num_agents();
+    memo.horizon = horizon;
+    memo.events = true;
+  }
+  if (!memo.forward_current) {
+    ForwardAndStatistics();
+  } else {
+    min_ = memo.min;
+    max_ = memo.max;
+    mean_ = memo.mean;
+    softmin_ = memo.softmin;
+  }
+}
+
+void InformationFilter::ForwardAndStatistics() {
+  InformationWorkspace::Memo& memo = workspace_.memo;
+  memo.forward_current = false;
   Forward();
   ComputeStatistics();
+  if (Cancelled()) return;  // a partial pass: not to be reused
+  memo.min = min_;
+  memo.max = max_;
+  memo.mean = mean_;
+  memo.softmin = softmin_;
+  memo.forward_current = true;
 }
 
 InformationStatistics InformationFilter::Statistics() const {
@@ -215,7 +252,7 @@ void InformationFilter::Forward() {
     const int n = q_.num_agents();
     FilterState* states = workspace_.Scratch(NumChunks(num_threads_, n), n_loc);
     ParallelFor(num_threads_, n, [&](int64_t b, int64_t e, int chunk) {
-      for (int64_t a = b; a < e; ++a) {
+      for (int64_t a = b; a < e && !Cancelled(); ++a) {
         ForwardAgent(static_cast<int>(a), &states[chunk]);
       }
     });
@@ -283,7 +320,7 @@ void InformationFilter::ForwardJoint(int lo, int hi, FilterState* state) {
   }
   const bool dense = !model_.footprint.has_range();
   const int n = q_.num_agents();
-  for (int s = 0; s < num_steps_; ++s) {
+  for (int s = 0; s < num_steps_ && !Cancelled(); ++s) {
     const int j = first_step_ + s;
     for (int a = 0; a < n; ++a) {
       const int64_t p = static_cast<int64_t>(a) * num_steps_ + s;
@@ -353,15 +390,15 @@ inline void PullBack(double y, int m, double q, double* a, double* b,
 }  // namespace
 
 void InformationFilter::Reverse(double* gradient, double* blocks) {
-  if (reversed_) Forward();  // the joint pass overwrote the forward values
-  reversed_ = true;
+  // The joint pass overwrites the forward values.
+  if (!workspace_.memo.forward_current) ForwardAndStatistics();
   ComputeWeights();
   const int n_loc = model_.num_locations;
   if (model_.fusion == Fusion::kPerAgent) {
     const int n = q_.num_agents();
     FilterState* states = workspace_.Scratch(NumChunks(num_threads_, n), n_loc);
     ParallelFor(num_threads_, n, [&](int64_t b, int64_t e, int chunk) {
-      for (int64_t a = b; a < e; ++a) {
+      for (int64_t a = b; a < e && !Cancelled(); ++a) {
         ReverseAgent(static_cast<int>(a), &states[chunk], gradient, blocks);
       }
     });
@@ -369,6 +406,7 @@ void InformationFilter::Reverse(double* gradient, double* blocks) {
   }
   const bool second_order = blocks != nullptr;
   if (second_order) Fit(&second_, loc_.size());
+  workspace_.memo.forward_current = false;
   FilterState* state = workspace_.Scratch(1, n_loc);
   ParallelFor(num_threads_, n_loc, [&](int64_t lo, int64_t hi, int) {
     ReverseJoint(static_cast<int>(lo), static_cast<int>(hi), second_order,
@@ -423,7 +461,7 @@ void InformationFilter::ReverseJoint(int lo, int hi, bool second_order,
   }
   const double q = model_.process_noise;
   const bool dense = !model_.footprint.has_range();
-  for (int s = num_steps_ - 1; s >= 0; --s) {
+  for (int s = num_steps_ - 1; s >= 0 && !Cancelled(); --s) {
     const int j = first_step_ + s;
     for (int ag = q_.num_agents() - 1; ag >= 0; --ag) {
       const int64_t p = static_cast<int64_t>(ag) * num_steps_ + s;
@@ -444,7 +482,7 @@ void InformationFilter::ReverseJoint(int lo, int hi, bool second_order,
 void InformationFilter::GatherJoint(double* gradient, double* blocks) {
   const int dim = model_.dimension;
   ParallelFor(num_threads_, num_positions_, [&](int64_t b, int64_t e, int) {
-    for (int64_t p = b; p < e; ++p) {
+    for (int64_t p = b; p < e && !Cancelled(); ++p) {
       PositionTerms terms(model_, Position(p), blocks != nullptr);
       for (int64_t ev = begin_[p]; ev < begin_[p + 1]; ++ev) {
         const int l = loc_[ev];

@@ -9,12 +9,14 @@
 #ifndef VIGIL_OBJECTIVE_INFORMATION_FILTER_H_
 #define VIGIL_OBJECTIVE_INFORMATION_FILTER_H_
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
 #include "objective/location_index.h"
 #include "objective/sensor_footprint.h"
 #include "vigil/information_objective.h"
+#include "vigil/objective.h"
 #include "vigil/trajectory.h"
 
 namespace vigil::internal {
@@ -90,8 +92,22 @@ struct InformationWorkspace {
   std::vector<int> map_stamp;            // per-agent fusion: summing the maps
   std::vector<LocationScratch> scratch;  // one per chunk
 
+  // The trajectory whose events the buffers hold, so that a filter at the
+  // same positions (the curvature after the gradient at an accepted trial
+  // point) skips collecting them and, while `forward_current`, the forward
+  // pass: the same arithmetic on the same inputs, so the same bits.
+  struct Memo {
+    std::vector<double> q;  // positions, bit for bit
+    int num_agents = -1, horizon = -1;
+    bool events = false;           // begin / loc hold the events of q
+    bool forward_current = false;  // aux / dinfo / final_map: forward of q
+    double min = 0, max = 0, mean = 0, softmin = 0;  // of final_map
+  } memo;
+
   // The first `count` scratch states, reset for n locations.
   LocationScratch* Scratch(int count, int n);
+  // Whether the events held are those of q.
+  bool HoldsEventsOf(const Trajectory& q) const;
 };
 
 // One evaluation at trajectory q.  The constructor collects the events and
@@ -101,8 +117,12 @@ struct InformationWorkspace {
 // safe.
 class InformationFilter {
  public:
+  // options.cancel, once set, cuts the forward and reverse passes short
+  // (between agents, or steps of the joint filter): the results are then
+  // unspecified, and the workspace no longer claims to hold a forward pass.
   InformationFilter(const InformationModel& model, const Trajectory& q,
-                    int num_threads, InformationWorkspace* workspace);
+                    const EvaluateOptions& options,
+                    InformationWorkspace* workspace);
 
   const std::vector<double>& final_map() const { return final_map_; }
   InformationStatistics Statistics() const;
@@ -116,6 +136,9 @@ class InformationFilter {
  private:
   using FilterState = LocationScratch;
 
+  bool Cancelled() const {
+    return cancel_ != nullptr && cancel_->load(std::memory_order_relaxed);
+  }
   const double* Position(int64_t p) const;
   int64_t PositionOffset(int64_t p) const;
   const double* Location(int l) const {
@@ -127,6 +150,8 @@ class InformationFilter {
   // K G at event ev of position x; sets dinfo_[ev].
   double EventInfo(int64_t ev, const double* x);
   void CollectEvents();
+  // Forward() and ComputeStatistics(), recorded in the workspace's memo.
+  void ForwardAndStatistics();
   void Forward();
   void ForwardAgent(int agent, FilterState* state);
   void SumAgentMaps();
@@ -142,6 +167,7 @@ class InformationFilter {
   const InformationModel& model_;
   const Trajectory& q_;
   int num_threads_;
+  const std::atomic<bool>* cancel_;
   int first_step_, last_step_, num_steps_;  // measured steps j0..j1
   int64_t num_positions_;                   // agents x measured steps
 
@@ -156,7 +182,6 @@ class InformationFilter {
   std::vector<double>& weights_;
 
   double min_ = 0, max_ = 0, mean_ = 0, softmin_ = 0;
-  bool reversed_ = false;
 };
 
 }  // namespace vigil::internal

@@ -23,8 +23,18 @@ MeasureContext::MeasureContext(const Problem& problem, const Trajectory& q)
       for (int i = 0; i < dimension(); ++i)
         ok = ok && std::isfinite(q.at(a, j)[i]);
       finite_[static_cast<size_t>(a) * (horizon() + 1) + j] = ok;
+      if (!ok && first_bad_agent_ < 0) {
+        first_bad_agent_ = a;
+        first_bad_step_ = j;
+      }
     }
   }
+}
+
+bool MeasureContext::SetFirstNonFinite(ConstraintViolation* row) const {
+  if (first_bad_agent_ < 0) return false;
+  SetNonFinite(first_bad_agent_, first_bad_step_, row);
+  return true;
 }
 
 int MeasureContext::FirstNonFinite(int agent, int first, int last) const {
@@ -41,6 +51,12 @@ void MeasureContext::SetNonFinite(int agent, int step,
   row->step = step;
   row->detail = "non-finite position of '" + agent_name(agent) + "' at step " +
                 std::to_string(step);
+}
+
+const SegmentGrid& MeasureContext::Grid(bool segments) const {
+  std::unique_ptr<SegmentGrid>& grid = grids_[segments ? 1 : 0];
+  if (!grid) grid = std::make_unique<SegmentGrid>(q_, segments);
+  return *grid;
 }
 
 std::string FormatNumber(double value) {
