@@ -89,6 +89,15 @@ class Constraint : public StencilFunction {
   // solver then re-analyses the sparsity pattern.
   virtual bool UpdateTerms(const Trajectory& /*q*/) { return false; }
 
+  // Appends the term that reads `stencil`, one that UpdateTerms() could
+  // have appended, when the constraint lacks it: how a saved solver state
+  // gives a new copy of the problem the terms a solve appended.  Returns
+  // false (nothing appended) for any other stencil, and always for a
+  // constraint whose terms are fixed.
+  virtual bool RestoreTerm(std::span<const PositionRef> /*stencil*/) {
+    return false;
+  }
+
  private:
   std::string name_;
 };

@@ -85,6 +85,7 @@ class ZoneConstraint : public SeparableConstraint {
                     double* jacobian) const override;
   void ProjectTerm(int t, const double* v, double* z) const override;
   bool UpdateTerms(const Trajectory& q) override;
+  bool RestoreTerm(std::span<const PositionRef> stencil) override;
   const ConvexZone& zone() const { return zone_; }
   const ZoneOptions& options() const { return options_; }
   // Whether terms come from the broad phase (see above).
@@ -132,6 +133,7 @@ class WaypointConstraint : public Constraint {
                     double* jacobian) const override;
   void Project(const double* v, double* z) const override;
   bool UpdateTerms(const Trajectory& q) override;
+  bool RestoreTerm(std::span<const PositionRef> stencil) override;
   const Eigen::VectorXd& point() const { return point_; }
   double radius() const { return radius_; }
   StepWindow window() const { return window_; }
@@ -210,6 +212,7 @@ class SeparationConstraint : public SeparableConstraint {
                     double* jacobian) const override;
   void ProjectTerm(int t, const double* v, double* z) const override;
   bool UpdateTerms(const Trajectory& q) override;
+  bool RestoreTerm(std::span<const PositionRef> stencil) override;
   double distance() const { return distance_; }
   // Pairs whose positions at a step are within this distance get terms for
   // both segments ending at that step: distance + 2 max(max_steps).

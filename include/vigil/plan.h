@@ -48,14 +48,6 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// One constraint's block of the ADMM state: which rows of z and u it owns.
-// A state is reused only when the block layout matches the new problem.
-struct PlanStateBlock {
-  std::string name;
-  int rows = 0;
-  bool operator==(const PlanStateBlock&) const = default;
-};
-
 struct Plan {
   std::string scenario;  // the scenario's name
   int horizon = 0;
@@ -80,13 +72,11 @@ struct Plan {
   std::optional<AuditReport> audit;
   std::vector<SecureMeeting> secure_meetings;
 
-  // Solver state for a full warm start (may be empty).
+  // The solver's state at the end of the solve, with its layout (may be
+  // empty): `vigil solve --initial PLAN` resumes from it exactly
+  // (Solver::WarmStart).
   SolverState state;
-  std::vector<PlanStateBlock> state_layout;
 };
-
-// The block layout of `problem`'s constraints (name and rows, in order).
-std::vector<PlanStateBlock> StateLayout(const Problem& problem);
 
 // Assembles a plan from a solve: verifies q, computes information
 // statistics when the problem has a map.  `summary` and `state` may be null.
@@ -112,13 +102,6 @@ void WritePlan(const Plan& plan, const std::filesystem::path& path);
 // PlanError naming `source`.
 Trajectory PlanTrajectoryFor(const Plan& plan, const Problem& problem,
                              bool allow_resample, const std::string& source);
-
-// The plan's solver state when its block layout matches `problem` exactly,
-// else empty (the solve then warm-starts from the positions only).  First
-// lets every constraint add the terms that `initial` makes relevant
-// (Constraint::UpdateTerms), as the solve that wrote the plan did.
-SolverState PlanStateFor(const Plan& plan, Problem* problem,
-                         const Trajectory& initial);
 
 // "agent,step,t,x,y[,z]" rows, t = step * dt.
 std::string PlanToCsv(const Plan& plan);

@@ -16,10 +16,12 @@
 #include <functional>
 #include <iosfwd>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "vigil/problem.h"
+#include "vigil/solver_state.h"
 #include "vigil/trajectory.h"
 
 namespace vigil {
@@ -241,6 +243,20 @@ struct SolverOptions {
   std::string Validate() const;
 };
 
+// What a solve made of the state it was given.
+enum class WarmStartStatus {
+  kCold,     // no state given
+  kResumed,  // the solve continued the one that wrote the state exactly
+  // The state's duals and penalties were used, not its iterate and
+  // bookkeeping (a state extended for appended constraints, or one without
+  // them); the solve starts from the trajectory given.
+  kDualsOnly,
+  // The state does not describe the problem (summary.warm_start says how):
+  // the solve started from the trajectory given, cold.
+  kIgnored,
+};
+const char* ToString(WarmStartStatus status);
+
 // One constraint at the end of a solve.
 struct ConstraintReport {
   std::string name, type;
@@ -278,13 +294,15 @@ struct SolverSummary {
   // The returned trajectory is an earlier verified-feasible iterate with a
   // lower objective than the last one (its iteration), or -1.
   int best_feasible_iteration = -1;
-  int inner_iterations = 0;       // accepted Levenberg-Marquardt steps in total
+  int inner_iterations = 0;  // accepted Levenberg-Marquardt steps in total
   // Objective evaluations of the q-steps (value and gradient, or curvature),
   // in total and in the ADMM iteration that used the most.
   int objective_evaluations = 0, max_iteration_objective_evaluations = 0;
   bool acceptable_level = false;  // converged at the acceptable level
-  std::string warm_start;         // "used", "ignored: ..." or "" (cold start)
-  int initial_detours = 0;        // runs rerouted by the initial repair
+  // What became of the warm start (see SolverState and Solver::WarmStart).
+  WarmStartStatus warm_start_status = WarmStartStatus::kCold;
+  std::string warm_start;   // "used", "ignored: why" or "" (cold start)
+  int initial_detours = 0;  // runs rerouted by the initial repair
 
   // Wall time per phase, seconds.  The phases are exclusive (a phase
   // inside another is charged to itself only), so TimedSeconds() is
@@ -323,32 +341,85 @@ struct SolverSummary {
   double final_primal_residual = 0.0, final_dual_residual = 0.0;
 };
 
-// The ADMM state, for warm starts: z and u per ADMM row, rho per
-// constraint.  ADMM rows: the rows of constraint c are contiguous, in
-// constraint (problem) order; a SeparableConstraint (travel, zone, bounds,
-// separation) has num_rows() rows in term order, any other constraint (the
-// unions: meeting, waypoint) ONE scalar row, its distance to its set (z <=
-// 0).  So appending constraints appends rows (and penalties) at the end,
-// and a caller may extend a state for them: z = P(D_c(q)) (or 0 for a
-// union), u = 0, rho = initial_rho.  Terms a constraint appends during a
-// solve (broad phases, UpdateTerms) grow its own rows: a state is only
-// valid for the problem object, with its terms, that produced it.  Filled
-// by Solve(); passed back in with the same problem (or one with the same
-// ADMM rows), it resumes from where it stopped.  A state whose sizes do not
-// match is ignored (summary.warm_start says so).
-struct SolverState {
-  std::vector<double> z, u, rho;
-  bool empty() const { return z.empty(); }
+// A solver with a lifecycle, as OSQP's: set up once for a problem, then
+// solved any number of times, cold or warm, with options changed and
+// constraints appended in between.
+//
+//   vigil::Solver solver;
+//   std::string error = solver.Setup(options, &problem);
+//   solver.Solve(&q, &summary);                   // cold, from q
+//   vigil::SolverState state = solver.state();
+//   solver.WarmStart(q, state);
+//   solver.Solve(&q, &summary);                   // resumes
+//
+// kConverged means the residuals met their tolerances, the q-step was
+// stationary and vigil::Verify measured the returned trajectory within
+// feasibility_tolerance.
+class Solver {
+ public:
+  Solver();
+  ~Solver();
+  Solver(const Solver&) = delete;
+  Solver& operator=(const Solver&) = delete;
+
+  // Validates `options` (SolverOptions::Validate), builds the problem's
+  // structure (variables, stacked Jacobian, normal-matrix pattern) and its
+  // symbolic analysis, which every solve whose pattern is the same reuses.
+  // `problem` must outlive the solver's use of it; solves append terms to
+  // its constraints (Constraint::UpdateTerms).  Returns "" or the error
+  // (the solver is then not set up, and Solve reports kInvalidInput).
+  std::string Setup(const SolverOptions& options, Problem* problem);
+
+  // The options of the next solves.  What may change: tolerances, limits,
+  // penalty and damping parameters, polishing, callbacks, log, stop flag.
+  // What may not (the structure or the state's meaning depends on it):
+  // method, presolve, num_threads, quasi_newton_memory,
+  // infeasibility_window.  Returns "" or why not (options unchanged).
+  std::string UpdateOptions(const SolverOptions& options);
+
+  // The next Solve resumes from `state` (e.g. state() of an earlier solve,
+  // or a plan's, vigil/plan.h).  The state first gives the problem the
+  // terms its solves appended; then, when its layout describes the
+  // problem, its iterate, duals, penalties and bookkeeping continue that
+  // solve exactly (summary.warm_start_status kResumed; a state holding only
+  // duals and penalties: kDualsOnly, from `trajectory`).  A state that
+  // does not describe the problem is ignored with the reason
+  // (kIgnored): the solve then starts cold from `trajectory`.
+  void WarmStart(const Trajectory& trajectory, SolverState state);
+  // The next Solve starts cold from the trajectory it is given (the
+  // default, and the case after every Solve).
+  void ColdStart();
+
+  // Constraints were appended to the problem (Problem::Add...) since Setup
+  // or the last call: rebuilds the structure for them and extends state()
+  // by their rows (z = P(D(q)) for a separable constraint, 0 for a union's
+  // row, u = 0, rho = the solve's starting penalty), keeping the duals and
+  // penalties of the others; WarmStart(q, state()) then resumes from them
+  // (kDualsOnly).  Returns "" or why not (state() is then empty).
+  std::string AppendConstraints(const Trajectory& q);
+
+  // Solves from *trajectory (its fixed positions are overwritten with the
+  // problem's), or from the warm start, and writes the result there.
+  void Solve(Trajectory* trajectory, SolverSummary* summary);
+
+  // The state at the end of the last solve (empty before any).
+  const SolverState& state() const;
+  // The problem's state layout now: per constraint its name, rows of z
+  // and u, and terms.
+  std::vector<StateBlock> layout() const;
+  const SolverOptions& options() const;
+  bool is_setup() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
-// Solves `problem` from the initial guess in *trajectory (its fixed
-// positions are overwritten with the problem's) and writes the result
-// there.  When `state` is not null and not empty, ADMM resumes from it; on
-// return it holds the final state.  The problem is non-const because
-// constraints may append terms (Constraint::UpdateTerms).  kConverged
-// means the ADMM residuals met their tolerances, the q-step was stationary
-// and vigil::Verify measured the returned trajectory within
-// feasibility_tolerance.
+// Solves `problem` from the initial guess in *trajectory and writes the
+// result there: Solver::Setup, WarmStart(*trajectory, *state) when `state`
+// is not null and not empty, and Solve; on return *state (when not null)
+// holds the final state.  The problem is non-const because constraints
+// may append terms (Constraint::UpdateTerms).
 void Solve(const SolverOptions& options, Problem* problem,
            Trajectory* trajectory, SolverSummary* summary,
            SolverState* state = nullptr);

@@ -162,4 +162,20 @@ bool SeparationConstraint::UpdateTerms(const Trajectory& q) {
   return !new_keys_.empty();
 }
 
+// A pair's segment term: {a, j}, {a, j + 1}, {b, j}, {b, j + 1}, a < b.
+bool SeparationConstraint::RestoreTerm(std::span<const PositionRef> stencil) {
+  if (stencil.size() != 4) return false;
+  const int a = stencil[0].agent, b = stencil[2].agent;
+  const int segment = stencil[0].step;
+  if (a < 0 || a >= b || b >= num_agents_ || segment < 0 ||
+      segment >= horizon_ || stencil[1] != PositionRef{a, segment + 1} ||
+      stencil[2] != PositionRef{b, segment} ||
+      stencil[3] != PositionRef{b, segment + 1}) {
+    return false;
+  }
+  if (!term_keys_.insert(Key(a, b, segment)).second) return false;
+  AddTerm(stencil, 1);
+  return true;
+}
+
 }  // namespace vigil

@@ -173,4 +173,26 @@ void WaypointConstraint::Project(const double* v, double* z) const {
   z[closest] = std::min(z[closest], radius_);
 }
 
+// A unit's term: {agent, j} (and {agent, j + 1} for a window of segments).
+bool WaypointConstraint::RestoreTerm(std::span<const PositionRef> stencil) {
+  const bool segments = window_.first != window_.last;
+  if (!broad_phase_ || stencil.size() != (segments ? 2u : 1u)) return false;
+  const auto found =
+      std::find(agents_.begin(), agents_.end(), stencil[0].agent);
+  const int unit = stencil[0].step - window_.first;
+  if (found == agents_.end() || unit < 0 || unit >= units_per_agent()) {
+    return false;
+  }
+  if (segments &&
+      stencil[1] != PositionRef{stencil[0].agent, stencil[0].step + 1}) {
+    return false;
+  }
+  const size_t bit =
+      static_cast<size_t>(found - agents_.begin()) * units_per_agent() + unit;
+  if (has_term_[bit / 64] >> (bit % 64) & 1ULL) return false;
+  has_term_[bit / 64] |= 1ULL << (bit % 64);
+  AddUnitTerm(stencil[0].agent, unit);
+  return true;
+}
+
 }  // namespace vigil

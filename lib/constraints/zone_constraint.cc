@@ -184,4 +184,22 @@ void ZoneConstraint::ProjectTerm(int /*t*/, const double* v, double* z) const {
   z[0] = std::min(v[0], -options_.margin);
 }
 
+// A unit's term, {agent, j} (and {agent, j + 1} for segments).
+bool ZoneConstraint::RestoreTerm(std::span<const PositionRef> stencil) {
+  const size_t size = options_.segments ? 2 : 1;
+  if (!broad_phase_ || stencil.size() != size) return false;
+  const int agent = stencil[0].agent;
+  const int unit = stencil[0].step;
+  if (agent < 0 || agent >= num_agents_ || unit < 0 ||
+      unit >= units_per_agent()) {
+    return false;
+  }
+  if (size == 2 && stencil[1] != PositionRef{agent, unit + 1}) return false;
+  const size_t bit = static_cast<size_t>(agent) * units_per_agent() + unit;
+  if (has_term_[bit / 64] >> (bit % 64) & 1ULL) return false;
+  has_term_[bit / 64] |= 1ULL << (bit % 64);
+  AddUnitTerm(agent, unit);
+  return true;
+}
+
 }  // namespace vigil

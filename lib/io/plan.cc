@@ -23,15 +23,6 @@ void Interpolate(const Trajectory& q, int a, double s, double* out) {
 
 }  // namespace
 
-std::vector<PlanStateBlock> StateLayout(const Problem& problem) {
-  std::vector<PlanStateBlock> layout;
-  for (int c = 0; c < problem.num_constraints(); ++c) {
-    layout.push_back(
-        {problem.constraint(c).name(), problem.constraint(c).num_rows()});
-  }
-  return layout;
-}
-
 Plan MakePlan(const std::string& scenario_name, double dt,
               const Problem& problem, const Trajectory& q,
               const SolverSummary* summary, const SolverState* state) {
@@ -67,10 +58,7 @@ Plan MakePlan(const std::string& scenario_name, double dt,
     }
     plan.objective = objective;
   }
-  if (state != nullptr && !state->empty()) {
-    plan.state = *state;
-    plan.state_layout = StateLayout(problem);
-  }
+  if (state != nullptr) plan.state = *state;
   return plan;
 }
 
@@ -106,22 +94,6 @@ Trajectory PlanTrajectoryFor(const Plan& plan, const Problem& problem,
     }
   }
   return q;
-}
-
-SolverState PlanStateFor(const Plan& plan, Problem* problem,
-                         const Trajectory& initial) {
-  if (plan.state.empty()) return {};
-  for (int c = 0; c < problem->num_constraints(); ++c) {
-    problem->mutable_constraint(c).UpdateTerms(initial);
-  }
-  if (StateLayout(*problem) != plan.state_layout) return {};
-  int rows = 0;
-  for (const PlanStateBlock& block : plan.state_layout) rows += block.rows;
-  if (static_cast<int>(plan.state.z.size()) != rows ||
-      plan.state.u.size() != plan.state.z.size()) {
-    return {};
-  }
-  return plan.state;
 }
 
 }  // namespace vigil

@@ -41,15 +41,44 @@ Json ViolationsJson(const VerificationReport& report) {
   return out;
 }
 
-Json StateJson(const Plan& plan) {
+// A carried value: a number, or "inf", "-inf", "nan" (JSON has none).
+Json CarryNumber(double value) {
+  if (std::isfinite(value)) return Json(value);
+  if (std::isnan(value)) return Json("nan");
+  return Json(value > 0.0 ? "inf" : "-inf");
+}
+
+// Numbers are written shortest-round-trip: they read back bit for bit.
+Json StateJson(const SolverState& state) {
   Json layout = Json::array();
-  for (const PlanStateBlock& block : plan.state_layout) {
-    layout.push_back({{"name", block.name}, {"rows", block.rows}});
+  for (const StateBlock& block : state.layout) {
+    Json block_json = {
+        {"name", block.name}, {"rows", block.rows}, {"terms", block.terms}};
+    if (!block.appended_terms.empty()) {
+      Json appended = Json::array();
+      for (const std::vector<PositionRef>& stencil : block.appended_terms) {
+        Json refs = Json::array();
+        for (const PositionRef& ref : stencil) {
+          refs.push_back(ref.agent);
+          refs.push_back(ref.step);
+        }
+        appended.push_back(std::move(refs));
+      }
+      block_json["appended_terms"] = std::move(appended);
+    }
+    layout.push_back(std::move(block_json));
+  }
+  Json carry = Json::object();
+  for (const auto& [name, values] : state.carry) {
+    Json numbers = Json::array();
+    for (const double v : values) numbers.push_back(CarryNumber(v));
+    carry[name] = std::move(numbers);
   }
   return {{"layout", std::move(layout)},
-          {"z", plan.state.z},
-          {"u", plan.state.u},
-          {"rho", plan.state.rho}};
+          {"z", state.z},
+          {"u", state.u},
+          {"rho", state.rho},
+          {"carry", std::move(carry)}};
 }
 
 // A gap end: the step, or null for an open end (-1).
@@ -194,6 +223,22 @@ class Field {
       }
     }
   }
+  std::vector<std::string> Keys() const {
+    if (!value_.is_object()) Fail("expected an object");
+    std::vector<std::string> keys;
+    for (const auto& entry : value_.items()) keys.push_back(entry.key());
+    return keys;
+  }
+  // A number, or "inf", "-inf", "nan".
+  double CarryNumber() const {
+    if (value_.is_number()) return value_.get<double>();
+    const std::string text =
+        value_.is_string() ? value_.get<std::string>() : "";
+    if (text == "inf") return std::numeric_limits<double>::infinity();
+    if (text == "-inf") return -std::numeric_limits<double>::infinity();
+    if (text == "nan") return std::numeric_limits<double>::quiet_NaN();
+    Fail("expected a number, \"inf\", \"-inf\" or \"nan\"");
+  }
   std::vector<double> Numbers() const {
     std::vector<double> out(size());
     for (size_t i = 0; i < out.size(); ++i) out[i] = (*this)[i].FiniteNumber();
@@ -262,15 +307,49 @@ void ReadViolations(const Field& violations, VerificationReport* report) {
   }
 }
 
-void ReadState(const Field& state, Plan* plan) {
-  const Field layout = state["layout"];
-  for (size_t i = 0; i < layout.size(); ++i) {
-    plan->state_layout.push_back(
-        {layout[i]["name"].String(), layout[i]["rows"].Integer()});
+// An appended term's stencil: agent, step pairs.
+std::vector<PositionRef> ReadStencil(const Field& refs) {
+  if (refs.size() % 2 != 0) refs.Fail("expected agent, step pairs");
+  std::vector<PositionRef> stencil;
+  for (size_t i = 0; i < refs.size(); i += 2) {
+    stencil.push_back({refs[i].Integer(), refs[i + 1].Integer()});
   }
-  plan->state.z = state["z"].Numbers();
-  plan->state.u = state["u"].Numbers();
-  plan->state.rho = state["rho"].Numbers();
+  return stencil;
+}
+
+// "terms", "appended_terms" and "carry" are absent from plans written
+// before the layout recorded them: the solver then ignores the state, and
+// says why.
+void ReadState(const Field& field, Plan* plan) {
+  field.CheckKeys({"layout", "z", "u", "rho", "carry"});
+  SolverState& state = plan->state;
+  const Field layout = field["layout"];
+  for (size_t i = 0; i < layout.size(); ++i) {
+    layout[i].CheckKeys({"name", "rows", "terms", "appended_terms"});
+    StateBlock block{layout[i]["name"].String(),
+                     layout[i]["rows"].Integer(),
+                     layout[i].Has("terms") ? layout[i]["terms"].Integer() : -1,
+                     {}};
+    if (layout[i].Has("appended_terms")) {
+      const Field appended = layout[i]["appended_terms"];
+      for (size_t t = 0; t < appended.size(); ++t) {
+        block.appended_terms.push_back(ReadStencil(appended[t]));
+      }
+    }
+    state.layout.push_back(std::move(block));
+  }
+  state.z = field["z"].Numbers();
+  state.u = field["u"].Numbers();
+  state.rho = field["rho"].Numbers();
+  if (!field.Has("carry")) return;
+  const Field carry = field["carry"];
+  for (const std::string& name : carry.Keys()) {
+    const Field values = carry[name.c_str()];
+    std::vector<double>& out = state.carry[name];
+    for (size_t i = 0; i < values.size(); ++i) {
+      out.push_back(values[i].CarryNumber());
+    }
+  }
 }
 
 // The index of the agent named by `field` among the plan's agents.
@@ -425,10 +504,10 @@ std::string PlanToJson(const Plan& plan) {
     root["secure_meetings"] =
         SecureMeetingsJson(plan.secure_meetings, plan.agent_names);
   }
-  // A state with non-finite entries cannot resume a solve: leave it out.
+  // A state with non-finite duals cannot resume a solve: leave it out.
   if (!plan.state.empty() && AllFinite(plan.state.z) &&
       AllFinite(plan.state.u) && AllFinite(plan.state.rho)) {
-    root["solver_state"] = StateJson(plan);
+    root["solver_state"] = StateJson(plan.state);
   }
   return root.dump(1) + "\n";
 }

@@ -5,5 +5,4 @@ target_sources(vigil PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/free_space.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/meeting_choice.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/secure_solve.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/secure_solve_summary.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/solver_state_extension.cc)
+  ${CMAKE_CURRENT_SOURCE_DIR}/secure_solve_summary.cc)

@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "secure/meeting_choice.h"
-#include "secure/solver_state_extension.h"
 #include "vigil/reach_set_constraint.h"
 
 namespace vigil {
@@ -153,15 +152,6 @@ double MeetingDistance(const Problem& problem,
 // alone.  The solver's own start also takes the objective's curvature
 // term and clamps to [min_rho, max_rho] (lib/solver/admm.cc StartingRho),
 // a value the solver does not expose.
-double ColdStartRho(const SolverOptions& options, const Problem& problem) {
-  double sum = 0.0;
-  for (int a = 0; a < problem.num_agents(); ++a) sum += problem.max_step(a);
-  const double mean =
-      problem.num_agents() > 0 ? sum / problem.num_agents() : 1.0;
-  const double l = std::isfinite(mean) && mean > 0.0 ? mean : 1.0;
-  return options.initial_rho / (l * l);
-}
-
 // The audit's conditions on the model, checked before the first solve (the
 // audit would refuse them only after it, with q moved and, for kReach, the
 // problem extended).
@@ -230,23 +220,31 @@ void SecureSolve(const SolverOptions& options,
   if (!invalid.empty()) throw ProblemError("SecureSolveOptions: " + invalid);
   CheckModel(*problem, observation, zones);
   *summary = SecureSolveSummary{};
-  SolverState local;
-  SolverState* current = state != nullptr ? state : &local;
   const double distance = MeetingDistance(*problem, observation, secure);
   const double tolerance = options.feasibility_tolerance;
   const int half_width =
       secure.method == SecureMethod::kBoth ? 0 : secure.window_half_width;
+  Solver solver;
+  if (std::string error = solver.Setup(options, problem); !error.empty()) {
+    summary->solver.status = SolverStatus::kInvalidInput;
+    summary->solver.message = error;
+    summary->message = "solve failed: " + error;
+    return;
+  }
+  if (state != nullptr && !state->empty()) solver.WarmStart(*q, *state);
   if (secure.method == SecureMethod::kReach) {
-    const int before = problem->num_constraints();
     AddReachSets(observation, zones, secure.reach_margin, tolerance, false, *q,
                  problem, &summary->reach_constraints);
     // A warm state given for the problem as it was gets the new rows.
-    internal::ExtendSolverState(*problem, before, *q,
-                                ColdStartRho(options, *problem), current);
+    solver.AppendConstraints(*q);
   }
   int counter = 0;
   for (;;) {
-    Solve(options, problem, q, &summary->solver, current);
+    solver.Solve(q, &summary->solver);
+    if (state != nullptr &&
+        summary->solver.status != SolverStatus::kInvalidInput) {
+      *state = solver.state();
+    }
     ++summary->solves;
     summary->solve_iterations.push_back(summary->solver.iterations);
     if (!summary->solver.IsSolutionUsable()) {
@@ -274,7 +272,6 @@ void SecureSolve(const SolverOptions& options,
           "budget of " + std::to_string(secure.budget) + " meetings spent";
       return;
     }
-    const int constraints_before = problem->num_constraints();
     if (secure.method == SecureMethod::kBoth) {
       AddReachSets(observation, zones, secure.reach_margin, tolerance, true, *q,
                    problem, &summary->reach_constraints);
@@ -290,10 +287,8 @@ void SecureSolve(const SolverOptions& options,
     summary->meetings.push_back(*added);
     // The next solve starts from the current plan; the rows of the
     // constraints it already had keep their duals.
-    if (!secure.carry_duals || !internal::ExtendSolverState(
-                                   *problem, constraints_before, *q,
-                                   ColdStartRho(options, *problem), current)) {
-      *current = SolverState{};
+    if (solver.AppendConstraints(*q).empty() && secure.carry_duals) {
+      solver.WarmStart(*q, solver.state());
     }
   }
 }

@@ -4,6 +4,7 @@ target_sources(vigil PRIVATE
   admm.cc
   admm_safeguarded.cc
   admm_constraints.cc
+  admm_state.cc
   infeasibility_detector.cc
   initial_repair.cc
   iterate_guard.cc
@@ -16,9 +17,11 @@ target_sources(vigil PRIVATE
   reachability.cc
   residuals.cc
   safeguarded_penalty.cc
+  solver.cc
   solver_options.cc
   solver_summary.cc
   sparse_cholesky.cc
   stacked_jacobian.cc
+  state_layout.cc
   stop_condition.cc
   variable_layout.cc)

@@ -9,7 +9,6 @@
 #include "solver/initial_repair.h"
 #include "solver/penalty.h"
 #include "solver/polish.h"
-#include "vigil/memory_estimate.h"
 
 namespace vigil::internal {
 namespace {
@@ -40,8 +39,19 @@ double ObjectiveAt(const Problem& problem, const Trajectory& q,
 
 }  // namespace
 
+double MeanTravelBound(const Problem& problem) {
+  double sum = 0.0;
+  int count = 0;
+  for (int a = 0; a < problem.num_agents(); ++a) {
+    const double v = problem.max_step(a);
+    if (std::isfinite(v) && v > 0.0) sum += v, ++count;
+  }
+  return count > 0 ? sum / count : 1.0;
+}
+
 Admm::Admm(const SolverOptions& options, Problem* problem,
-           Trajectory* trajectory, SolverSummary* summary, SolverState* state)
+           Trajectory* trajectory, SolverSummary* summary, SolverState* state,
+           SymbolicCache* cache)
     : options_(options),
       inner_options_(InnerOptions(options)),
       problem_(*problem),
@@ -52,6 +62,8 @@ Admm::Admm(const SolverOptions& options, Problem* problem,
       stop_(start_, options.time_limit_seconds, options.stop_flag),
       num_constraints_(problem->num_constraints()),
       layout_(*problem),
+      cache_(*cache),
+      cholesky_(cache->cholesky),
       q_step_(*problem, layout_, inner_options_, &times_),
       detector_(options.infeasibility_window, options.infeasibility_threshold,
                 options.adaptive_rho, options.max_rho),
@@ -115,15 +127,7 @@ double Admm::StartingRho() {
 }
 
 // L: the agents' mean travel bound (1 when unbounded).
-double Admm::LengthScale() const {
-  double sum = 0.0;
-  int count = 0;
-  for (int a = 0; a < problem_.num_agents(); ++a) {
-    const double v = problem_.max_step(a);
-    if (std::isfinite(v) && v > 0.0) sum += v, ++count;
-  }
-  return count > 0 ? sum / count : 1.0;
-}
+double Admm::LengthScale() const { return MeanTravelBound(problem_); }
 
 // offsets[c] = first ADMM row of constraint c, offsets[C] = all rows.
 std::vector<int> Admm::RowOffsets() const {
@@ -175,6 +179,11 @@ double Admm::RhoMean() const {
   return std::exp(log_sum / static_cast<double>(rho_.size()));
 }
 
+void Admm::Prepare() {
+  std::optional<ScopedTimer> setup(std::in_place, &times_.setup);
+  BuildStructure();
+}
+
 void Admm::BuildStructure() {
   ScopedTimer timer(&times_.analysis);
   std::vector<const StencilFunction*> functions;
@@ -192,17 +201,11 @@ void Admm::BuildStructure() {
       std::make_unique<AdmmConstraints>(problem_, *jacobian_, reachability_);
   auto normal = std::make_unique<NormalMatrix>(*jacobian_, layout_);
   // Appended terms often fall inside the existing pattern (a zone term
-  // on a segment whose positions are already coupled by travel terms):
-  // the symbolic factorisation is then still valid.
-  const bool same_pattern = normal_ &&
-                            normal->col_ptr() == normal_->col_ptr() &&
-                            normal->row_index() == normal_->row_index();
+  // on a segment whose positions are already coupled by travel terms), and
+  // a solver's later solves start on the pattern it analysed: the symbolic
+  // factorisation is then still valid.
   normal_ = std::move(normal);
-  if (normal_->size() > 0 && !same_pattern) {
-    cholesky_.Analyze(normal_->size(), normal_->col_ptr().data(),
-                      normal_->row_index().data());
-  }
-  if (!same_pattern) ++times_.num_analyses;
+  if (cache_.Analyze(*normal_)) ++times_.num_analyses;
   q_step_.Bind(jacobian_.get(), rows_.get(), normal_.get(), &cholesky_);
 }
 
@@ -247,28 +250,7 @@ void Admm::RefreshTerms() {
 void Admm::InitializeDuals() {
   const int m = constraint_rows();
   StartingRho();  // at the initial guess, warm start or not
-  if (state_ != nullptr && !state_->empty()) {
-    const bool sizes_match =
-        static_cast<int>(state_->z.size()) == m &&
-        static_cast<int>(state_->u.size()) == m &&
-        static_cast<int>(state_->rho.size()) == num_constraints_;
-    if (sizes_match && AllFinite(state_->z) && AllFinite(state_->u) &&
-        AllFinite(state_->rho)) {
-      z_ = state_->z;
-      u_ = state_->u;
-      rho_ = state_->rho;
-      for (double& r : rho_)
-        r = std::clamp(r, options_.min_rho, options_.max_rho);
-      summary_.warm_start = "used";
-    } else {
-      summary_.warm_start = "ignored: the state has " +
-                            std::to_string(state_->z.size()) + " rows and " +
-                            std::to_string(state_->rho.size()) +
-                            " penalties, the problem " + std::to_string(m) +
-                            " and " + std::to_string(num_constraints_) +
-                            (sizes_match ? " (non-finite values)" : "");
-    }
-  }
+  RestoreDuals();
   if (z_.empty() && m > 0) {
     const std::vector<double> w = AdmmValuesAt(q_);
     z_.resize(m);
@@ -309,6 +291,11 @@ void Admm::Run() {
     summary_.message = "the initial trajectory has non-finite values";
     return;
   }
+  if (appended_from_.empty()) {
+    for (int c = 0; c < num_constraints_; ++c) {
+      appended_from_.push_back(problem_.constraint(c).num_terms());
+    }
+  }
   if (options_.route_around_zones && (state_ == nullptr || state_->empty())) {
     summary_.initial_detours = RouteAroundZones(problem_, &q_);
   }
@@ -333,6 +320,12 @@ void Admm::Run() {
     start_violation = Verify(problem_, q_).worst;
   }
   guard_.Start(q_, summary_.initial_objective, start_violation, LengthScale());
+  if (resume_ && !RestoreCarry(state_->carry)) {
+    resume_ = false;
+    summary_.warm_start_status = WarmStartStatus::kDualsOnly;
+    for (double& r : rho_)
+      r = std::clamp(r, options_.min_rho, options_.max_rho);
+  }
   if (!Presolve()) return;
   // Under a time limit the start is verified once, so that the stop
   // condition knows from the first iteration on how long ending takes.
@@ -352,7 +345,8 @@ void Admm::Run() {
   setup.reset();
   const bool safeguarded =
       options_.method == SolverMethod::kAugmentedLagrangian;
-  for (int k = 1; k <= options_.max_iterations; ++k) {
+  for (int k = first_iteration_ + 1;
+       k <= first_iteration_ + options_.max_iterations; ++k) {
     if ((safeguarded ? IterateSafeguarded(k) : Iterate(k)) == Next::kStop) {
       return;
     }
@@ -364,11 +358,14 @@ void Admm::Run() {
   // fails (300x1000 after 3 iterations: 30 of them, 41 of the 78 s).
   std::string message =
       "reached max_iterations = " + std::to_string(options_.max_iterations);
+  // This polish is no iteration: the state records the iterations' own.
+  const int last_iteration_polish = last_polish_iteration_;
   if (options_.polish && report_.worst > options_.feasibility_tolerance &&
       residuals_.Converged(options_.acceptable_residual_factor) &&
       TryPolish()) {
     message += "; the last iterate was polished to feasibility";
   }
+  last_polish_iteration_ = last_iteration_polish;
   if (stop_.reason() != StopReason::kNone) return FinishStopped();
   Finish(SolverStatus::kMaxIterations, message);
 }
@@ -713,11 +710,7 @@ void Admm::Finish(SolverStatus status, const std::string& message) {
       }
     }
   }
-  if (state_ != nullptr) {
-    state_->z = z_;
-    state_->u = u_;
-    state_->rho = rho_;
-  }
+  if (state_ != nullptr) SaveState(state_);
 }
 
 void Admm::RecordPhaseTimes() {
@@ -745,45 +738,3 @@ void Admm::RecordPhaseTimes() {
 }
 
 }  // namespace vigil::internal
-
-namespace vigil {
-namespace {
-
-// Constraints append terms for the start (separation pairs, broad phases)
-// before the first structure is built; they belong in the estimate.  Bad
-// shapes and non-finite starts are left for Admm::Run to report.
-void AppendStartTerms(Problem* problem, const Trajectory& trajectory) {
-  if (!trajectory.SameShape(problem->NewTrajectory())) return;
-  Trajectory start = trajectory;
-  problem->ApplyFixedPositions(&start);
-  if (!internal::AllFinite(start.data())) return;
-  for (int c = 0; c < problem->num_constraints(); ++c) {
-    problem->mutable_constraint(c).UpdateTerms(start);
-  }
-}
-
-}  // namespace
-
-void Solve(const SolverOptions& options, Problem* problem,
-           Trajectory* trajectory, SolverSummary* summary, SolverState* state) {
-  if (options.max_memory_bytes > 0.0 && options.Validate().empty()) {
-    // Refuse before the solver's working set exists.
-    AppendStartTerms(problem, *trajectory);
-    const MemoryEstimate need = EstimateMemory(*problem, options);
-    if (static_cast<double>(need.total) > options.max_memory_bytes) {
-      *summary = SolverSummary();
-      summary->status = SolverStatus::kMemoryLimit;
-      std::string& message = summary->message;
-      message.append("the solve needs ").append(need.Describe());
-      message.append(", more than max_memory_bytes = ");
-      message.append(
-          std::to_string(static_cast<long long>(options.max_memory_bytes)));
-      return;
-    }
-  }
-  internal::Admm admm(options, problem, trajectory, summary, state);
-  admm.Run();
-  admm.RecordPhaseTimes();
-}
-
-}  // namespace vigil

@@ -18,18 +18,33 @@
 #include "solver/residuals.h"
 #include "solver/sparse_cholesky.h"
 #include "solver/stacked_jacobian.h"
+#include "solver/state_carry.h"
 #include "solver/stop_condition.h"
+#include "solver/symbolic_cache.h"
 #include "solver/variable_layout.h"
 #include "vigil/solver.h"
 #include "vigil/verifier.h"
 
 namespace vigil::internal {
 
+// L: the agents' mean travel bound (finite positive ones; 1 when none).
+double MeanTravelBound(const Problem& problem);
+
 class Admm {
  public:
+  // `state`: in, the warm start (null or empty: cold); out, the final
+  // state.  `cache` keeps the symbolic analysis across solves.
   Admm(const SolverOptions& options, Problem* problem, Trajectory* trajectory,
-       SolverSummary* summary, SolverState* state);
+       SolverSummary* summary, SolverState* state, SymbolicCache* cache);
   void Run();
+  // Builds the structure of the problem's current terms and analyses it
+  // (into the cache), without solving.
+  void Prepare();
+  // Constraint c's terms from appended_from[c] on are listed as appended in
+  // the state (StateLayoutOf); default: the terms it has at Run().
+  void set_appended_from(std::vector<int> appended_from) {
+    appended_from_ = std::move(appended_from);
+  }
   // Copies the phase clocks and the total time into the summary; called
   // once Run() returned, so that they include its last statements.
   void RecordPhaseTimes();
@@ -40,6 +55,11 @@ class Admm {
   bool Presolve();
   void BuildStructure();
   void InitializeDuals();
+  // Warm start (admm_state.cc): the state's duals, penalties and, when it
+  // has them, every quantity carried across iterations.
+  void RestoreDuals();
+  bool RestoreCarry(const Carry& carry);
+  void SaveState(SolverState* state) const;
   void RefreshTerms();
   void UpdateDuals();
   std::vector<double> AdmmValuesAt(const Trajectory& q);
@@ -91,7 +111,8 @@ class Admm {
   std::unique_ptr<StackedJacobian> jacobian_;
   std::unique_ptr<AdmmConstraints> rows_;
   std::unique_ptr<NormalMatrix> normal_;
-  SparseCholesky cholesky_;
+  SymbolicCache& cache_;
+  SparseCholesky& cholesky_;
   QStepSolver q_step_;
   ResidualMeter residuals_;
   InfeasibilityDetector detector_;
@@ -104,6 +125,9 @@ class Admm {
   VerificationReport report_;
   int last_polish_iteration_ = -1000000;
   int acceptable_count_ = 0;
+  int first_iteration_ = 0;  // iterations done before (exact warm start)
+  bool resume_ = false;      // the state carries more than duals
+  std::vector<int> appended_from_;
   bool finished_ = false;
   double starting_rho_ = 0.0;   // computed once, at the first call
   bool polish_failed_ = false;  // and infeasible since

@@ -234,4 +234,44 @@ bool InfeasibilityDetector::Record(const AdmmConstraints& admm,
   return Verdict(suspicious, false, admm, u, rho, std::move(persistent));
 }
 
+void InfeasibilityDetector::Save(CarryWriter out) const {
+  out.Put("max_rho", max_rho_);
+  out.Put("count", count_);
+  out.Put("windows_closed", windows_closed_);
+  out.Put("previous_suspicious", previous_suspicious_);
+  out.Put("kappa", kappa_);
+  out.PutVector("y_start", y_start_);
+  out.PutVector("y_half", y_half_);
+  out.PutVector("rho_sum", rho_sum_);
+  out.PutVector("rho_half_sum", rho_half_sum_);
+  out.PutVector("rho_start", rho_start_);
+  out.PutVector("growth", growth_);
+  out.PutVector("dual_growth", dual_growth_);
+  out.PutVector("at_max", at_max_);
+  out.PutVector("unchanged", unchanged_);
+  out.PutVector("at_fault", at_fault_);
+}
+
+bool InfeasibilityDetector::Restore(CarryReader in) {
+  InfeasibilityDetector d = *this;
+  in.Get("max_rho", &d.max_rho_);
+  in.Get("count", &d.count_);
+  in.Get("windows_closed", &d.windows_closed_);
+  in.Get("previous_suspicious", &d.previous_suspicious_);
+  in.Get("kappa", &d.kappa_);
+  in.GetVector("y_start", &d.y_start_);
+  in.GetVector("y_half", &d.y_half_);
+  in.GetVector("rho_sum", &d.rho_sum_);
+  in.GetVector("rho_half_sum", &d.rho_half_sum_);
+  in.GetVector("rho_start", &d.rho_start_);
+  in.GetVector("growth", &d.growth_);
+  in.GetVector("dual_growth", &d.dual_growth_);
+  in.GetVector("at_max", &d.at_max_);
+  in.GetVector("unchanged", &d.unchanged_);
+  in.GetVector("at_fault", &d.at_fault_);
+  if (!in.ok()) return false;
+  *this = std::move(d);
+  return true;
+}
+
 }  // namespace vigil::internal

@@ -49,6 +49,7 @@
 
 #include "solver/admm_constraints.h"
 #include "solver/stacked_jacobian.h"
+#include "solver/state_carry.h"
 
 namespace vigil::internal {
 
@@ -96,6 +97,12 @@ class InfeasibilityDetector {
   double stationarity() const { return kappa_; }
   // Constraints at fault at the verdict.
   const std::vector<int>& at_fault() const { return at_fault_; }
+
+  // The window in progress and what the next windows compare with, for a
+  // warm start; Restore returns false (and changes nothing) when `in`
+  // lacks them.
+  void Save(CarryWriter out) const;
+  bool Restore(CarryReader in);
 
  private:
   // Closes the window: g_c, the persistent constraints; returns them.

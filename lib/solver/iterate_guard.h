@@ -12,6 +12,7 @@
 #ifndef VIGIL_SOLVER_ITERATE_GUARD_H_
 #define VIGIL_SOLVER_ITERATE_GUARD_H_
 
+#include "solver/state_carry.h"
 #include "vigil/trajectory.h"
 
 namespace vigil::internal {
@@ -38,6 +39,12 @@ class IterateGuard {
   const Trajectory& least_violated() const { return least_violated_; }
   double least_violation() const { return least_violation_; }
   double bound() const { return bound_; }
+
+  // Everything Start() set and Record() updated, for a warm start; Restore
+  // returns false (and changes nothing) when `in` lacks it or its
+  // trajectories do not have the shape of `shape`.
+  void Save(CarryWriter out) const;
+  bool Restore(CarryReader in, const Trajectory& shape);
 
  private:
   double factor_;

@@ -28,6 +28,8 @@ class LevenbergMarquardtDamping {
   explicit LevenbergMarquardtDamping(const Options& options);
 
   double lambda() const { return lambda_; }
+  // A warm start's lambda (the last q-step's).
+  void set_lambda(double lambda) { lambda_ = lambda; }
 
   // A new q-step: lambda = min(lambda, max_start).
   void StartQStep();

@@ -127,6 +127,14 @@ class QStepSolver {
   // The evaluation at the trajectory Run() returned.
   const PointEvaluation& current() const { return current_; }
   double damping() const { return damping_.lambda(); }
+  void set_damping(double lambda) { damping_.set_lambda(lambda); }
+  // A warm start's view of the last q-step's end point, which the outer
+  // loop reads before the next q-step (its gradient norms); the point
+  // itself is evaluated again by that q-step.
+  void RestoreGradientNorms(double objective, double penalty) {
+    current_.objective_gradient_norm = objective;
+    current_.penalty_gradient_norm = penalty;
+  }
   const QuasiNewtonCorrection& quasi_newton() const { return quasi_newton_; }
 
  private:

@@ -204,7 +204,14 @@ void BindSummary(py::module_& m) {
       .def_readonly("acceptable_level", &SolverSummary::acceptable_level,
                     "Converged at the acceptable level.")
       .def_readonly("warm_start", &SolverSummary::warm_start,
-                    "'used', 'ignored: ...' or '' (cold start).")
+                    "'used', 'ignored: why' or '' (cold start).")
+      .def_property_readonly(
+          "warm_start_status",
+          [](const SolverSummary& s) {
+            return std::string(ToString(s.warm_start_status));
+          },
+          "What became of the state: 'cold', 'resumed' (the solve continued "
+          "the one that wrote it exactly), 'duals_only' or 'ignored'.")
       .def_readonly("initial_detours", &SolverSummary::initial_detours,
                     "Runs rerouted by the initial repair.")
       .def_readonly("total_seconds", &SolverSummary::total_seconds,
@@ -248,18 +255,30 @@ void BindSummary(py::module_& m) {
       .def("__repr__", &SolverSummary::BriefReport);
 
   py::class_<SolverState>(m, "SolverState",
-                          "ADMM state (z, u per row, rho per constraint), "
-                          "to warm-start a solve of the same problem.")
+                          "The solver's state at the end of a solve (its "
+                          "layout, z and u per row, rho per constraint, and "
+                          "what else carries across iterations), to resume "
+                          "it exactly.")
       .def(py::init<>())
       .def_property_readonly(
           "z", [](const SolverState& s) { return ToArray(s.z); },
-          "Auxiliary variables, one per ADMM row.")
+          "Auxiliary variables, one per row of the layout.")
       .def_property_readonly(
           "u", [](const SolverState& s) { return ToArray(s.u); },
-          "Scaled duals, one per ADMM row.")
+          "Scaled duals, one per row of the layout.")
       .def_property_readonly(
           "rho", [](const SolverState& s) { return ToArray(s.rho); },
           "Penalty per constraint.")
+      .def_property_readonly(
+          "layout",
+          [](const SolverState& s) {
+            py::list blocks;
+            for (const StateBlock& b : s.layout) {
+              blocks.append(py::make_tuple(b.name, b.rows, b.terms));
+            }
+            return blocks;
+          },
+          "(constraint name, rows, terms) per constraint, in problem order.")
       .def("empty", &SolverState::empty);
 }
 
@@ -354,7 +373,7 @@ Trajectory InitialGuess(Problem* problem, py::handle initial,
   if (py::isinstance<Plan>(initial)) {
     const Plan& plan = initial.cast<const Plan&>();
     Trajectory q = PlanTrajectoryFor(plan, *problem, true, "initial plan");
-    if (state->empty()) *state = PlanStateFor(plan, problem, q);
+    if (state->empty()) *state = plan.state;
     return q;
   }
   return FromArray(initial, *problem);

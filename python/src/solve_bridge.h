@@ -32,7 +32,7 @@ class SolveBridge {
 
 // The frame that solve() and secure_solve() share: validates the options
 // (ValueError), starts from `initial` (None: straight lines; a Plan:
-// resampled, with its state when `state` is None and the layout matches;
+// resampled, with its state when `state` is None (the solver checks it);
 // else an array), installs the bridge, calls `solve` with the GIL
 // released, then raises what the callback or a Python objective raised.
 struct SolveRun {

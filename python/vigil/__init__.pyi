@@ -1,7 +1,7 @@
 # Type stub of the vigil package (the extension module vigil._vigil).
 import enum
 import os
-from typing import Any, Callable, Optional, Sequence, Union
+from typing import Any, Callable, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -219,6 +219,7 @@ class SolverSummary:
     inner_iterations: int
     acceptable_level: bool
     warm_start: str
+    warm_start_status: str
     initial_detours: int
     total_seconds: float
     objective_seconds: float
@@ -248,6 +249,8 @@ class SolverState:
     def u(self) -> Array: ...
     @property
     def rho(self) -> Array: ...
+    @property
+    def layout(self) -> List[Tuple[str, int, int]]: ...
     def empty(self) -> bool: ...
 
 class Iteration:

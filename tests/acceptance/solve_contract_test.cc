@@ -249,10 +249,11 @@ TEST(AcceptanceWarmStart, StateSuppliesZUAndRho) {
   Solve(SolverOptions(), &problem, &restarted, &without_state);
   EXPECT_EQ(with_state.warm_start, "used");
   EXPECT_EQ(without_state.warm_start, "");
-  ASSERT_FALSE(with_state.rho_history.empty());
-  EXPECT_DOUBLE_EQ(with_state.rho_history[0], saved_mean);
+  // The histories continue the first solve's.
+  ASSERT_GT(with_state.rho_history.size(), 10u);
+  EXPECT_DOUBLE_EQ(with_state.rho_history[10], saved_mean);
   EXPECT_NE(without_state.rho_history[0], saved_mean);
-  EXPECT_NE(with_state.objective_history[0],
+  EXPECT_NE(with_state.objective_history[10],
             without_state.objective_history[0]);
   ASSERT_EQ(with_state.status, SolverStatus::kConverged)
       << with_state.FullReport();

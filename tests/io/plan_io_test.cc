@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -48,8 +49,16 @@ Plan SamplePlan(const Scenario& s) {
   SolverState state;
   int rows = 0;
   for (int c = 0; c < s.problem.num_constraints(); ++c) {
-    rows += s.problem.constraint(c).num_rows();
+    const Constraint& constraint = s.problem.constraint(c);
+    state.layout.push_back(
+        {constraint.name(), constraint.num_rows(), constraint.num_terms(), {}});
+    rows += constraint.num_rows();
   }
+  state.layout.back().appended_terms = {{{0, 3}, {0, 4}}, {{1, 2}}};
+  state.carry["admm/iteration"] = {12.0};
+  state.carry["admm/values"] = {1.0 / 3.0, -0.0, 5e-324,
+                                std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity()};
   for (int r = 0; r < rows; ++r) {
     state.z.push_back(0.1 * r + 1.0 / 3.0);
     state.u.push_back(-0.01 * r);
@@ -71,7 +80,7 @@ TEST(PlanIo, MakePlanFillsEverything) {
   EXPECT_EQ(plan.violations.worst, Verify(s.problem, plan.trajectory).worst);
   EXPECT_EQ(plan.infeasible, std::vector<std::string>{"w"});
   EXPECT_EQ(plan.timing.at("total"), 0.5);
-  EXPECT_EQ(plan.state_layout.size(),
+  EXPECT_EQ(plan.state.layout.size(),
             static_cast<size_t>(s.problem.num_constraints()));
 }
 
@@ -105,7 +114,8 @@ TEST(PlanIo, JsonRoundTripIsExact) {
   EXPECT_EQ(back.state.z, plan.state.z);
   EXPECT_EQ(back.state.u, plan.state.u);
   EXPECT_EQ(back.state.rho, plan.state.rho);
-  EXPECT_EQ(back.state_layout, plan.state_layout);
+  EXPECT_EQ(back.state.layout, plan.state.layout);
+  EXPECT_EQ(back.state.carry, plan.state.carry);
 }
 
 TEST(PlanIo, JsonHasTheDocumentedFields) {
@@ -246,22 +256,35 @@ TEST(PlanIo, OtherHorizonIsResampledOnlyWhenAllowed) {
   }
 }
 
-TEST(PlanIo, StateIsReusedOnlyForTheSameLayout) {
-  Scenario s = MapScenario();
-  const Plan plan = SamplePlan(s);
-  const Trajectory q = PlanTrajectoryFor(plan, s.problem, false, "p");
-  EXPECT_EQ(PlanStateFor(plan, &s.problem, q).z, plan.state.z);
+TEST(PlanIo, CarriedNanReadsBackNan) {
+  const Scenario s = MapScenario();
+  Plan plan = SamplePlan(s);
+  plan.state.carry["admm/nan"] = {std::nan("")};
+  const Plan back = PlanFromJson(PlanToJson(plan), "p.json");
+  ASSERT_EQ(back.state.carry.at("admm/nan").size(), 1u);
+  EXPECT_TRUE(std::isnan(back.state.carry.at("admm/nan")[0]));
+}
 
-  Scenario other = ParseScenario(
-      std::string(testing::kBaseScenario) +
-          "map: {grid: {min: [0, 0], max: [5, 5], spacing: 1}}\n"
-          "waypoints: [{name: w, point: [2, 2], radius: 0.5, window: [0, 5]}]\n"
-          "meetings: [{agents: [r1, r2], distance: 0.5}]\n",
-      "o.yaml");
-  EXPECT_TRUE(PlanStateFor(plan, &other.problem, q).empty());
-  Plan truncated = plan;
-  truncated.state.z.pop_back();
-  EXPECT_TRUE(PlanStateFor(truncated, &s.problem, q).empty());
+// A layout without term counts (plans written before they were recorded)
+// reads, and the solver ignores that state, saying so.
+TEST(PlanIo, AStateWithoutTermCountsIsReadAndIgnored) {
+  Scenario s = MapScenario();
+  auto json = nlohmann::json::parse(PlanToJson(SamplePlan(s)));
+  for (auto& block : json["solver_state"]["layout"]) {
+    block.erase("terms");
+    block.erase("appended_terms");
+  }
+  json["solver_state"].erase("carry");
+  const Plan plan = PlanFromJson(json.dump(), "old.json");
+  ASSERT_FALSE(plan.state.empty());
+  EXPECT_EQ(plan.state.layout.front().terms, -1);
+  Trajectory q = PlanTrajectoryFor(plan, s.problem, false, "old.json");
+  SolverState state = plan.state;
+  SolverOptions options;
+  options.max_iterations = 2;
+  SolverSummary summary;
+  Solve(options, &s.problem, &q, &summary, &state);
+  EXPECT_EQ(summary.warm_start_status, WarmStartStatus::kIgnored);
 }
 
 TEST(PlanIo, NonFiniteStateIsNotWritten) {

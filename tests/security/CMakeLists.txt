@@ -1,7 +1,7 @@
 # Secure-by-schedule planning: meeting choice, SecureSolve, and the
 # `vigil audit` / `solve --secure` / `render --audit` commands.
 vigil_add_test(security_test free_space_test.cc meeting_choice_test.cc
-  scenario_reach_test.cc solver_state_extension_test.cc
+  scenario_reach_test.cc
   secure_solve_test.cc)
 vigil_add_test(secure_shipped_test secure_shipped_test.cc)
 # Replaces malloc and operator new to count allocations: a program of its own.

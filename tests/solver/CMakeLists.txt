@@ -4,6 +4,8 @@ vigil_add_test(solver_unit_test sparse_assembly_test.cc reachability_test.cc
                quasi_newton_correction_test.cc safeguarded_penalty_test.cc)
 vigil_add_test(solver_behaviour_test solver_behaviour_test.cc
                infeasibility_test.cc)
+vigil_add_test(solver_lifecycle_test solver_lifecycle_test.cc
+               warm_start_test.cc)
 vigil_add_test(solver_outer_test outer_invariance_test.cc
                outer_cases_test.cc)
 vigil_add_test(solver_paper_test paper_experiments_test.cc)

@@ -169,8 +169,9 @@ TEST(Solve, WarmStartResumesWithFewerIterations) {
   SolverSummary warm;
   Solve(SolverOptions(), &problem, &q, &warm, &state);
   EXPECT_EQ(warm.status, SolverStatus::kConverged) << warm.FullReport();
-  EXPECT_EQ(warm.warm_start, "used");
-  EXPECT_LT(warm.iterations, cold.iterations);
+  EXPECT_EQ(warm.warm_start_status, WarmStartStatus::kResumed);
+  // The count continues the first solve's.
+  EXPECT_LT(warm.iterations - cold.iterations, cold.iterations);
   EXPECT_LE(Verify(problem, q).worst, 1e-6);
 }
 
@@ -185,8 +186,8 @@ TEST(Solve, MismatchedWarmStartIsIgnoredAndSaid) {
   options.max_iterations = 3;
   SolverSummary summary;
   Solve(options, &problem, &q, &summary, &state);
-  EXPECT_EQ(summary.warm_start.rfind("ignored", 0), 0u);
-  EXPECT_NE(summary.message.find("ignored"), std::string::npos);
+  EXPECT_EQ(summary.warm_start_status, WarmStartStatus::kIgnored);
+  EXPECT_FALSE(summary.warm_start.empty());
 }
 
 // Finite for its first `finite_calls` evaluations, then NaN.

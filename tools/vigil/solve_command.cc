@@ -36,8 +36,9 @@ struct SolveArgs {
 };
 
 // The start: --initial, else the scenario's initial.plan, else straight
-// lines.  A plan of another horizon is resampled; its solver state is used
-// only when the constraint layout is the same.
+// lines.  A plan of another horizon is resampled; the solver resumes from
+// its state when the state's layout describes the scenario's constraints
+// (and says why not otherwise: WarnIfWarmStartIgnored).
 std::optional<std::filesystem::path> InitialPlanPath(const SolveArgs& args,
                                                      const Scenario& scenario) {
   if (!args.initial.empty()) return args.initial;
@@ -65,13 +66,7 @@ Trajectory InitialTrajectory(const SolveArgs& args, Scenario* scenario,
   }
   Trajectory q =
       PlanTrajectoryFor(plan, scenario->problem, true, path->string());
-  *state = PlanStateFor(plan, &scenario->problem, q);
-  if (!plan.state.empty() && state->empty()) {
-    std::cerr << "vigil solve: warning: " << path->string()
-              << ": its solver state does not fit this scenario's "
-                 "constraints and is ignored (warm start from the positions "
-                 "only)\n";
-  }
+  *state = plan.state;
   if (args.verbose) {
     std::cerr << "warm start from " << path->string() << " ("
               << (state->empty() ? "positions only"
@@ -152,7 +147,7 @@ void CheckFiles(const SolveArgs& args, const Scenario* scenario) {
 
 // A warm start whose state the solver could not use is said, not hidden.
 void WarnIfWarmStartIgnored(const SolverSummary& summary) {
-  if (summary.warm_start.rfind("ignored", 0) != 0) return;
+  if (summary.warm_start_status != WarmStartStatus::kIgnored) return;
   std::cerr << "vigil solve: warning: warm start " << summary.warm_start
             << " (the solve started from the positions only)\n";
 }

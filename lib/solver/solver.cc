@@ -1,0 +1,288 @@
+// vigil::Solver: the lifecycle around an Admm solve (vigil/solver.h).
+#include "vigil/solver.h"
+
+#include <algorithm>
+#include <optional>
+
+#include "solver/admm.h"
+#include "solver/state_layout.h"
+#include "vigil/memory_estimate.h"
+
+namespace vigil {
+namespace {
+
+constexpr char kNotSetUp[] =
+    "the solver is not set up (Solver::Setup failed or was not called)";
+
+// The first option on which the structure or the state's meaning depends
+// that differs between a and b; null when none.
+const char* StructuralChange(const SolverOptions& a, const SolverOptions& b) {
+  if (a.method != b.method) return "method";
+  if (a.presolve != b.presolve) return "presolve";
+  if (a.num_threads != b.num_threads) return "num_threads";
+  if (a.quasi_newton_memory != b.quasi_newton_memory) {
+    return "quasi_newton_memory";
+  }
+  if (a.infeasibility_window != b.infeasibility_window) {
+    return "infeasibility_window";
+  }
+  return nullptr;
+}
+
+// Constraints append terms for the start (separation pairs, broad phases)
+// before the first structure is built; they belong in the estimate.  Bad
+// shapes and non-finite starts are left for Admm::Run to report.
+void AppendStartTerms(Problem* problem, const Trajectory& trajectory) {
+  if (!trajectory.SameShape(problem->NewTrajectory())) return;
+  Trajectory start = trajectory;
+  problem->ApplyFixedPositions(&start);
+  if (!internal::AllFinite(start.data())) return;
+  for (int c = 0; c < problem->num_constraints(); ++c) {
+    problem->mutable_constraint(c).UpdateTerms(start);
+  }
+}
+
+// kMemoryLimit before the solver's working set exists, when the estimate
+// exceeds options.max_memory_bytes.
+bool OverMemoryLimit(const SolverOptions& options, const Problem& problem,
+                     SolverSummary* summary) {
+  if (!(options.max_memory_bytes > 0.0)) return false;
+  const MemoryEstimate need = EstimateMemory(problem, options);
+  if (static_cast<double>(need.total) <= options.max_memory_bytes) {
+    return false;
+  }
+  *summary = SolverSummary();
+  summary->status = SolverStatus::kMemoryLimit;
+  std::string& message = summary->message;
+  message.append("the solve needs ").append(need.Describe());
+  message.append(", more than max_memory_bytes = ");
+  message.append(
+      std::to_string(static_cast<long long>(options.max_memory_bytes)));
+  return true;
+}
+
+// The state's iterate, when it has one of q's shape.
+void TakeIterate(const SolverState& state, Trajectory* q) {
+  const auto found = state.carry.find("admm/iterate");
+  if (found != state.carry.end() && found->second.size() == q->data().size()) {
+    q->data() = found->second;
+  }
+}
+
+}  // namespace
+
+const char* ToString(WarmStartStatus status) {
+  switch (status) {
+    case WarmStartStatus::kCold:
+      return "cold";
+    case WarmStartStatus::kResumed:
+      return "resumed";
+    case WarmStartStatus::kDualsOnly:
+      return "duals_only";
+    case WarmStartStatus::kIgnored:
+      return "ignored";
+  }
+  return "unknown";
+}
+
+struct Solver::Impl {
+  struct Warm {
+    Trajectory trajectory;
+    SolverState state;
+  };
+
+  // Builds the structure of the problem's current terms and analyses it.
+  void Prepare() {
+    Trajectory q = problem->NewTrajectory();
+    SolverSummary times;
+    internal::Admm admm(options, problem, &q, &times, nullptr, &cache);
+    admm.Prepare();
+    admm.RecordPhaseTimes();
+    prepare_analyses += times.num_analyses;
+    prepare_seconds += times.analysis_seconds;
+  }
+  // appended_from for every constraint (those appended since: their
+  // current terms).
+  std::vector<int> AppendedFrom() {
+    for (int c = static_cast<int>(appended_from.size());
+         c < problem->num_constraints(); ++c) {
+      appended_from.push_back(problem->constraint(c).num_terms());
+    }
+    return appended_from;
+  }
+  // Gives the problem the warm state's terms; the reason when it cannot.
+  std::string RestoreTerms(const SolverState& warm) {
+    std::string why = internal::RestoreTerms(warm.layout, problem);
+    if (why.empty()) why = internal::LayoutMismatch(warm.layout, *problem);
+    if (!why.empty()) return why;
+    const std::vector<int> from = internal::AppendedFrom(warm.layout, *problem);
+    AppendedFrom();
+    for (size_t c = 0; c < from.size(); ++c) {
+      appended_from[c] = std::min(appended_from[c], from[c]);
+    }
+    return "";
+  }
+
+  // New rows for the constraints appended since `state` was taken, with
+  // the starting penalty of the solve that wrote it (or of a cold start).
+  bool ExtendState(const Trajectory& q, SolverState* extended) const {
+    double rho = 0.0;
+    const auto found = extended->carry.find("admm/starting_rho");
+    if (found != extended->carry.end() && found->second.size() == 1) {
+      rho = found->second[0];
+    } else {
+      const double length = internal::MeanTravelBound(*problem);
+      rho = std::clamp(options.initial_rho / (length * length), options.min_rho,
+                       options.max_rho);
+    }
+    return internal::ExtendState(*problem, q, rho, extended);
+  }
+
+  SolverOptions options;
+  Problem* problem = nullptr;
+  internal::SymbolicCache cache;
+  std::vector<int> appended_from;
+  std::optional<Warm> warm;
+  SolverState state;
+  // Analyses done outside a solve (Setup, AppendConstraints), charged to
+  // the next solve's summary.
+  int prepare_analyses = 0;
+  double prepare_seconds = 0.0;
+};
+
+Solver::Solver() : impl_(std::make_unique<Impl>()) {}
+Solver::~Solver() = default;
+
+std::string Solver::Setup(const SolverOptions& options, Problem* problem) {
+  impl_ = std::make_unique<Impl>();
+  if (problem == nullptr) return "Setup: the problem is null";
+  if (std::string error = options.Validate(); !error.empty()) {
+    return "invalid options: " + error;
+  }
+  impl_->options = options;
+  impl_->problem = problem;
+  impl_->AppendedFrom();
+  // A problem over the memory limit is refused by its first solve, before
+  // anything is allocated for it.
+  SolverSummary refused;
+  if (!OverMemoryLimit(options, *problem, &refused)) impl_->Prepare();
+  return "";
+}
+
+bool Solver::is_setup() const { return impl_->problem != nullptr; }
+
+const SolverOptions& Solver::options() const { return impl_->options; }
+
+const SolverState& Solver::state() const { return impl_->state; }
+
+std::vector<StateBlock> Solver::layout() const {
+  if (!is_setup()) return {};
+  return internal::StateLayoutOf(*impl_->problem, impl_->AppendedFrom());
+}
+
+std::string Solver::UpdateOptions(const SolverOptions& options) {
+  if (!is_setup()) return kNotSetUp;
+  if (std::string error = options.Validate(); !error.empty()) {
+    return "invalid options: " + error;
+  }
+  if (const char* field = StructuralChange(impl_->options, options)) {
+    return std::string("UpdateOptions: ") + field +
+           " cannot change after Setup (the structure or the state depends "
+           "on it); call Setup again";
+  }
+  impl_->options = options;
+  return "";
+}
+
+void Solver::WarmStart(const Trajectory& trajectory, SolverState state) {
+  impl_->warm = Impl::Warm{trajectory, std::move(state)};
+}
+
+void Solver::ColdStart() { impl_->warm.reset(); }
+
+std::string Solver::AppendConstraints(const Trajectory& q) {
+  if (!is_setup()) return kNotSetUp;
+  Impl& impl = *impl_;
+  impl.AppendedFrom();
+  impl.Prepare();
+  if (impl.warm && !impl.warm->state.empty() &&
+      !impl.ExtendState(q, &impl.warm->state)) {
+    return "AppendConstraints: the warm start's state does not describe the "
+           "problem's first constraints";
+  }
+  if (!impl.state.empty() && !impl.ExtendState(q, &impl.state)) {
+    return "AppendConstraints: the solver's state does not describe the "
+           "problem's first constraints";
+  }
+  return "";
+}
+
+void Solver::Solve(Trajectory* trajectory, SolverSummary* summary) {
+  if (!is_setup()) {
+    *summary = SolverSummary();
+    summary->status = SolverStatus::kInvalidInput;
+    summary->message = kNotSetUp;
+    return;
+  }
+  Impl& impl = *impl_;
+  Trajectory start = *trajectory;
+  SolverState state;
+  std::string ignored;
+  if (impl.warm && !impl.warm->state.empty()) {
+    start = impl.warm->trajectory;
+    ignored = impl.RestoreTerms(impl.warm->state);
+    if (ignored.empty()) {
+      state = std::move(impl.warm->state);
+      if (start.SameShape(impl.problem->NewTrajectory())) {
+        TakeIterate(state, &start);
+      }
+    }
+  } else if (impl.warm) {
+    start = impl.warm->trajectory;
+  }
+  impl.warm.reset();
+  if (impl.options.max_memory_bytes > 0.0) {
+    AppendStartTerms(impl.problem, start);  // the solve would append them
+    if (OverMemoryLimit(impl.options, *impl.problem, summary)) return;
+  }
+  internal::Admm admm(impl.options, impl.problem, &start, summary, &state,
+                      &impl.cache);
+  admm.set_appended_from(impl.AppendedFrom());
+  admm.Run();
+  admm.RecordPhaseTimes();
+  summary->num_analyses += impl.prepare_analyses;
+  summary->analysis_seconds += impl.prepare_seconds;
+  summary->total_seconds += impl.prepare_seconds;
+  impl.prepare_analyses = 0;
+  impl.prepare_seconds = 0.0;
+  if (!ignored.empty()) {
+    summary->warm_start_status = WarmStartStatus::kIgnored;
+    summary->warm_start = "ignored: " + ignored;
+    summary->message += "; warm start " + summary->warm_start;
+  }
+  *trajectory = std::move(start);
+  if (summary->status != SolverStatus::kInvalidInput) {
+    impl.state = std::move(state);
+  }
+}
+
+void Solve(const SolverOptions& options, Problem* problem,
+           Trajectory* trajectory, SolverSummary* summary, SolverState* state) {
+  Solver solver;
+  if (std::string error = solver.Setup(options, problem); !error.empty()) {
+    *summary = SolverSummary();
+    summary->status = SolverStatus::kInvalidInput;
+    summary->message = error;
+    return;
+  }
+  if (state != nullptr && !state->empty()) {
+    solver.WarmStart(*trajectory, *state);
+  }
+  solver.Solve(trajectory, summary);
+  if (state != nullptr && summary->status != SolverStatus::kInvalidInput &&
+      summary->status != SolverStatus::kMemoryLimit) {
+    *state = solver.state();
+  }
+}
+
+}  // namespace vigil
