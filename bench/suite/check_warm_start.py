@@ -14,7 +14,7 @@ and B must equal C: the same status, every position and the objective
 within --tolerance (absolute), and B's solver state used (no warm-start
 warning).  A problem whose first solve ends before N iterations (converged,
 infeasible, ...) has nothing to continue: it is counted as "ended" and
-skipped.  Needs Python 3 with PyYAML (python3-yaml) and a vigil binary.
+skipped, as is one the loader refuses.  Needs Python 3 with PyYAML (python3-yaml) and a vigil binary.
 
   bench/suite/check_warm_start.py --vigil build/release/tools/vigil/vigil
 
@@ -73,6 +73,8 @@ def check(vigil, scenario, method, work, n, tolerance):
     first, resumed, whole = (os.path.join(work, x + ".plan")
                              for x in ("first", "resumed", "whole"))
     rc, err = solve(vigil, path, first, n)
+    if rc == run_suite.EXIT_BAD_SCENARIO:
+        return "ended", "refused at load"
     if rc not in (0, 1):
         return "failed", f"first solve exited {rc}: {err.strip()[-200:]}"
     a = read_plan(first)

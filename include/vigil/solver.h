@@ -272,6 +272,8 @@ struct ConstraintReport {
 struct SolverSummary {
   SolverStatus status = SolverStatus::kInvalidInput;
   std::string message;
+  // The iteration count at the end; a resumed solve (kResumed) continues
+  // the count of the solve that wrote its state, and so do the histories.
   int iterations = 0;
   double initial_objective = 0.0, final_objective = 0.0;
   double worst_violation = 0.0;  // from the verifier, on the result

@@ -180,7 +180,7 @@ double Admm::RhoMean() const {
 }
 
 void Admm::Prepare() {
-  std::optional<ScopedTimer> setup(std::in_place, &times_.setup);
+  ScopedTimer timer(&times_.setup);
   BuildStructure();
 }
 
@@ -320,12 +320,7 @@ void Admm::Run() {
     start_violation = Verify(problem_, q_).worst;
   }
   guard_.Start(q_, summary_.initial_objective, start_violation, LengthScale());
-  if (resume_ && !RestoreCarry(state_->carry)) {
-    resume_ = false;
-    summary_.warm_start_status = WarmStartStatus::kDualsOnly;
-    for (double& r : rho_)
-      r = std::clamp(r, options_.min_rho, options_.max_rho);
-  }
+  if (resume_ && !RestoreCarry(state_->carry)) UseDualsOnly();
   if (!Presolve()) return;
   // Under a time limit the start is verified once, so that the stop
   // condition knows from the first iteration on how long ending takes.

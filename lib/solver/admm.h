@@ -58,6 +58,7 @@ class Admm {
   // Warm start (admm_state.cc): the state's duals, penalties and, when it
   // has them, every quantity carried across iterations.
   void RestoreDuals();
+  void UseDualsOnly();
   bool RestoreCarry(const Carry& carry);
   void SaveState(SolverState* state) const;
   void RefreshTerms();

@@ -48,12 +48,17 @@ void Admm::RestoreDuals() {
   rho_ = state_->rho;
   summary_.warm_start = "used";
   resume_ = CarryReader(state_->carry, kAdmm).Has("iteration");
-  summary_.warm_start_status =
-      resume_ ? WarmStartStatus::kResumed : WarmStartStatus::kDualsOnly;
-  if (!resume_) {
-    for (double& r : rho_)
-      r = std::clamp(r, options_.min_rho, options_.max_rho);
-  }
+  summary_.warm_start_status = WarmStartStatus::kResumed;
+  if (!resume_) UseDualsOnly();
+}
+
+// A resumed solve keeps its penalties as they were (the augmented
+// Lagrangian's live on the scaled objective); duals alone are clamped to
+// the options' range.
+void Admm::UseDualsOnly() {
+  resume_ = false;
+  summary_.warm_start_status = WarmStartStatus::kDualsOnly;
+  for (double& r : rho_) r = std::clamp(r, options_.min_rho, options_.max_rho);
 }
 
 // Everything else; false (nothing changed) when the carry lacks some of it
