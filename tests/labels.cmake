@@ -91,6 +91,7 @@ endfunction()
 # the example and the benchmark smoke runs.
 vigil_label(contract solve_contract_test)
 vigil_label(contract solver_behaviour_test)
+vigil_label(contract solver_lifecycle_test)
 vigil_label(contract edge_cases_test)
 vigil_label(contract determinism_test)
 vigil_label(contract reach_solve_test)

@@ -6,6 +6,7 @@
 #define VIGIL_SOLVER_PENALTY_H_
 
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "solver/admm_constraints.h"
@@ -85,6 +86,13 @@ class PenaltyRule {
     return previous_primal_;
   }
   double previous_total_primal() const { return previous_total_primal_; }
+  // Resumes from a state read back from previous_primal() and
+  // previous_total_primal() (a warm start).
+  void Restore(std::vector<double> previous_primal,
+               double previous_total_primal) {
+    previous_primal_ = std::move(previous_primal);
+    previous_total_primal_ = previous_total_primal;
+  }
 
  private:
   double Factor(const ConstraintResidual& r, double previous,
