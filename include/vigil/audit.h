@@ -32,12 +32,6 @@ struct ObservationModel {
   bool goal_checkpoint = false;   // observed at step T
 };
 
-// A zone a robot must not reach unseen (it is also forbidden).
-struct ProtectedZone {
-  std::string name;
-  ConvexZone zone;
-};
-
 // The shortest path length from `p1` to `p2` through the closed zone:
 // min over x in closure(zone) of |x - p1| + |x - p2|, and the minimiser.
 // Exact (no sampling) for 2-D polygons and 3-D polytopes, bounded or not;

@@ -5,12 +5,19 @@
 #define VIGIL_CONSTRAINT_H_
 
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "vigil/constraint_spec.h"
 
 namespace vigil {
 
 class Trajectory;
+namespace internal {
+template <class Base, class Spec>
+class BuiltinConstraint;
+}  // namespace internal
 
 // One position of the trajectory: agent index and step (0..T).
 struct PositionRef {
@@ -89,8 +96,21 @@ class Constraint : public StencilFunction {
   // solver then re-analyses the sparsity pattern.
   virtual bool UpdateTerms(const Trajectory& /*q*/) { return false; }
 
+  // The parameters of a built-in kind, which tools read through it; null
+  // for a user's constraint.  Only the built-in classes can set it, so a
+  // spec alternative always names the constraint's class (Spec::Class).
+  const ConstraintSpec* spec() const { return spec_; }
+
+  // Whether Project() acts on each term alone (SeparableConstraint); the
+  // solver then gives every row its own multiplier, else one for the set.
+  virtual bool separable() const { return false; }
+
  private:
+  template <class Base, class Spec>
+  friend class internal::BuiltinConstraint;
+
   std::string name_;
+  const ConstraintSpec* spec_ = nullptr;
 };
 
 // A constraint whose set is a product of per-term sets, so that each term is
@@ -98,6 +118,7 @@ class Constraint : public StencilFunction {
 class SeparableConstraint : public Constraint {
  public:
   using Constraint::Constraint;
+  bool separable() const final { return true; }
   // Projection of term t's values v (term_rows(t)) onto its set.
   virtual void ProjectTerm(int t, const double* v, double* z) const = 0;
   void Project(const double* v, double* z) const override {
@@ -106,6 +127,33 @@ class SeparableConstraint : public Constraint {
     }
   }
 };
+
+namespace internal {
+
+// The base of the built-in kinds: Base (Constraint or SeparableConstraint) with
+// its Spec, validated by the constructor (which throws std::invalid_argument
+// "'<name>': <Spec::Validate() message>").
+template <class Base, class Spec>
+class BuiltinConstraint : public Base {
+ public:
+  // This kind's parameters (the alternative that spec() holds).
+  const Spec& params() const { return *std::get_if<Spec>(&own_spec_); }
+
+ protected:
+  BuiltinConstraint(std::string name, int dimension, Spec spec)
+      : Base(std::move(name), dimension), own_spec_(std::move(spec)) {
+    const std::string message = params().Validate();
+    if (!message.empty()) {
+      throw std::invalid_argument("'" + this->name() + "': " + message);
+    }
+    Constraint::spec_ = &own_spec_;
+  }
+
+ private:
+  ConstraintSpec own_spec_;
+};
+
+}  // namespace internal
 
 }  // namespace vigil
 

@@ -1,9 +1,9 @@
 // The built-in constraints (paper section VI).  Most users add them through
 // Problem's Add* methods; the classes are public so that tools (verifier,
-// renderer) can read their parameters.  Constructors throw
-// std::invalid_argument on bad parameters (dimension other than 2 or 3,
-// negative radius, ...).  Term lists, values and projections are documented
-// in docs/constraints.md.
+// renderer) can read their parameters, which each class holds as its spec
+// (vigil/constraint_spec.h).  Constructors throw std::invalid_argument when
+// the spec's Validate() fails or the dimension is not 2 or 3.  Term lists,
+// values and projections are documented in docs/constraints.md.
 #ifndef VIGIL_CONSTRAINTS_H_
 #define VIGIL_CONSTRAINTS_H_
 
@@ -19,17 +19,10 @@
 
 namespace vigil {
 
-// Inclusive range of steps [first, last].
-struct StepWindow {
-  int first = 0;
-  int last = 0;
-  int size() const { return last - first + 1; }
-  bool operator==(const StepWindow&) const = default;
-};
-
 // |q_{a,j} - q_{a,j-1}| <= max_step for j = 1..T (Eq. 21-23), including the
 // steps out of the fixed start and into the fixed goal.
-class TravelBoundConstraint : public SeparableConstraint {
+class TravelBoundConstraint
+    : public internal::BuiltinConstraint<SeparableConstraint, TravelBoundSpec> {
  public:
   TravelBoundConstraint(std::string name, int dimension, int agent, int horizon,
                         double max_step);
@@ -37,25 +30,8 @@ class TravelBoundConstraint : public SeparableConstraint {
   void EvaluateTerm(int t, const double* x, double* d,
                     double* jacobian) const override;
   void ProjectTerm(int t, const double* v, double* z) const override;
-  int agent() const { return agent_; }
-  double max_step() const { return max_step_; }
-
- private:
-  int agent_;
-  double max_step_;
-};
-
-struct ZoneOptions {
-  // Values of all_terms_up_to: every term always / the broad phase always.
-  static constexpr long long kAllTerms = std::numeric_limits<long long>::max();
-  static constexpr long long kBroadPhase = -1;
-
-  double margin = 0.0;   // keep this far outside the zone (m)
-  bool segments = true;  // also keep each segment q_j -> q_{j+1} outside
-  // With at most this many units (agents x segments, or x positions) every
-  // unit has a term from the constructor; with more, only the units that
-  // come near the zone get terms (broad phase), appended by UpdateTerms().
-  long long all_terms_up_to = 20000;
+  int agent() const { return params().agent; }
+  double max_step() const { return params().max_step; }
 };
 
 // No agent inside a convex zone (Eq. 24-28, extended to segments).  A unit
@@ -76,7 +52,8 @@ struct ZoneOptions {
 // the trajectory's contact with the zone, not zones x agents x steps.  A
 // term once added stays.  Every unit that violates the zone in q has a term
 // after UpdateTerms(q).
-class ZoneConstraint : public SeparableConstraint {
+class ZoneConstraint
+    : public internal::BuiltinConstraint<SeparableConstraint, ZoneSpec> {
  public:
   ZoneConstraint(std::string name, ConvexZone zone, int num_agents, int horizon,
                  ZoneOptions options = {});
@@ -85,20 +62,20 @@ class ZoneConstraint : public SeparableConstraint {
                     double* jacobian) const override;
   void ProjectTerm(int t, const double* v, double* z) const override;
   bool UpdateTerms(const Trajectory& q) override;
-  const ConvexZone& zone() const { return zone_; }
-  const ZoneOptions& options() const { return options_; }
+  const ConvexZone& zone() const { return params().zone; }
+  const ZoneOptions& options() const { return params().options; }
   // Whether terms come from the broad phase (see above).
   bool broad_phase() const { return broad_phase_; }
 
  private:
   // Segments (or positions) per agent: T (or T + 1).
-  int units_per_agent() const { return horizon_ + (options_.segments ? 0 : 1); }
+  int units_per_agent() const {
+    return horizon_ + (options().segments ? 0 : 1);
+  }
   void AddUnitTerm(int agent, int unit);
   // Appends the terms of agent a's units near the zone; true when any.
   bool UpdateAgentTerms(const Trajectory& q, int agent);
 
-  ConvexZone zone_;
-  ZoneOptions options_;
   int num_agents_, horizon_;
   bool broad_phase_ = false;
   std::vector<double> normals_flat_;  // num_faces x dimension, row-major
@@ -122,7 +99,8 @@ class ZoneConstraint : public SeparableConstraint {
 // agent a's longest segment touching the window) and, always, the unit
 // nearest the point, so that the union's nearest member is a term and the
 // set is never empty after the first update.
-class WaypointConstraint : public Constraint {
+class WaypointConstraint
+    : public internal::BuiltinConstraint<Constraint, WaypointSpec> {
  public:
   WaypointConstraint(std::string name, Eigen::VectorXd point, double radius,
                      StepWindow window, std::vector<int> agents,
@@ -132,26 +110,22 @@ class WaypointConstraint : public Constraint {
                     double* jacobian) const override;
   void Project(const double* v, double* z) const override;
   bool UpdateTerms(const Trajectory& q) override;
-  const Eigen::VectorXd& point() const { return point_; }
-  double radius() const { return radius_; }
-  StepWindow window() const { return window_; }
-  const std::vector<int>& agents() const { return agents_; }
+  const Eigen::VectorXd& point() const { return params().point; }
+  double radius() const { return params().radius; }
+  StepWindow window() const { return params().window; }
+  const std::vector<int>& agents() const { return params().agents; }
   // Whether terms come from UpdateTerms (see above).
   bool broad_phase() const { return broad_phase_; }
 
  private:
   // Segments (or the one position) of the window per agent.
   int units_per_agent() const {
-    return window_.first == window_.last ? 1 : window_.last - window_.first;
+    return window().first == window().last ? 1 : window().last - window().first;
   }
   void AddUnitTerm(int agent, int unit);
   // Distance from the point to unit `unit` of `agent` in q.
   double UnitDistance(const Trajectory& q, int agent, int unit) const;
 
-  Eigen::VectorXd point_;
-  double radius_;
-  StepWindow window_;
-  std::vector<int> agents_;
   bool broad_phase_ = false;
   // Bit (index in agents_ x units_per_agent + unit) set when it has a term.
   std::vector<unsigned long long> has_term_;
@@ -160,7 +134,8 @@ class WaypointConstraint : public Constraint {
 // Introspection meeting (Eq. 32): |q_{a,j} - q_{b,j}| <= distance for some
 // step j in the window.  Terms: one per step, value q_{a,j} - q_{b,j};
 // Z = union over j of {|d_j| <= distance}, projected exactly.
-class MeetingConstraint : public Constraint {
+class MeetingConstraint
+    : public internal::BuiltinConstraint<Constraint, MeetingSpec> {
  public:
   MeetingConstraint(std::string name, int dimension, int agent_a, int agent_b,
                     StepWindow window, double distance);
@@ -168,20 +143,16 @@ class MeetingConstraint : public Constraint {
   void EvaluateTerm(int t, const double* x, double* d,
                     double* jacobian) const override;
   void Project(const double* v, double* z) const override;
-  int agent_a() const { return agent_a_; }
-  int agent_b() const { return agent_b_; }
-  StepWindow window() const { return window_; }
-  double distance() const { return distance_; }
-
- private:
-  int agent_a_, agent_b_;
-  StepWindow window_;
-  double distance_;
+  int agent_a() const { return params().agents[0]; }
+  int agent_b() const { return params().agents[1]; }
+  StepWindow window() const { return params().window; }
+  double distance() const { return params().distance; }
 };
 
 // Keep-in box min <= p <= max for every position of every agent (the box is
 // convex, so segments are inside too).
-class BoundsConstraint : public SeparableConstraint {
+class BoundsConstraint
+    : public internal::BuiltinConstraint<SeparableConstraint, BoundsSpec> {
  public:
   BoundsConstraint(std::string name, Eigen::VectorXd min, Eigen::VectorXd max,
                    int num_agents, int horizon);
@@ -189,18 +160,16 @@ class BoundsConstraint : public SeparableConstraint {
   void EvaluateTerm(int t, const double* x, double* d,
                     double* jacobian) const override;
   void ProjectTerm(int t, const double* v, double* z) const override;
-  const Eigen::VectorXd& min() const { return min_; }
-  const Eigen::VectorXd& max() const { return max_; }
-
- private:
-  Eigen::VectorXd min_, max_;
+  const Eigen::VectorXd& min() const { return params().min; }
+  const Eigen::VectorXd& max() const { return params().max; }
 };
 
 // Every pair of agents at least `distance` apart at every step and on every
 // segment (agents moving linearly and simultaneously between steps).  Terms
 // exist only for pairs that a broad phase (spatial hash) finds within reach;
 // UpdateTerms() appends pairs as the trajectory moves.
-class SeparationConstraint : public SeparableConstraint {
+class SeparationConstraint
+    : public internal::BuiltinConstraint<SeparableConstraint, SeparationSpec> {
  public:
   SeparationConstraint(std::string name, int dimension, double distance,
                        int num_agents, int horizon,
@@ -210,7 +179,7 @@ class SeparationConstraint : public SeparableConstraint {
                     double* jacobian) const override;
   void ProjectTerm(int t, const double* v, double* z) const override;
   bool UpdateTerms(const Trajectory& q) override;
-  double distance() const { return distance_; }
+  double distance() const { return params().distance; }
   // Pairs whose positions at a step are within this distance get terms for
   // both segments ending at that step: distance + 2 max(max_steps).
   double activation_radius() const { return activation_radius_; }
@@ -221,7 +190,6 @@ class SeparationConstraint : public SeparableConstraint {
   // Appends to new_keys_ the keys of absent terms near step `step`.
   void CollectCandidates(const Trajectory& q, int step);
 
-  double distance_;
   int num_agents_, horizon_;
   std::vector<double> max_steps_;
   double activation_radius_ = 0.0;

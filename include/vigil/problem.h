@@ -69,7 +69,9 @@ class Problem {
   int VariableIndex(int agent, int step) const;
 
   // Constraints.  All names must be unique; Add* throw ProblemError on bad
-  // data (unknown agent, window outside 0..T, negative radius, ...).
+  // data: "<kind> '<name>': <field> = <value>: <rule>", with the rule from
+  // the kind's spec (vigil/constraint_spec.h) or, for an unknown agent, a
+  // window beyond T or a wrong dimension, from the problem.
   Constraint& AddConstraint(std::unique_ptr<Constraint> constraint);
   ZoneConstraint& AddZone(const std::string& name, const ConvexZone& zone,
                           ZoneOptions options = {});
@@ -112,8 +114,12 @@ class Problem {
 
  private:
   void CheckName(const std::string& name) const;
+  // Throws unless the window ends by the horizon (its order is the spec's
+  // rule).
   void CheckWindow(const std::string& what, StepWindow window) const;
-  void CheckPoint(const std::string& what, const Eigen::VectorXd& p) const;
+  // Throws unless `field` p has the problem's dimension.
+  void CheckDimension(const std::string& what, const char* field,
+                      const Eigen::VectorXd& p) const;
   void RebuildVariables();
   // Appends a constraint whose name CheckName accepted.
   template <class T>

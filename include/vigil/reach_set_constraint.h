@@ -26,12 +26,13 @@
 
 namespace vigil {
 
-class ReachSetConstraint : public SeparableConstraint {
+class ReachSetConstraint
+    : public internal::BuiltinConstraint<SeparableConstraint, ReachSetSpec> {
  public:
-  // `max_step` is the agent's travel bound v.  Throws ProblemError unless
-  // 0 <= step_from < step_to, max_step > 0 and margin >= 0 (finite), and
-  // every zone has dimension `dimension`.  Zones that are empty (after
-  // growing) cannot be reached and get no term.
+  // `max_step` is the agent's travel bound v.  Throws std::invalid_argument
+  // when ReachSetSpec::Validate() fails, and ProblemError unless every zone
+  // has dimension `dimension` (2 or 3).  Zones that are empty (after
+  // growing) cannot be reached and get no term; params().zones keeps them.
   ReachSetConstraint(std::string name, int dimension, int agent, int step_from,
                      int step_to, double max_step,
                      std::vector<ProtectedZone> zones, double margin = 0.0);
@@ -41,21 +42,19 @@ class ReachSetConstraint : public SeparableConstraint {
                     double* jacobian) const override;
   void ProjectTerm(int t, const double* v, double* z) const override;
 
-  int agent() const { return agent_; }
-  int step_from() const { return step_from_; }
-  int step_to() const { return step_to_; }
-  double max_step() const { return max_step_; }
-  double margin() const { return margin_; }
+  int agent() const { return params().agent; }
+  int step_from() const { return params().step_from; }
+  int step_to() const { return params().step_to; }
+  double max_step() const { return params().max_step; }
+  double margin() const { return params().margin; }
   // v (t2 - t1): the path length a robot can cover unseen.
-  double budget() const { return max_step_ * (step_to_ - step_from_); }
+  double budget() const { return max_step() * (step_to() - step_from()); }
   // The zones that have terms (term k reads zones()[k]), as given, and
   // grown by the margin (what D measures against).
   const std::vector<ProtectedZone>& zones() const { return zones_; }
   const std::vector<ConvexZone>& grown_zones() const { return grown_; }
 
  private:
-  int agent_, step_from_, step_to_;
-  double max_step_, margin_;
   std::vector<ProtectedZone> zones_;
   std::vector<ConvexZone> grown_;
 };

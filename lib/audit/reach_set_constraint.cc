@@ -78,26 +78,12 @@ ReachSetConstraint::ReachSetConstraint(std::string name, int dimension,
                                        double max_step,
                                        std::vector<ProtectedZone> zones,
                                        double margin)
-    : SeparableConstraint(std::move(name), dimension),
-      agent_(agent),
-      step_from_(step_from),
-      step_to_(step_to),
-      max_step_(max_step),
-      margin_(margin) {
+    : BuiltinConstraint(
+          std::move(name), dimension,
+          ReachSetSpec{agent, step_from, step_to, max_step, zones, margin}) {
   const std::string what = "reach constraint '" + this->name() + "': ";
   if (dimension != 2 && dimension != 3) {
     throw ProblemError(what + "dimension must be 2 or 3");
-  }
-  if (agent < 0 || step_from < 0 || step_from >= step_to) {
-    throw ProblemError(what + "needs agent >= 0 and 0 <= step_from (" +
-                       std::to_string(step_from) + ") < step_to (" +
-                       std::to_string(step_to) + ")");
-  }
-  if (!std::isfinite(max_step) || !(max_step > 0.0)) {
-    throw ProblemError(what + "max_step must be finite and positive");
-  }
-  if (!std::isfinite(margin) || margin < 0.0) {
-    throw ProblemError(what + "margin must be finite and >= 0");
   }
   const std::array<PositionRef, 2> stencil = {PositionRef{agent, step_from},
                                               PositionRef{agent, step_to}};
@@ -139,6 +125,13 @@ ReachSetConstraint& AddReachSetConstraint(
     throw ProblemError("reach constraint '" + name + "': step_to " +
                        std::to_string(step_to) +
                        " is beyond T = " + std::to_string(problem->horizon()));
+  }
+  const std::string rule =
+      ReachSetSpec{agent, step_from, step_to, problem->max_step(agent),
+                   {},    margin}
+          .Validate();
+  if (!rule.empty()) {
+    throw ProblemError("reach constraint '" + name + "': " + rule);
   }
   auto constraint = std::make_unique<ReachSetConstraint>(
       name, problem->dimension(), agent, step_from, step_to,

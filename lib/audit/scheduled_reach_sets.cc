@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "constraints/builtin_kind.h"
 #include "vigil/constraints.h"
 #include "vigil/reach_set_constraint.h"
 
@@ -21,7 +22,7 @@ bool HasGapReachSet(const Problem& problem, const std::string& name, int agent,
                     int from, int to) {
   const Constraint* existing = problem.FindConstraint(name);
   if (existing == nullptr) return false;
-  const auto* reach = dynamic_cast<const ReachSetConstraint*>(existing);
+  const auto* reach = internal::KindIf<ReachSetSpec>(*existing);
   if (reach == nullptr || reach->agent() != agent ||
       reach->step_from() != from || reach->step_to() != to) {
     throw ProblemError(
@@ -46,8 +47,7 @@ std::vector<std::vector<int>> ScheduledObservations(
     if (observation.goal_checkpoint) s.push_back(problem.horizon());
   }
   for (int c = 0; c < problem.num_constraints(); ++c) {
-    const auto* meeting =
-        dynamic_cast<const MeetingConstraint*>(&problem.constraint(c));
+    const auto* meeting = internal::KindIf<MeetingSpec>(problem.constraint(c));
     if (meeting == nullptr ||
         meeting->window().first != meeting->window().last ||
         !(meeting->distance() + tolerance <= observation.distance)) {

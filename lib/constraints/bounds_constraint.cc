@@ -23,18 +23,10 @@ struct Position {
 BoundsConstraint::BoundsConstraint(std::string name, Eigen::VectorXd min,
                                    Eigen::VectorXd max, int num_agents,
                                    int horizon)
-    : SeparableConstraint(
+    : BuiltinConstraint(
           std::move(name),
-          internal::CheckedDimension(static_cast<int>(min.size()), "bounds")),
-      min_(std::move(min)),
-      max_(std::move(max)) {
-  if (max_.size() != min_.size()) {
-    throw std::invalid_argument("bounds: min and max differ in size");
-  }
-  if (!min_.allFinite() || !max_.allFinite() ||
-      (min_.array() > max_.array()).any()) {
-    throw std::invalid_argument("bounds: need finite min <= max");
-  }
+          internal::CheckedDimension(static_cast<int>(min.size()), "bounds"),
+          BoundsSpec{min, max}) {
   for (int a = 0; a < num_agents; ++a) {
     for (int j = 0; j <= horizon; ++j) {
       const std::array<PositionRef, 1> stencil = {PositionRef{a, j}};
@@ -51,7 +43,7 @@ void BoundsConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
 void BoundsConstraint::ProjectTerm(int /*t*/, const double* v,
                                    double* z) const {
   for (int i = 0; i < dimension(); ++i)
-    z[i] = std::clamp(v[i], min_[i], max_[i]);
+    z[i] = std::clamp(v[i], min()[i], max()[i]);
 }
 
 }  // namespace vigil

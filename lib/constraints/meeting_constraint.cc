@@ -23,14 +23,10 @@ struct PairDifference {
 MeetingConstraint::MeetingConstraint(std::string name, int dimension,
                                      int agent_a, int agent_b,
                                      StepWindow window, double distance)
-    : Constraint(std::move(name),
-                 internal::CheckedDimension(dimension, "meeting")),
-      agent_a_(agent_a),
-      agent_b_(agent_b),
-      window_(internal::CheckedWindow(window, "meeting")),
-      distance_(
-          internal::CheckedValue(distance, 0.0, false, "meeting distance")) {
-  for (int j = window_.first; j <= window_.last; ++j) {
+    : BuiltinConstraint(std::move(name),
+                        internal::CheckedDimension(dimension, "meeting"),
+                        MeetingSpec{{agent_a, agent_b}, window, distance}) {
+  for (int j = window.first; j <= window.last; ++j) {
     const std::array<PositionRef, 2> stencil = {PositionRef{agent_a, j},
                                                 PositionRef{agent_b, j}};
     AddTerm(stencil, dimension);
@@ -56,11 +52,11 @@ void MeetingConstraint::Project(const double* v, double* z) const {
     double norm2 = 0.0;
     for (int i = 0; i < dim; ++i) norm2 += z[t * dim + i] * z[t * dim + i];
     const double norm = std::sqrt(norm2);
-    if (norm <= distance_) return;
+    if (norm <= distance()) return;
     if (closest < 0 || norm < closest_norm) closest = t, closest_norm = norm;
   }
   if (closest < 0) return;
-  const double scale = distance_ / closest_norm;
+  const double scale = distance() / closest_norm;
   for (int i = 0; i < dim; ++i) z[closest * dim + i] *= scale;
 }
 

@@ -55,19 +55,18 @@ SeparationConstraint::SeparationConstraint(std::string name, int dimension,
                                            double distance, int num_agents,
                                            int horizon,
                                            std::vector<double> max_steps)
-    : SeparableConstraint(std::move(name),
-                          internal::CheckedDimension(dimension, "separation")),
-      distance_(distance),
+    : BuiltinConstraint(std::move(name),
+                        internal::CheckedDimension(dimension, "separation"),
+                        SeparationSpec{distance}),
       num_agents_(num_agents),
       horizon_(horizon),
       max_steps_(std::move(max_steps)) {
-  internal::CheckedValue(distance, 0.0, true, "separation distance");
   if (static_cast<int>(max_steps_.size()) != num_agents) {
     throw std::invalid_argument("separation: need one max_step per agent");
   }
   double largest = 0.0;
   for (double step : max_steps_) largest = std::max(largest, step);
-  activation_radius_ = distance_ + 2.0 * largest;
+  activation_radius_ = distance + 2.0 * largest;
 }
 
 void SeparationConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
@@ -78,7 +77,7 @@ void SeparationConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
 
 void SeparationConstraint::ProjectTerm(int /*t*/, const double* v,
                                        double* z) const {
-  z[0] = std::max(v[0], distance_);
+  z[0] = std::max(v[0], distance());
 }
 
 unsigned long long SeparationConstraint::Key(int a, int b, int segment) const {

@@ -31,11 +31,9 @@ void ProjectOntoBall(int dim, double radius, const double* v, double* z) {
 TravelBoundConstraint::TravelBoundConstraint(std::string name, int dimension,
                                              int agent, int horizon,
                                              double max_step)
-    : SeparableConstraint(std::move(name),
-                          internal::CheckedDimension(dimension, "travel")),
-      agent_(agent),
-      max_step_(
-          internal::CheckedValue(max_step, 0.0, true, "travel max_step")) {
+    : BuiltinConstraint(std::move(name),
+                        internal::CheckedDimension(dimension, "travel"),
+                        TravelBoundSpec{agent, max_step}) {
   for (int j = 1; j <= horizon; ++j) {
     const std::array<PositionRef, 2> stencil = {PositionRef{agent, j - 1},
                                                 PositionRef{agent, j}};
@@ -51,7 +49,7 @@ void TravelBoundConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
 
 void TravelBoundConstraint::ProjectTerm(int /*t*/, const double* v,
                                         double* z) const {
-  ProjectOntoBall(dimension(), max_step_, v, z);
+  ProjectOntoBall(dimension(), max_step(), v, z);
 }
 
 }  // namespace vigil

@@ -43,28 +43,26 @@ WaypointConstraint::WaypointConstraint(std::string name, Eigen::VectorXd point,
                                        double radius, StepWindow window,
                                        std::vector<int> agents,
                                        long long all_terms_up_to)
-    : Constraint(std::move(name),
-                 internal::CheckedDimension(static_cast<int>(point.size()),
-                                            "waypoint point")),
-      point_(std::move(point)),
-      radius_(internal::CheckedValue(radius, 0.0, false, "waypoint radius")),
-      window_(internal::CheckedWindow(window, "waypoint")),
-      agents_(std::move(agents)) {
+    : BuiltinConstraint(std::move(name),
+                        internal::CheckedDimension(
+                            static_cast<int>(point.size()), "waypoint point"),
+                        WaypointSpec{point, radius, window, std::move(agents),
+                                     all_terms_up_to}) {
   const long long units =
-      static_cast<long long>(agents_.size()) * units_per_agent();
+      static_cast<long long>(this->agents().size()) * units_per_agent();
   broad_phase_ = units > all_terms_up_to;
   if (broad_phase_) {
     has_term_.assign(static_cast<size_t>((units + 63) / 64), 0);
     return;
   }
-  for (const int a : agents_) {
+  for (const int a : this->agents()) {
     for (int u = 0; u < units_per_agent(); ++u) AddUnitTerm(a, u);
   }
 }
 
 void WaypointConstraint::AddUnitTerm(int agent, int unit) {
-  const int j = window_.first + unit;
-  if (window_.first == window_.last) {
+  const int j = window().first + unit;
+  if (window().first == window().last) {
     const std::array<PositionRef, 1> stencil = {PositionRef{agent, j}};
     AddTerm(stencil, 1);
   } else {
@@ -77,19 +75,19 @@ void WaypointConstraint::AddUnitTerm(int agent, int unit) {
 double WaypointConstraint::UnitDistance(const Trajectory& q, int agent,
                                         int unit) const {
   const int dim = dimension();
-  const int j = window_.first + unit;
+  const int j = window().first + unit;
   const double* a = q.at(agent, j);
-  const double* b = window_.first == window_.last ? a : q.at(agent, j + 1);
+  const double* b = window().first == window().last ? a : q.at(agent, j + 1);
   // Nearest point of the segment: the clamped projection of the point.
   double ab2 = 0.0, dot = 0.0;
   for (int i = 0; i < dim; ++i) {
     ab2 += (b[i] - a[i]) * (b[i] - a[i]);
-    dot += (point_[i] - a[i]) * (b[i] - a[i]);
+    dot += (point()[i] - a[i]) * (b[i] - a[i]);
   }
   const double s = ab2 > 0.0 ? std::clamp(dot / ab2, 0.0, 1.0) : 0.0;
   double sum = 0.0;
   for (int i = 0; i < dim; ++i) {
-    const double diff = a[i] + s * (b[i] - a[i]) - point_[i];
+    const double diff = a[i] + s * (b[i] - a[i]) - point()[i];
     sum += diff * diff;
   }
   return std::sqrt(sum);
@@ -101,18 +99,18 @@ double WaypointConstraint::UnitDistance(const Trajectory& q, int agent,
 // only the nearest member, moves the same member as with every term.
 bool WaypointConstraint::UpdateTerms(const Trajectory& q) {
   if (!broad_phase_) return false;
-  if (q.dimension() != dimension() || q.horizon() < window_.last) {
+  if (q.dimension() != dimension() || q.horizon() < window().last) {
     throw std::invalid_argument("waypoint '" + name() +
                                 "': trajectory shape does not match");
   }
   const int units = units_per_agent();
-  const int first_segment = std::max(0, window_.first - 1);
-  const int last_segment = std::min(q.horizon() - 1, window_.last);
+  const int first_segment = std::max(0, window().first - 1);
+  const int last_segment = std::min(q.horizon() - 1, window().last);
   bool added = false;
   double nearest = std::numeric_limits<double>::infinity();
   size_t nearest_bit = 0;
-  for (size_t k = 0; k < agents_.size(); ++k) {
-    const int agent = agents_[k];
+  for (size_t k = 0; k < agents().size(); ++k) {
+    const int agent = agents()[k];
     if (agent < 0 || agent >= q.num_agents()) {
       throw std::invalid_argument("waypoint '" + name() +
                                   "': trajectory shape does not match");
@@ -126,7 +124,7 @@ bool WaypointConstraint::UpdateTerms(const Trajectory& q) {
       }
       longest2 = std::max(longest2, step2);
     }
-    const double reach = radius_ + 2.0 * std::sqrt(longest2);
+    const double reach = radius() + 2.0 * std::sqrt(longest2);
     for (int u = 0; u < units; ++u) {
       const size_t bit = k * units + u;
       const double d = UnitDistance(q, agent, u);
@@ -144,7 +142,7 @@ bool WaypointConstraint::UpdateTerms(const Trajectory& q) {
   if (nearest_found &&
       !(has_term_[nearest_bit / 64] >> (nearest_bit % 64) & 1ULL)) {
     has_term_[nearest_bit / 64] |= 1ULL << (nearest_bit % 64);
-    AddUnitTerm(agents_[nearest_bit / units],
+    AddUnitTerm(agents()[nearest_bit / units],
                 static_cast<int>(nearest_bit % units));
     added = true;
   }
@@ -153,12 +151,12 @@ bool WaypointConstraint::UpdateTerms(const Trajectory& q) {
 
 void WaypointConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
                                       double* jacobian) const {
-  if (window_.first == window_.last) {
+  if (window().first == window().last) {
     internal::EvaluateForDimension<PointDistance, 1, 0>(
-        dimension(), x, d, jacobian, point_.data());
+        dimension(), x, d, jacobian, point().data());
   } else {
     internal::EvaluateForDimension<SegmentDistance, 2, 0>(
-        dimension(), x, d, jacobian, point_.data());
+        dimension(), x, d, jacobian, point().data());
   }
 }
 
@@ -170,7 +168,7 @@ void WaypointConstraint::Project(const double* v, double* z) const {
   if (z != v) std::copy(v, v + rows, z);
   if (rows == 0) return;
   const int closest = static_cast<int>(std::min_element(z, z + rows) - z);
-  z[closest] = std::min(z[closest], radius_);
+  z[closest] = std::min(z[closest], radius());
 }
 
 }  // namespace vigil

@@ -65,21 +65,19 @@ double SquaredDistance(const double* a, const double* b, int dim) {
 
 ZoneConstraint::ZoneConstraint(std::string name, ConvexZone zone,
                                int num_agents, int horizon, ZoneOptions options)
-    : SeparableConstraint(std::move(name), zone.dimension()),
-      zone_(std::move(zone)),
-      options_(options),
+    : BuiltinConstraint(std::move(name), zone.dimension(),
+                        ZoneSpec{zone, options}),
       num_agents_(num_agents),
       horizon_(horizon) {
-  internal::CheckedValue(options_.margin, 0.0, false, "zone margin");
-  if (zone_.num_faces() == 0) {
+  if (this->zone().num_faces() == 0) {
     throw std::invalid_argument("zone '" + this->name() + "': no faces");
   }
-  for (const Eigen::VectorXd& n : zone_.normals()) {
+  for (const Eigen::VectorXd& n : this->zone().normals()) {
     normals_flat_.insert(normals_flat_.end(), n.data(), n.data() + n.size());
   }
   const long long units = static_cast<long long>(std::max(num_agents, 0)) *
                           std::max(units_per_agent(), 0);
-  broad_phase_ = units > options_.all_terms_up_to;
+  broad_phase_ = units > this->options().all_terms_up_to;
   if (!broad_phase_) {
     for (int a = 0; a < num_agents; ++a) {
       for (int j = 0; j < units_per_agent(); ++j) AddUnitTerm(a, j);
@@ -87,14 +85,14 @@ ZoneConstraint::ZoneConstraint(std::string name, ConvexZone zone,
     return;
   }
   const internal::BoundingBox box =
-      internal::ZoneBoundingBox(zone_, options_.margin);
+      internal::ZoneBoundingBox(this->zone(), this->options().margin);
   box_lo_ = box.lo;
   box_hi_ = box.hi;
   has_term_.assign(static_cast<size_t>((units + 63) / 64), 0);
 }
 
 void ZoneConstraint::AddUnitTerm(int agent, int unit) {
-  if (options_.segments) {
+  if (options().segments) {
     const std::array<PositionRef, 2> stencil = {PositionRef{agent, unit},
                                                 PositionRef{agent, unit + 1}};
     AddTerm(stencil, 1);
@@ -142,8 +140,9 @@ bool ZoneConstraint::UpdateAgentTerms(const Trajectory& q, int agent) {
   for (int i = 0; i < dim; ++i) {
     if (lo[i] - reach > box_hi_[i] || hi[i] + reach < box_lo_[i]) return false;
   }
-  const internal::FlatZone zone{normals_flat_.data(), zone_.offsets().data(),
-                                zone_.num_faces()};
+  const internal::FlatZone zone{normals_flat_.data(),
+                                this->zone().offsets().data(),
+                                this->zone().num_faces()};
   const int units = units_per_agent();
   const size_t first_bit = static_cast<size_t>(agent) * units;
   bool added = false;
@@ -151,13 +150,13 @@ bool ZoneConstraint::UpdateAgentTerms(const Trajectory& q, int agent) {
     const size_t bit = first_bit + j;
     if (has_term_[bit / 64] >> (bit % 64) & 1ULL) continue;
     const double* a = q.at(agent, j);
-    const double* b = options_.segments ? q.at(agent, j + 1) : a;
+    const double* b = options().segments ? q.at(agent, j + 1) : a;
     bool near = true;
     for (int i = 0; i < dim && near; ++i) {
       near = std::min(a[i], b[i]) - reach <= box_hi_[i] &&
              std::max(a[i], b[i]) + reach >= box_lo_[i];
     }
-    if (!near || !(UnitDepth(zone, dim, a, b) > -(options_.margin + reach))) {
+    if (!near || !(UnitDepth(zone, dim, a, b) > -(options().margin + reach))) {
       continue;
     }
     has_term_[bit / 64] |= 1ULL << (bit % 64);
@@ -169,9 +168,10 @@ bool ZoneConstraint::UpdateAgentTerms(const Trajectory& q, int agent) {
 
 void ZoneConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
                                   double* jacobian) const {
-  const internal::FlatZone zone{normals_flat_.data(), zone_.offsets().data(),
-                                zone_.num_faces()};
-  if (options_.segments) {
+  const internal::FlatZone zone{normals_flat_.data(),
+                                this->zone().offsets().data(),
+                                this->zone().num_faces()};
+  if (options().segments) {
     internal::EvaluateForDimension<SegmentZoneDepth, 2, 0>(dimension(), x, d,
                                                            jacobian, zone);
   } else {
@@ -181,7 +181,7 @@ void ZoneConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
 }
 
 void ZoneConstraint::ProjectTerm(int /*t*/, const double* v, double* z) const {
-  z[0] = std::min(v[0], -options_.margin);
+  z[0] = std::min(v[0], -options().margin);
 }
 
 }  // namespace vigil

@@ -44,6 +44,14 @@ auto AtField(const YamlField& field, Call call) -> decltype(call()) {
   }
 }
 
+// Fails at the field that a spec's broken rule names ("radius = -1: ...")
+// under `parent`, or at `parent`, so that the rule is the spec's own.
+template <class Spec>
+void CheckSpec(const YamlField& parent, const Spec& spec) {
+  const std::string rule = spec.Validate();
+  if (!rule.empty()) parent.FailAtNamedChild(rule);
+}
+
 // A fixed point of an agent (start or goal) that constraints must allow.
 struct FixedPoint {
   YamlField field;
@@ -210,7 +218,10 @@ void Loader::ReadAgents(Problem* problem) {
       fixed_points_.push_back(
           {a["goal"], *agent.goal, "goal of agent '" + agent.name + "'"});
     }
-    if (a.Has("max_step")) agent.max_step = a["max_step"].PositiveNumber();
+    if (a.Has("max_step")) {
+      agent.max_step = a["max_step"].Number();
+      CheckSpec(a, TravelBoundSpec{i, *agent.max_step});
+    }
     AtField(a, [&] { return problem->AddAgent(agent); });
   }
 }
@@ -222,12 +233,7 @@ void Loader::ReadBounds(Problem* problem) {
   bounds.CheckKeys({"min", "max"});
   const Eigen::VectorXd min = bounds.Required("min").Point(dimension_);
   const Eigen::VectorXd max = bounds.Required("max").Point(dimension_);
-  for (int k = 0; k < dimension_; ++k) {
-    if (!(min[k] < max[k])) {
-      bounds.Fail("min " + Describe(min) + " must be below max " +
-                  Describe(max) + " in every coordinate");
-    }
-  }
+  CheckSpec(bounds, BoundsSpec{min, max});
   for (const FixedPoint& fixed : fixed_points_) {
     if ((fixed.point.array() < min.array()).any() ||
         (fixed.point.array() > max.array()).any()) {
@@ -358,8 +364,9 @@ void Loader::ReadObstacles(Problem* problem) {
         o.Has("name") ? o["name"].String() : "obstacle" + std::to_string(i + 1);
     const ConvexZone zone = ReadZoneShape(o);
     ZoneOptions options;
-    if (o.Has("margin")) options.margin = o["margin"].NonNegativeNumber();
+    if (o.Has("margin")) options.margin = o["margin"].Number();
     if (o.Has("segments")) options.segments = o["segments"].Boolean();
+    CheckSpec(o, ZoneSpec{zone, options});
     for (const FixedPoint& fixed : fixed_points_) {
       if (zone.Depth(fixed.point) > -options.margin) {
         fixed.field.Fail("the " + fixed.what + " " + Describe(fixed.point) +
@@ -400,10 +407,11 @@ void Loader::ReadWaypoints(Problem* problem) {
     const std::string name =
         w.Has("name") ? w["name"].String() : "waypoint" + std::to_string(i + 1);
     const Eigen::VectorXd point = w.Required("point").Point(dimension_);
-    const double radius = w.Required("radius").NonNegativeNumber();
+    const double radius = w.Required("radius").Number();
     const StepWindow window = w.Has("window") ? w["window"].Window(horizon_)
                                               : StepWindow{0, horizon_};
     const int agent = w.Has("agent") ? AgentIndex(*problem, w["agent"]) : -1;
+    CheckSpec(w, WaypointSpec{point, radius, window, {std::max(agent, 0)}});
     // Unreachable when the whole ball lies in a (grown) zone.
     for (const ReadZone& z : zones_) {
       if (z.zone.Depth(point) + z.margin > radius) {
@@ -437,10 +445,10 @@ void Loader::ReadMeetings(Problem* problem) {
     }
     const int a = AgentIndex(*problem, agents[0]);
     const int b = AgentIndex(*problem, agents[1]);
-    if (a == b) agents.Fail("an agent cannot meet itself");
     const StepWindow window = m.Has("window") ? m["window"].Window(horizon_)
                                               : StepWindow{0, horizon_};
-    const double distance = m.Required("distance").NonNegativeNumber();
+    const double distance = m.Required("distance").Number();
+    CheckSpec(m, MeetingSpec{{a, b}, window, distance});
     const YamlField where = m.Has("name") ? m["name"] : m;
     AtField(where,
             [&] { return &problem->AddMeeting(name, a, b, window, distance); });
@@ -450,7 +458,8 @@ void Loader::ReadMeetings(Problem* problem) {
 void Loader::ReadSeparation(Problem* problem) {
   const YamlField separation = root_["separation"];
   if (!separation.exists()) return;
-  const double distance = separation.PositiveNumber();
+  const double distance = separation.Number();
+  CheckSpec(separation, SeparationSpec{distance});
   separation_ = distance;
   CheckSeparatedEnds(separation, distance);
   AtField(separation,

@@ -71,10 +71,6 @@ void CountTerms(const Problem& problem, const StencilFunction& f,
   }
 }
 
-bool IsSeparable(const Constraint& c) {
-  return dynamic_cast<const SeparableConstraint*>(&c) != nullptr;
-}
-
 // Map locations within the sensor range of a position, on average: all of
 // them without a range; else the share of the map's box that the range's
 // ball covers (an upper estimate near the map's edges).
@@ -156,7 +152,7 @@ MemoryEstimate EstimateMemory(const Problem& problem,
   for (int c = 0; c < problem.num_constraints(); ++c) {
     const Constraint& constraint = problem.constraint(c);
     CountTerms(problem, constraint, &scratch, &counts);
-    e.admm_rows += IsSeparable(constraint) ? constraint.num_rows() : 1;
+    e.admm_rows += constraint.separable() ? constraint.num_rows() : 1;
   }
   for (int i = 0; i < problem.num_objective_terms(); ++i) {
     if (const StencilFunction* r = problem.objective_term(i).residuals()) {

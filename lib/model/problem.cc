@@ -10,7 +10,10 @@
 namespace vigil {
 namespace {
 
-bool AllFinite(const Eigen::VectorXd& v) { return v.allFinite(); }
+// Throws "<what>: <rule>" when a spec's Validate() found a broken rule.
+void RequireValid(const std::string& what, const std::string& rule) {
+  if (!rule.empty()) throw ProblemError(what + ": " + rule);
+}
 
 std::string Describe(const Eigen::VectorXd& v) {
   std::ostringstream out;
@@ -60,22 +63,21 @@ void Problem::CheckName(const std::string& name) const {
 }
 
 void Problem::CheckWindow(const std::string& what, StepWindow window) const {
-  if (window.first < 0 || window.last > horizon_ ||
-      window.first > window.last) {
-    throw ProblemError(what + ": window [" + std::to_string(window.first) +
+  if (window.last > horizon_) {
+    throw ProblemError(what + ": window = [" + std::to_string(window.first) +
                        ", " + std::to_string(window.last) +
-                       "] must satisfy 0 <= first <= last <= horizon (" +
-                       std::to_string(horizon_) + ")");
+                       "]: must end by the horizon " +
+                       std::to_string(horizon_));
   }
 }
 
-void Problem::CheckPoint(const std::string& what,
-                         const Eigen::VectorXd& p) const {
+void Problem::CheckDimension(const std::string& what, const char* field,
+                             const Eigen::VectorXd& p) const {
   if (p.size() != dimension_) {
-    throw ProblemError(what + ": expected " + std::to_string(dimension_) +
-                       " coordinates, got " + std::to_string(p.size()));
+    throw ProblemError(what + ": " + field + " = " + Describe(p) +
+                       ": expected " + std::to_string(dimension_) +
+                       " coordinates");
   }
-  if (!AllFinite(p)) throw ProblemError(what + ": non-finite coordinate");
 }
 
 template <class T>
@@ -97,11 +99,21 @@ int Problem::AddAgent(const Agent& agent) {
                        ": add every agent before zones, bounds, separation "
                        "and any-agent waypoints");
   }
-  CheckPoint(what + " start", agent.start);
-  if (agent.goal) CheckPoint(what + " goal", *agent.goal);
-  if (agent.max_step &&
-      !(std::isfinite(*agent.max_step) && *agent.max_step > 0.0)) {
-    throw ProblemError(what + " max_step: must be a finite number > 0");
+  CheckDimension(what, "start", agent.start);
+  if (!agent.start.allFinite()) {
+    throw ProblemError(what + ": start = " + Describe(agent.start) +
+                       ": must be finite");
+  }
+  if (agent.goal) {
+    CheckDimension(what, "goal", *agent.goal);
+    if (!agent.goal->allFinite()) {
+      throw ProblemError(what + ": goal = " + Describe(*agent.goal) +
+                         ": must be finite");
+    }
+  }
+  if (agent.max_step) {
+    RequireValid(what,
+                 TravelBoundSpec{num_agents(), *agent.max_step}.Validate());
   }
   if (!FitsIndex(num_agents() + 1, horizon_, dimension_)) {
     throw ProblemError(what + ": " + std::to_string(num_agents() + 1) +
@@ -178,13 +190,14 @@ Constraint& Problem::AddConstraint(std::unique_ptr<Constraint> constraint) {
 
 ZoneConstraint& Problem::AddZone(const std::string& name,
                                  const ConvexZone& zone, ZoneOptions options) {
+  const std::string what = "zone '" + name + "'";
   CheckName(name);
   if (zone.dimension() != dimension_) {
-    throw ProblemError("zone '" + name + "': dimension does not match");
+    throw ProblemError(
+        what + ": dimension " + std::to_string(zone.dimension()) +
+        " does not match the problem's " + std::to_string(dimension_));
   }
-  if (!(std::isfinite(options.margin) && options.margin >= 0.0)) {
-    throw ProblemError("zone '" + name + "': margin must be finite and >= 0");
-  }
+  RequireValid(what, ZoneSpec{zone, options}.Validate());
   has_multi_agent_constraint_ = true;
   auto c = std::make_unique<ZoneConstraint>(name, zone, num_agents(), horizon_,
                                             options);
@@ -197,20 +210,19 @@ WaypointConstraint& Problem::AddWaypoint(const std::string& name,
                                          int agent) {
   const std::string what = "waypoint '" + name + "'";
   CheckName(name);
-  CheckPoint(what + " point", point);
-  CheckWindow(what, window);
-  if (!(std::isfinite(radius) && radius >= 0.0)) {
-    throw ProblemError(what + ": radius must be finite and >= 0");
-  }
   std::vector<int> agents;
   if (agent < 0) {
-    has_multi_agent_constraint_ = true;
     for (int a = 0; a < num_agents(); ++a) agents.push_back(a);
   } else if (agent < num_agents()) {
     agents.push_back(agent);
   } else {
-    throw ProblemError(what + ": unknown agent index " + std::to_string(agent));
+    throw ProblemError(what + ": agent = " + std::to_string(agent) +
+                       ": unknown agent index");
   }
+  RequireValid(what, WaypointSpec{point, radius, window, agents}.Validate());
+  CheckDimension(what, "point", point);
+  CheckWindow(what, window);
+  if (agent < 0) has_multi_agent_constraint_ = true;
   auto c = std::make_unique<WaypointConstraint>(name, point, radius, window,
                                                 std::move(agents));
   return Append(std::move(c));
@@ -221,17 +233,16 @@ MeetingConstraint& Problem::AddMeeting(const std::string& name, int agent_a,
                                        double distance) {
   const std::string what = "meeting '" + name + "'";
   CheckName(name);
+  RequireValid(what,
+               MeetingSpec{{agent_a, agent_b}, window, distance}.Validate());
+  for (const int a : {agent_a, agent_b}) {
+    if (a >= num_agents()) {
+      throw ProblemError(what + ": agents = [" + std::to_string(agent_a) +
+                         ", " + std::to_string(agent_b) +
+                         "]: unknown agent index " + std::to_string(a));
+    }
+  }
   CheckWindow(what, window);
-  if (agent_a < 0 || agent_a >= num_agents() || agent_b < 0 ||
-      agent_b >= num_agents()) {
-    throw ProblemError(what + ": unknown agent");
-  }
-  if (agent_a == agent_b) {
-    throw ProblemError(what + ": an agent cannot meet itself");
-  }
-  if (!(std::isfinite(distance) && distance >= 0.0)) {
-    throw ProblemError(what + ": distance must be finite and >= 0");
-  }
   auto c = std::make_unique<MeetingConstraint>(name, dimension_, agent_a,
                                                agent_b, window, distance);
   return Append(std::move(c));
@@ -242,12 +253,8 @@ BoundsConstraint& Problem::AddBounds(const std::string& name,
                                      const Eigen::VectorXd& max) {
   const std::string what = "bounds '" + name + "'";
   CheckName(name);
-  CheckPoint(what + " min", min);
-  CheckPoint(what + " max", max);
-  if ((min.array() > max.array()).any()) {
-    throw ProblemError(what + ": min " + Describe(min) + " exceeds max " +
-                       Describe(max));
-  }
+  RequireValid(what, BoundsSpec{min, max}.Validate());
+  CheckDimension(what, "min", min);
   has_multi_agent_constraint_ = true;
   auto c = std::make_unique<BoundsConstraint>(name, min, max, num_agents(),
                                               horizon_);
@@ -257,10 +264,8 @@ BoundsConstraint& Problem::AddBounds(const std::string& name,
 SeparationConstraint& Problem::AddSeparation(const std::string& name,
                                              double distance) {
   CheckName(name);
-  if (!(std::isfinite(distance) && distance > 0.0)) {
-    throw ProblemError("separation '" + name +
-                       "': distance must be finite and > 0");
-  }
+  RequireValid("separation '" + name + "'",
+               SeparationSpec{distance}.Validate());
   has_multi_agent_constraint_ = true;
   std::vector<double> steps;
   for (int a = 0; a < num_agents(); ++a) steps.push_back(max_step(a));

@@ -7,6 +7,7 @@
 #include <optional>
 #include <tuple>
 
+#include "constraints/builtin_kind.h"
 #include "render/axis_ticks.h"
 #include "render/colormap.h"
 #include "render/heat_field.h"
@@ -92,16 +93,16 @@ Scene Gather(const Problem& problem, const Trajectory& q,
   if (options.audit) scene.audit = &*options.audit;
   for (int c = 0; c < problem.num_constraints(); ++c) {
     const Constraint* constraint = &problem.constraint(c);
-    if (auto* b = dynamic_cast<const BoundsConstraint*>(constraint)) {
+    if (auto* b = internal::KindIf<BoundsSpec>(*constraint)) {
       scene.bounds = b;
-    } else if (auto* z = dynamic_cast<const ZoneConstraint*>(constraint)) {
+    } else if (auto* z = internal::KindIf<ZoneSpec>(*constraint)) {
       scene.zones.push_back(z);
       const bool guarded = scene.IsProtected(z->name());
       scene.any_protected |= guarded;
       scene.any_forbidden_only |= !guarded;
-    } else if (auto* w = dynamic_cast<const WaypointConstraint*>(constraint)) {
+    } else if (auto* w = internal::KindIf<WaypointSpec>(*constraint)) {
       scene.waypoints.push_back(w);
-    } else if (auto* m = dynamic_cast<const MeetingConstraint*>(constraint)) {
+    } else if (auto* m = internal::KindIf<MeetingSpec>(*constraint)) {
       scene.meetings.push_back(m);
     }
   }

@@ -6,6 +6,7 @@
 #include <limits>
 #include <utility>
 
+#include "constraints/builtin_kind.h"
 #include "constraints/segment_zone_clip.h"
 #include "vigil/constraints.h"
 
@@ -26,8 +27,7 @@ bool Inside(const ConvexZone& zone, const FreeSpace::Point& x) {
 
 FreeSpace::FreeSpace(const Problem& problem) : dimension_(problem.dimension()) {
   for (int c = 0; c < problem.num_constraints(); ++c) {
-    const auto* zone =
-        dynamic_cast<const ZoneConstraint*>(&problem.constraint(c));
+    const auto* zone = internal::KindIf<ZoneSpec>(problem.constraint(c));
     if (zone != nullptr) {
       zones_.push_back(zone->zone().Inflated(zone->options().margin));
     }

@@ -6,7 +6,7 @@
 namespace vigil::internal {
 
 bool EntersAsScalarRow(const Constraint& constraint) {
-  return dynamic_cast<const SeparableConstraint*>(&constraint) == nullptr;
+  return !constraint.separable();
 }
 
 int AdmmRows(const Constraint& constraint) {

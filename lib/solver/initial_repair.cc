@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "constraints/builtin_kind.h"
 #include "constraints/segment_zone_clip.h"
 #include "vigil/constraints.h"
 
@@ -193,8 +194,7 @@ class ZoneRouter {
 std::vector<Box> KeepInBoxes(const Problem& problem) {
   std::vector<Box> boxes;
   for (int c = 0; c < problem.num_constraints(); ++c) {
-    const auto* bounds =
-        dynamic_cast<const BoundsConstraint*>(&problem.constraint(c));
+    const auto* bounds = KindIf<BoundsSpec>(problem.constraint(c));
     if (bounds != nullptr) {
       boxes.push_back({bounds->min().head<2>(), bounds->max().head<2>()});
     }
@@ -209,8 +209,7 @@ int RouteAroundZones(const Problem& problem, Trajectory* q) {
   const std::vector<Box> bounds = KeepInBoxes(problem);
   std::vector<ConvexZone> zones;
   for (int c = 0; c < problem.num_constraints(); ++c) {
-    const auto* zone =
-        dynamic_cast<const ZoneConstraint*>(&problem.constraint(c));
+    const auto* zone = KindIf<ZoneSpec>(problem.constraint(c));
     if (zone != nullptr) {
       zones.push_back(zone->zone().Inflated(zone->options().margin));
     }

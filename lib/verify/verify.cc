@@ -1,8 +1,9 @@
 // Verify(): one row per fixed position and per constraint, dispatched on the
-// built-in constraint classes.
+// built-in constraint kinds.
 #include <cmath>
 #include <limits>
 
+#include "constraints/builtin_kind.h"
 #include "verify/measure_context.h"
 #include "verify/measures.h"
 #include "vigil/verifier.h"
@@ -12,30 +13,33 @@ namespace {
 
 using internal::MeasureContext;
 
+// The verifier's measure of each built-in kind (exhaustive: a kind without
+// one does not compile), or the constraint's own projection for a user's.
 ConstraintViolation MeasureConstraint(const MeasureContext& ctx,
                                       const Constraint& c) {
-  if (const auto* travel = dynamic_cast<const TravelBoundConstraint*>(&c)) {
-    return internal::MeasureTravel(ctx, *travel);
-  }
-  if (const auto* zone = dynamic_cast<const ZoneConstraint*>(&c)) {
-    return internal::MeasureZone(ctx, *zone);
-  }
-  if (const auto* waypoint = dynamic_cast<const WaypointConstraint*>(&c)) {
-    return internal::MeasureWaypoint(ctx, *waypoint);
-  }
-  if (const auto* meeting = dynamic_cast<const MeetingConstraint*>(&c)) {
-    return internal::MeasureMeeting(ctx, *meeting);
-  }
-  if (const auto* bounds = dynamic_cast<const BoundsConstraint*>(&c)) {
-    return internal::MeasureBounds(ctx, *bounds);
-  }
-  if (const auto* separation = dynamic_cast<const SeparationConstraint*>(&c)) {
-    return internal::MeasureSeparation(ctx, *separation);
-  }
-  if (const auto* reach = dynamic_cast<const ReachSetConstraint*>(&c)) {
-    return internal::MeasureReach(ctx, *reach);
-  }
-  return internal::MeasureByOwnProjection(ctx, c);
+  if (c.spec() == nullptr) return internal::MeasureByOwnProjection(ctx, c);
+  return internal::VisitBuiltin(
+      c, internal::Overloaded{[&](const TravelBoundConstraint& k) {
+                                return internal::MeasureTravel(ctx, k);
+                              },
+                              [&](const ZoneConstraint& k) {
+                                return internal::MeasureZone(ctx, k);
+                              },
+                              [&](const WaypointConstraint& k) {
+                                return internal::MeasureWaypoint(ctx, k);
+                              },
+                              [&](const MeetingConstraint& k) {
+                                return internal::MeasureMeeting(ctx, k);
+                              },
+                              [&](const BoundsConstraint& k) {
+                                return internal::MeasureBounds(ctx, k);
+                              },
+                              [&](const SeparationConstraint& k) {
+                                return internal::MeasureSeparation(ctx, k);
+                              },
+                              [&](const ReachSetConstraint& k) {
+                                return internal::MeasureReach(ctx, k);
+                              }});
 }
 
 }  // namespace

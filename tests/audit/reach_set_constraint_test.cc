@@ -126,13 +126,16 @@ TEST(ReachSetConstraintTest, ProjectionOntoHalfLine) {
 
 TEST(ReachSetConstraintTest, RejectsBadArguments) {
   const ProtectedZone z = Box2("z", {0, 0}, {1, 1});
-  EXPECT_THROW(ReachSetConstraint("r", 2, 0, 3, 3, 1.0, {z}), ProblemError);
-  EXPECT_THROW(ReachSetConstraint("r", 2, 0, -1, 3, 1.0, {z}), ProblemError);
-  EXPECT_THROW(ReachSetConstraint("r", 2, 0, 0, 3, 0.0, {z}), ProblemError);
+  EXPECT_THROW(ReachSetConstraint("r", 2, 0, 3, 3, 1.0, {z}),
+               std::invalid_argument);
+  EXPECT_THROW(ReachSetConstraint("r", 2, 0, -1, 3, 1.0, {z}),
+               std::invalid_argument);
+  EXPECT_THROW(ReachSetConstraint("r", 2, 0, 0, 3, 0.0, {z}),
+               std::invalid_argument);
   EXPECT_THROW(ReachSetConstraint("r", 2, 0, 0, 3, 1.0, {z}, -0.1),
-               ProblemError);
+               std::invalid_argument);
   EXPECT_THROW(ReachSetConstraint("r", 2, 0, 0, 3, 1.0, {z}, NAN),
-               ProblemError);
+               std::invalid_argument);
   const ProtectedZone cube{
       "c", ConvexZone::Box(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones())};
   EXPECT_THROW(ReachSetConstraint("r", 2, 0, 0, 3, 1.0, {cube}), ProblemError);

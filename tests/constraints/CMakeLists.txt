@@ -1,4 +1,5 @@
 vigil_add_test(constraints_test
+  constraint_spec_test.cc
   constructor_test.cc
   convex_zone_test.cc
   custom_constraint_test.cc

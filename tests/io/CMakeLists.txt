@@ -9,4 +9,5 @@ vigil_add_test(io_test
   scenario_hostile_input_test.cc
   scenario_loader_test.cc
   scenario_rejection_test.cc
-  scenario_security_fields_test.cc)
+  scenario_security_fields_test.cc
+  scenario_spec_rules_test.cc)

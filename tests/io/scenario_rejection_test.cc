@@ -94,8 +94,8 @@ std::vector<Case> Cases() {
        "agents[0].goal", "margin included"},
       {"GoalOutsideBounds", Plus("bounds: {min: [0, 0], max: [4, 4]}\n"),
        "agents[0].goal", "outside bounds"},
-      {"BoundsReversed", Plus("bounds: {min: [0, 9], max: [9, 0]}\n"), "bounds",
-       "below max"},
+      {"BoundsReversed", Plus("bounds: {min: [0, 9], max: [9, 0]}\n"),
+       "bounds.max", "max = [9, 0]"},
       {"WaypointInsideZone",
        Plus("obstacles: [{name: pit, box: {min: [1, 1], max: [3, 3]}, margin: "
             "0.2}]\nwaypoints: [{point: [2, 2], radius: 1.1}]\n"),
