@@ -128,9 +128,27 @@ class SeparableConstraint : public Constraint {
   }
 };
 
+// A constraint whose set is a union of per-term sets: D(q) is in Z when
+// the values of some term t lie in its member set Z_t (a meeting at some
+// step, a waypoint passed on some segment).  The Euclidean projection onto
+// such a union is exact and moves only the nearest member: when some term
+// is in its member set nothing moves; otherwise the term nearest its member
+// set (the first of equals) is projected onto it and the others are kept.
+class UnionConstraint : public Constraint {
+ public:
+  using Constraint::Constraint;
+  // How far term t's values v (term_rows(t)) lie outside its member set: the
+  // Euclidean distance to it, <= 0 inside.
+  virtual double MemberGap(int t, const double* v) const = 0;
+  // Projection of term t's values v onto its member set.
+  virtual void ProjectMember(int t, const double* v, double* z) const = 0;
+  void Project(const double* v, double* z) const final;
+};
+
 namespace internal {
 
-// The base of the built-in kinds: Base (Constraint or SeparableConstraint) with
+// The base of the built-in kinds: Base (SeparableConstraint or
+// UnionConstraint) with
 // its Spec, validated by the constructor (which throws std::invalid_argument
 // "'<name>': <Spec::Validate() message>").
 template <class Base, class Spec>

@@ -100,7 +100,7 @@ class ZoneConstraint
 // nearest the point, so that the union's nearest member is a term and the
 // set is never empty after the first update.
 class WaypointConstraint
-    : public internal::BuiltinConstraint<Constraint, WaypointSpec> {
+    : public internal::BuiltinConstraint<UnionConstraint, WaypointSpec> {
  public:
   WaypointConstraint(std::string name, Eigen::VectorXd point, double radius,
                      StepWindow window, std::vector<int> agents,
@@ -108,7 +108,8 @@ class WaypointConstraint
   std::string type() const override { return "waypoint"; }
   void EvaluateTerm(int t, const double* x, double* d,
                     double* jacobian) const override;
-  void Project(const double* v, double* z) const override;
+  double MemberGap(int t, const double* v) const override;
+  void ProjectMember(int t, const double* v, double* z) const override;
   bool UpdateTerms(const Trajectory& q) override;
   const Eigen::VectorXd& point() const { return params().point; }
   double radius() const { return params().radius; }
@@ -135,14 +136,15 @@ class WaypointConstraint
 // step j in the window.  Terms: one per step, value q_{a,j} - q_{b,j};
 // Z = union over j of {|d_j| <= distance}, projected exactly.
 class MeetingConstraint
-    : public internal::BuiltinConstraint<Constraint, MeetingSpec> {
+    : public internal::BuiltinConstraint<UnionConstraint, MeetingSpec> {
  public:
   MeetingConstraint(std::string name, int dimension, int agent_a, int agent_b,
                     StepWindow window, double distance);
   std::string type() const override { return "meeting"; }
   void EvaluateTerm(int t, const double* x, double* d,
                     double* jacobian) const override;
-  void Project(const double* v, double* z) const override;
+  double MemberGap(int t, const double* v) const override;
+  void ProjectMember(int t, const double* v, double* z) const override;
   int agent_a() const { return params().agents[0]; }
   int agent_b() const { return params().agents[1]; }
   StepWindow window() const { return params().window; }

@@ -7,6 +7,7 @@ target_sources(vigil PRIVATE
   meeting_constraint.cc
   separation_constraint.cc
   travel_bound_constraint.cc
+  union_constraint.cc
   waypoint_constraint.cc
   zone_bounding_box.cc
   zone_constraint.cc

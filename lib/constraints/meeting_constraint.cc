@@ -18,6 +18,12 @@ struct PairDifference {
   }
 };
 
+double Norm(int dim, const double* v) {
+  double norm2 = 0.0;
+  for (int i = 0; i < dim; ++i) norm2 += v[i] * v[i];
+  return std::sqrt(norm2);
+}
+
 }  // namespace
 
 MeetingConstraint::MeetingConstraint(std::string name, int dimension,
@@ -39,25 +45,17 @@ void MeetingConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
                                                        jacobian);
 }
 
-// Z is the union over steps of the balls {|d_j| <= distance}.  If some d_j
-// is inside its ball, v is in Z; otherwise the nearest point of Z moves only
-// the d_j nearest its ball (least |d_j| - distance), radially onto it.
-void MeetingConstraint::Project(const double* v, double* z) const {
-  const int dim = dimension();
-  const int rows = num_rows();
-  if (z != v) std::copy(v, v + rows, z);
-  int closest = -1;
-  double closest_norm = 0.0;
-  for (int t = 0; t < num_terms(); ++t) {
-    double norm2 = 0.0;
-    for (int i = 0; i < dim; ++i) norm2 += z[t * dim + i] * z[t * dim + i];
-    const double norm = std::sqrt(norm2);
-    if (norm <= distance()) return;
-    if (closest < 0 || norm < closest_norm) closest = t, closest_norm = norm;
-  }
-  if (closest < 0) return;
-  const double scale = distance() / closest_norm;
-  for (int i = 0; i < dim; ++i) z[closest * dim + i] *= scale;
+// Member j is the ball {|d_j| <= distance}: the gap is |d_j| - distance,
+// and the projection scales d_j radially onto the ball.
+double MeetingConstraint::MemberGap(int /*t*/, const double* v) const {
+  return Norm(dimension(), v) - distance();
+}
+
+void MeetingConstraint::ProjectMember(int /*t*/, const double* v,
+                                      double* z) const {
+  const double norm = Norm(dimension(), v);
+  const double scale = norm > distance() ? distance() / norm : 1.0;
+  for (int i = 0; i < dimension(); ++i) z[i] = scale * v[i];
 }
 
 }  // namespace vigil

@@ -160,15 +160,14 @@ void WaypointConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
   }
 }
 
-// Z is the union of the half-spaces {d_t <= radius}; the nearest point of a
-// union is the nearest over its members, and only the term with the least
-// d_t - radius needs to move.
-void WaypointConstraint::Project(const double* v, double* z) const {
-  const int rows = num_rows();
-  if (z != v) std::copy(v, v + rows, z);
-  if (rows == 0) return;
-  const int closest = static_cast<int>(std::min_element(z, z + rows) - z);
-  z[closest] = std::min(z[closest], radius());
+// Member t is the half-line {d_t <= radius}.
+double WaypointConstraint::MemberGap(int /*t*/, const double* v) const {
+  return v[0] - radius();
+}
+
+void WaypointConstraint::ProjectMember(int /*t*/, const double* v,
+                                       double* z) const {
+  z[0] = std::min(v[0], radius());
 }
 
 }  // namespace vigil
