@@ -2,6 +2,7 @@
 # built-in constraints (paper sections IV-A and VI).
 target_sources(vigil PRIVATE
   bounds_constraint.cc
+  constraint_checks.cc
   constraint_spec.cc
   convex_zone.cc
   meeting_constraint.cc

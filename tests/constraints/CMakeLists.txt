@@ -1,4 +1,5 @@
 vigil_add_test(constraints_test
+  constraint_checks_test.cc
   constraint_spec_test.cc
   constructor_test.cc
   convex_zone_test.cc
