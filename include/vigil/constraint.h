@@ -5,12 +5,19 @@
 #define VIGIL_CONSTRAINT_H_
 
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "vigil/constraint_spec.h"
 
 namespace vigil {
 
 class Trajectory;
+namespace internal {
+template <class Base, class Spec>
+class BuiltinConstraint;
+}  // namespace internal
 
 // One position of the trajectory: agent index and step (0..T).
 struct PositionRef {
@@ -98,8 +105,21 @@ class Constraint : public StencilFunction {
     return false;
   }
 
+  // The parameters of a built-in kind, which tools read through it; null
+  // for a user's constraint.  Only the built-in classes can set it, so a
+  // spec alternative always names the constraint's class (Spec::Class).
+  const ConstraintSpec* spec() const { return spec_; }
+
+  // Whether Project() acts on each term alone (SeparableConstraint); the
+  // solver then gives every row its own multiplier, else one for the set.
+  virtual bool separable() const { return false; }
+
  private:
+  template <class Base, class Spec>
+  friend class internal::BuiltinConstraint;
+
   std::string name_;
+  const ConstraintSpec* spec_ = nullptr;
 };
 
 // A constraint whose set is a product of per-term sets, so that each term is
@@ -107,6 +127,7 @@ class Constraint : public StencilFunction {
 class SeparableConstraint : public Constraint {
  public:
   using Constraint::Constraint;
+  bool separable() const final { return true; }
   // Projection of term t's values v (term_rows(t)) onto its set.
   virtual void ProjectTerm(int t, const double* v, double* z) const = 0;
   void Project(const double* v, double* z) const override {
@@ -115,6 +136,51 @@ class SeparableConstraint : public Constraint {
     }
   }
 };
+
+// A constraint whose set is a union of per-term sets: D(q) is in Z when
+// the values of some term t lie in its member set Z_t (a meeting at some
+// step, a waypoint passed on some segment).  The Euclidean projection onto
+// such a union is exact and moves only the nearest member: when some term
+// is in its member set nothing moves; otherwise the term nearest its member
+// set (the first of equals) is projected onto it and the others are kept.
+class UnionConstraint : public Constraint {
+ public:
+  using Constraint::Constraint;
+  // How far term t's values v (term_rows(t)) lie outside its member set: the
+  // Euclidean distance to it, <= 0 inside.
+  virtual double MemberGap(int t, const double* v) const = 0;
+  // Projection of term t's values v onto its member set.
+  virtual void ProjectMember(int t, const double* v, double* z) const = 0;
+  void Project(const double* v, double* z) const final;
+};
+
+namespace internal {
+
+// The base of the built-in kinds: Base (SeparableConstraint or
+// UnionConstraint) with
+// its Spec, validated by the constructor (which throws std::invalid_argument
+// "'<name>': <Spec::Validate() message>").
+template <class Base, class Spec>
+class BuiltinConstraint : public Base {
+ public:
+  // This kind's parameters (the alternative that spec() holds).
+  const Spec& params() const { return *std::get_if<Spec>(&own_spec_); }
+
+ protected:
+  BuiltinConstraint(std::string name, int dimension, Spec spec)
+      : Base(std::move(name), dimension), own_spec_(std::move(spec)) {
+    const std::string message = params().Validate();
+    if (!message.empty()) {
+      throw std::invalid_argument("'" + this->name() + "': " + message);
+    }
+    Constraint::spec_ = &own_spec_;
+  }
+
+ private:
+  ConstraintSpec own_spec_;
+};
+
+}  // namespace internal
 
 }  // namespace vigil
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/shortest_paths.h"
+#include "constraints/builtin_kind.h"
 #include "constraints/segment_zone_clip.h"
 #include "vigil/constraints.h"
 
@@ -180,8 +181,7 @@ class ZoneRouter {
 std::vector<Box> KeepInBoxes(const Problem& problem) {
   std::vector<Box> boxes;
   for (int c = 0; c < problem.num_constraints(); ++c) {
-    const auto* bounds =
-        dynamic_cast<const BoundsConstraint*>(&problem.constraint(c));
+    const auto* bounds = KindIf<BoundsSpec>(problem.constraint(c));
     if (bounds != nullptr) {
       boxes.push_back({bounds->min().head<2>(), bounds->max().head<2>()});
     }
@@ -196,8 +196,7 @@ int RouteAroundZones(const Problem& problem, Trajectory* q) {
   const std::vector<Box> bounds = KeepInBoxes(problem);
   std::vector<ConvexZone> zones;
   for (int c = 0; c < problem.num_constraints(); ++c) {
-    const auto* zone =
-        dynamic_cast<const ZoneConstraint*>(&problem.constraint(c));
+    const auto* zone = KindIf<ZoneSpec>(problem.constraint(c));
     if (zone != nullptr) {
       zones.push_back(zone->zone().Inflated(zone->options().margin));
     }
