@@ -10,6 +10,7 @@
 #include <tuple>
 #include <vector>
 
+#include "constraints/builtin_kind.h"
 #include "secure/meeting_choice.h"
 #include "vigil/reach_set_constraint.h"
 
@@ -81,8 +82,7 @@ std::string FreeName(const Problem& problem, const std::string& base) {
 // True when `problem` has a reach-set constraint on agent's gap (from, to).
 bool HasReachSet(const Problem& problem, int agent, int from, int to) {
   for (int c = 0; c < problem.num_constraints(); ++c) {
-    const auto* r =
-        dynamic_cast<const ReachSetConstraint*>(&problem.constraint(c));
+    const auto* r = internal::KindIf<ReachSetSpec>(problem.constraint(c));
     if (r != nullptr && r->agent() == agent && r->step_from() == from &&
         r->step_to() == to) {
       return true;
@@ -137,8 +137,7 @@ double MeetingDistance(const Problem& problem,
                        const SecureSolveOptions& secure) {
   double separation = 0.0;
   for (int c = 0; c < problem.num_constraints(); ++c) {
-    const auto* s =
-        dynamic_cast<const SeparationConstraint*>(&problem.constraint(c));
+    const auto* s = internal::KindIf<SeparationSpec>(problem.constraint(c));
     if (s != nullptr) separation = std::max(separation, s->distance());
   }
   separation = std::min(separation, observation.distance);

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "common/vector_norms.h"
+#include "constraints/builtin_kind.h"
 #include "vigil/constraints.h"
 
 namespace vigil::internal {
@@ -84,10 +85,10 @@ void QStepSolver::Bind(const StackedJacobian* jacobian,
   for (int c = 0; options_.ball_tangential_curvature && c < num_constraints_;
        ++c) {
     const Constraint& constraint = problem_.constraint(c);
-    ball_[c] = dynamic_cast<const TravelBoundConstraint*>(&constraint) ||
-                       dynamic_cast<const MeetingConstraint*>(&constraint)
-                   ? 1
-                   : 0;
+    ball_[c] =
+        KindIf<TravelBoundSpec>(constraint) || KindIf<MeetingSpec>(constraint)
+            ? 1
+            : 0;
   }
   damping_scale_.assign(layout_.num_variables(), 0.0);
   current_valid_ = false;

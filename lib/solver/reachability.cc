@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "constraints/builtin_kind.h"
+
 namespace vigil::internal {
 namespace {
 
@@ -106,11 +108,11 @@ std::string WindowText(StepWindow window) {
 std::string UnreachableMessage(const Constraint& constraint) {
   const char* kCause =
       " is reachable from the fixed starts/goals under the travel bounds";
-  if (const auto* m = dynamic_cast<const MeetingConstraint*>(&constraint)) {
+  if (const auto* m = KindIf<MeetingSpec>(constraint)) {
     return constraint.name() + ": no step of window " +
            WindowText(m->window()) + kCause;
   }
-  const auto* w = dynamic_cast<const WaypointConstraint*>(&constraint);
+  const auto* w = KindIf<WaypointSpec>(constraint);
   return constraint.name() + ": no " +
          (w->window().first == w->window().last ? "position" : "segment") +
          " of window " + WindowText(w->window()) + " within " +
@@ -123,7 +125,7 @@ std::string RestrictedNote(const Constraint& constraint,
                            const std::vector<unsigned char>& admissible) {
   const int kept =
       static_cast<int>(std::count(admissible.begin(), admissible.end(), 1));
-  const auto* m = dynamic_cast<const MeetingConstraint*>(&constraint);
+  const auto* m = KindIf<MeetingSpec>(constraint);
   if (m == nullptr) {
     return constraint.name() + " keeps " + std::to_string(kept) + " of " +
            std::to_string(admissible.size()) + " terms reachable";
@@ -145,10 +147,9 @@ std::vector<unsigned char> ReachableTerms(const Problem& problem,
                                           const Constraint& constraint,
                                           double slack) {
   std::vector<unsigned char> out;
-  if (const auto* m = dynamic_cast<const MeetingConstraint*>(&constraint)) {
+  if (const auto* m = KindIf<MeetingSpec>(constraint)) {
     out = ReachableMeetingSteps(problem, *m, slack);
-  } else if (const auto* w =
-                 dynamic_cast<const WaypointConstraint*>(&constraint)) {
+  } else if (const auto* w = KindIf<WaypointSpec>(constraint)) {
     out = ReachableWaypointTerms(problem, *w, slack);
   }
   // A term list that does not follow the documented order is not judged.
@@ -159,7 +160,7 @@ std::vector<unsigned char> ReachableTerms(const Problem& problem,
 std::vector<SegmentPart> ReachableSegmentParts(const Problem& problem,
                                                const Constraint& constraint,
                                                double slack) {
-  const auto* w = dynamic_cast<const WaypointConstraint*>(&constraint);
+  const auto* w = KindIf<WaypointSpec>(constraint);
   if (w == nullptr || w->broad_phase() ||
       w->window().first == w->window().last) {
     return {};
