@@ -53,7 +53,7 @@ bool Near(double printed, double exact, double relative) {
 // The log has one line per ADMM iteration whose columns are the
 // iteration, objective, primal and dual residual, rho, worst violation and
 // time that the summary's histories record.
-TEST(AcceptanceLog, EveryIterationLineCarriesTheDocumentedFields) {
+TEST(SolveLog, EveryIterationLineCarriesTheDocumentedFields) {
   Problem problem = DetourProblem();
   Trajectory q = problem.StraightLine();
   std::ostringstream log;
@@ -81,7 +81,7 @@ TEST(AcceptanceLog, EveryIterationLineCarriesTheDocumentedFields) {
 }
 
 // The library prints nothing unless the caller gives a sink.
-TEST(AcceptanceLog, OffByDefault) {
+TEST(SolveLog, OffByDefault) {
   Problem problem = DetourProblem();
   Trajectory q = problem.StraightLine();
   SolverSummary summary;
@@ -99,7 +99,7 @@ TEST(AcceptanceLog, OffByDefault) {
 // Each phase of an iteration is timed (structure only: every phase that
 // ran has a positive time, and the phases, which do not overlap, fit in
 // the total); the factorisation count covers every accepted step.
-TEST(AcceptanceSummary, TimePerPhaseAndFactorisationCount) {
+TEST(SolveSummary, TimePerPhaseAndFactorisationCount) {
   Problem problem = DetourProblem();
   testing::AddInformation(&problem, {0, -1}, {8, 3});
   Trajectory q = problem.StraightLine();
@@ -126,7 +126,7 @@ TEST(AcceptanceSummary, TimePerPhaseAndFactorisationCount) {
 
 // The inexact q-step: max_inner_iterations bounds the accepted
 // Levenberg-Marquardt steps of every ADMM iteration, and changes the run.
-TEST(AcceptanceQStep, InnerIterationOptionBoundsEachQStep) {
+TEST(SolveQStep, InnerIterationOptionBoundsEachQStep) {
   std::vector<int> totals;
   for (const int inner : {1, 3}) {
     Problem problem = DetourProblem();
@@ -154,7 +154,7 @@ TEST(AcceptanceQStep, InnerIterationOptionBoundsEachQStep) {
 // The callback sees the current iterate: what it reports is the verifier's
 // measure of that trajectory and the histories' entry, and the trajectory
 // returned after a stop is the one it saw.
-TEST(AcceptanceCallback, SeesTheIterateAndItsVerifiedViolation) {
+TEST(SolveCallback, SeesTheIterateAndItsVerifiedViolation) {
   Problem problem = DetourProblem();
   Trajectory q = problem.StraightLine();
   SolverOptions options;
@@ -205,7 +205,7 @@ Problem FeasibleButNotOptimalStart() {
 // The pitfall: with every residual zero at a feasible start, only
 // the stationarity check keeps a q-step that has not finished from looking
 // converged.
-TEST(AcceptanceStopping, FeasibleStartIsNotTakenForASolution) {
+TEST(SolveStopping, FeasibleStartIsNotTakenForASolution) {
   Problem problem = FeasibleButNotOptimalStart();
   Trajectory q = problem.StraightLine();
   ASSERT_LE(Verify(problem, q).worst, 0.0);
@@ -224,7 +224,7 @@ TEST(AcceptanceStopping, FeasibleStartIsNotTakenForASolution) {
 // A warm start takes z, u and rho from the state: the first iteration runs
 // with the saved penalties (not rho_0), and the resumed solve differs from
 // one restarted from the same trajectory alone.
-TEST(AcceptanceWarmStart, StateSuppliesZUAndRho) {
+TEST(SolveWarmStart, StateSuppliesZUAndRho) {
   Problem problem = DetourProblem();
   Trajectory q = problem.StraightLine();
   SolverOptions first;
@@ -277,7 +277,7 @@ SolverOptions LooseAdmmTolerances(bool polish) {
 // without polishing, stopped at the same iteration, gives the iterate
 // before the polish (the runs are deterministic): from it the figures are
 // recomputed independently.
-TEST(AcceptancePolish, SummaryReportsWhatPolishingChanged) {
+TEST(SolvePolish, SummaryReportsWhatPolishingChanged) {
   Problem problem = DetourProblem();
   Trajectory polished = problem.StraightLine();
   SolverSummary with;
@@ -339,7 +339,7 @@ const ConstraintReport* Row(const SolverSummary& summary,
 
 // The constraints at fault are listed by name with their figures: the
 // verifier's violation and the detector's dual growth above its threshold.
-TEST(AcceptanceInfeasibility, CulpritIsListedWithItsFigures) {
+TEST(SolveInfeasibility, CulpritIsListedWithItsFigures) {
   Problem problem = UnreachableWaypoint();
   Trajectory q = problem.StraightLine();
   SolverOptions options;
@@ -365,7 +365,7 @@ TEST(AcceptanceInfeasibility, CulpritIsListedWithItsFigures) {
 }
 
 // The presolve path names the culprit with its figures too.
-TEST(AcceptanceInfeasibility, PresolveCulpritHasItsNoteAndViolation) {
+TEST(SolveInfeasibility, PresolveCulpritHasItsNoteAndViolation) {
   Problem problem = UnreachableWaypoint();
   Trajectory q = problem.StraightLine();
   SolverSummary summary;
@@ -383,7 +383,7 @@ TEST(AcceptanceInfeasibility, PresolveCulpritHasItsNoteAndViolation) {
 // Two agents 10 m apart with a closing speed of 0.6 m/step must meet
 // within 0.1 m in steps 5-8 (9.9 m > 4.8 m): reported by the detector too,
 // and its look-alike with a reachable window converges.
-TEST(AcceptanceInfeasibility, MeetingThatCannotBeMadeInTimeIsNamed) {
+TEST(SolveInfeasibility, MeetingThatCannotBeMadeInTimeIsNamed) {
   for (const double max_step : {0.3, 1.0}) {
     Problem problem(2, 20, max_step);
     problem.AddAgent(MakeAgent("a", {0, 0}, {0, 1}));
@@ -439,7 +439,7 @@ void ExpectPassedRound(bool segments) {
   EXPECT_LE(Verify(problem, q).worst, 1e-6) << Verify(problem, q).Table(1e-6);
 }
 
-TEST(AcceptanceTunnel, ZoneOnSegmentsCentredOnTheInitialPathIsPassedRound) {
+TEST(SolveTunnel, ZoneOnSegmentsCentredOnTheInitialPathIsPassedRound) {
   ExpectPassedRound(/*segments=*/true);
 }
 
@@ -447,13 +447,13 @@ TEST(AcceptanceTunnel, ZoneOnSegmentsCentredOnTheInitialPathIsPassedRound) {
 // line.  Without the initial repair this feasible problem ended INFEASIBLE
 // with the travel bound violated by 0.5 m (the halves of the path pushed
 // out through opposite faces); the repair routes the guess round the zone.
-TEST(AcceptanceTunnel, ZoneOnPositionsCentredOnTheInitialPathIsPassedRound) {
+TEST(SolveTunnel, ZoneOnPositionsCentredOnTheInitialPathIsPassedRound) {
   ExpectPassedRound(/*segments=*/false);
 }
 
 // Another kind made infeasible on purpose: a meeting within 0.2 m of two
 // agents that must keep 0.3 m apart.
-TEST(AcceptanceInfeasibility, MeetingCloserThanTheSeparationIsNamed) {
+TEST(SolveInfeasibility, MeetingCloserThanTheSeparationIsNamed) {
   Problem problem = DetourProblem();
   problem.AddSeparation("apart", 0.3);
   Trajectory q = problem.StraightLine();
@@ -510,7 +510,7 @@ Problem IndefiniteProblem(double curvature) {
 // CHOLMOD_NOT_POSDEF raises the damping until the factorisation succeeds:
 // the solve still makes progress (accepted steps, a lower objective), and
 // the retries show in the factorisation count.
-TEST(AcceptanceDamping, NotPositiveDefiniteRaisesTheDamping) {
+TEST(SolveDamping, NotPositiveDefiniteRaisesTheDamping) {
   Problem problem = IndefiniteProblem(0.5);
   Trajectory q = problem.StraightLine();
   SolverOptions options;
@@ -530,7 +530,7 @@ TEST(AcceptanceDamping, NotPositiveDefiniteRaisesTheDamping) {
 
 // The retries are bounded: with a curvature no damping can outweigh, each
 // q-step factorises exactly max_damping_retries + 1 times and gives up.
-TEST(AcceptanceDamping, RetriesAreBoundedByMaxDampingRetries) {
+TEST(SolveDamping, RetriesAreBoundedByMaxDampingRetries) {
   for (const int retries : {0, 3}) {
     Problem problem = IndefiniteProblem(1e14);
     Trajectory q = problem.StraightLine();
@@ -553,7 +553,7 @@ TEST(AcceptanceDamping, RetriesAreBoundedByMaxDampingRetries) {
 // stationary ended the solve CONVERGED after 1 iteration).  The curvature here
 // breaks AddCurvature's PSD contract, which is what makes every factorisation
 // fail.
-TEST(AcceptanceDamping, FailedFactorisationsAreNotStationarity) {
+TEST(SolveDamping, FailedFactorisationsAreNotStationarity) {
   Problem problem = IndefiniteProblem(1e14);
   Trajectory q = problem.StraightLine();
   const Trajectory start = q;
@@ -611,7 +611,7 @@ struct RecordThreads {
   }
 };
 
-TEST(AcceptanceThreads, ObjectiveAndJacobianGetTheThreads) {
+TEST(SolveThreads, ObjectiveAndJacobianGetTheThreads) {
   Problem problem(2, 300, 1.0);
   problem.AddAgent(MakeAgent("a", {0, 0}, {30, 0}));
   int max_threads = 0;
@@ -648,7 +648,7 @@ SolverSummary SolveDetourWithThreads(int threads, Trajectory* q) {
   return summary;
 }
 
-TEST(AcceptanceThreads, FullSolveIsBitIdenticalAcrossThreadsAndRuns) {
+TEST(SolveThreads, FullSolveIsBitIdenticalAcrossThreadsAndRuns) {
   Trajectory one, again, two, three;
   const SolverSummary s1 = SolveDetourWithThreads(1, &one);
   const SolverSummary s1b = SolveDetourWithThreads(1, &again);
@@ -671,7 +671,7 @@ TEST(AcceptanceThreads, FullSolveIsBitIdenticalAcrossThreadsAndRuns) {
 
 // Validate() names the field, the value and the rule for every option a
 // user can get wrong, not only a sample.
-TEST(AcceptanceOptions, EveryRuleNamesFieldValueAndRule) {
+TEST(SolveOptions, EveryRuleNamesFieldValueAndRule) {
   struct Case {
     const char* field;
     void (*set)(SolverOptions*);
@@ -726,7 +726,7 @@ TEST(AcceptanceOptions, EveryRuleNamesFieldValueAndRule) {
 
 // The defaults are the documented ones (the paper's tau; feasibility to
 // 1e-6 m; the log off).
-TEST(AcceptanceOptions, DefaultsAreTheDocumentedOnes) {
+TEST(SolveOptions, DefaultsAreTheDocumentedOnes) {
   const SolverOptions options;
   EXPECT_EQ(options.rho_tau, 1.4);
   EXPECT_EQ(options.rho_mu, 2.0);

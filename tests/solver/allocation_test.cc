@@ -81,7 +81,7 @@ long AllocationsOf(F f) {
   return allocations;
 }
 
-TEST(AcceptanceAllocation, AssemblyDoesNotAllocateOnOneThread) {
+TEST(Allocation, AssemblyDoesNotAllocateOnOneThread) {
   Fixture f(1);
   EXPECT_EQ(AllocationsOf([&] { f.Assemble(); }), 0);
 }
@@ -89,16 +89,17 @@ TEST(AcceptanceAllocation, AssemblyDoesNotAllocateOnOneThread) {
 // With two threads the assembly runs on the process's worker pool
 // (lib/common/worker_pool.h), whose threads start once: starting threads
 // per call would allocate on every Jacobian evaluation.
-TEST(AcceptanceAllocation, AssemblyDoesNotAllocateOnTwoThreads) {
+TEST(Allocation, AssemblyDoesNotAllocateOnTwoThreads) {
   Fixture f(2);
   EXPECT_EQ(AllocationsOf([&] { f.Assemble(); }), 0);
 }
 
 // CHOLMOD itself allocates inside every cholmod_factorize and
-// cholmod_solve2 call (8 and 2 blocks with Debian 12's; docs/algorithm.md),
-// which Vigil cannot avoid short of factorising a pre-permuted pattern.
-// What Vigil controls is that nothing grows: every call costs the same.
-TEST(AcceptanceAllocation, FactorizeAndSolveAllocateAFixedCountPerCall) {
+// cholmod_solve2 call (its own work blocks), which Vigil cannot avoid; it
+// already factorises a pre-permuted pattern, so no copy of the matrix is
+// made.  What Vigil controls is that nothing grows: every call costs the
+// same.
+TEST(Allocation, FactorizeAndSolveAllocateAFixedCountPerCall) {
   Fixture f(1);
   f.Assemble();
   f.FactorizeAndSolve();  // first call: workspace sized
@@ -112,7 +113,7 @@ TEST(AcceptanceAllocation, FactorizeAndSolveAllocateAFixedCountPerCall) {
 // Whole q-steps (Levenberg-Marquardt with trials and damping changes, the
 // duals changing between them as ADMM changes them) allocate nothing but
 // what CHOLMOD allocates per factorisation (measured above, in isolation).
-TEST(AcceptanceAllocation, QStepsAllocateOnlyInsideCholmod) {
+TEST(Allocation, QStepsAllocateOnlyInsideCholmod) {
   Fixture f(1);
   f.Assemble();
   const long per_factorization =
