@@ -21,6 +21,9 @@ template <class... F>
 struct Overloaded : F... {
   using F::operator()...;
 };
+// Clang before 17 does not deduce an aggregate's template arguments.
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
 
 // visitor(const Spec::Class&) for a built-in constraint c (c.spec() not
 // null).  The cast is exact: only Spec::Class's constructor (through
