@@ -7,6 +7,7 @@
 
 #include <set>
 
+#include "support/patrol_problem.h"
 #include "vigil/audit.h"
 #include "vigil/verifier.h"
 
@@ -14,21 +15,6 @@ namespace vigil {
 namespace {
 
 constexpr double kObserve = 1.0;
-
-// The shipped patrol scenario's layout: courier and guard 1.6 m apart (out
-// of observation range) past a protected vault.
-Problem Patrol(std::vector<ProtectedZone>* zones) {
-  Problem problem(2, 20, 1.0);
-  problem.AddAgent(
-      {"courier", Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 0), {}});
-  problem.AddAgent(
-      {"guard", Eigen::Vector2d(0, 1.6), Eigen::Vector2d(10, 1.6), {}});
-  const ConvexZone vault =
-      ConvexZone::Box(Eigen::Vector2d(4, -3), Eigen::Vector2d(6, -2));
-  problem.AddZone("vault", vault);
-  *zones = {{"vault", vault}};
-  return problem;
-}
 
 ObservationModel Model() {
   ObservationModel model;
@@ -41,7 +27,7 @@ class PatrolMethod : public ::testing::TestWithParam<SecureMethod> {};
 
 TEST_P(PatrolMethod, BecomesSecureAndFeasible) {
   std::vector<ProtectedZone> zones;
-  Problem problem = Patrol(&zones);
+  Problem problem = testing::PatrolProblem(&zones);
   const int constraints_before = problem.num_constraints();
   Trajectory q = problem.StraightLine();
   // Insecure as planned without meetings.
@@ -120,7 +106,7 @@ INSTANTIATE_TEST_SUITE_P(SecureSolve, PatrolMethod,
 // is added), and the reach sets it added name the gaps.
 TEST(SecureSolve, ReachAloneReportsAnImpossibleGap) {
   std::vector<ProtectedZone> zones;
-  Problem problem = Patrol(&zones);
+  Problem problem = testing::PatrolProblem(&zones);
   Trajectory q = problem.StraightLine();
   SecureSolveOptions options;
   options.method = SecureMethod::kReach;
@@ -139,7 +125,7 @@ TEST(SecureSolve, ReachAloneReportsAnImpossibleGap) {
 // "defined twice".
 TEST(SecureSolve, ReachSetNamesAvoidTakenNames) {
   std::vector<ProtectedZone> zones;
-  Problem problem = Patrol(&zones);
+  Problem problem = testing::PatrolProblem(&zones);
   problem.AddMeeting("secure/reach/courier/0-20", 0, 1, {0, 20}, 5.0);
   Trajectory q = problem.StraightLine();
   SecureSolveOptions options;
@@ -159,7 +145,7 @@ TEST(SecureSolve, ReachSetNamesAvoidTakenNames) {
 // construction in one solve.
 TEST(SecureSolve, ReachWithScheduledMeetingsIsSecureInOneSolve) {
   std::vector<ProtectedZone> zones;
-  Problem problem = Patrol(&zones);
+  Problem problem = testing::PatrolProblem(&zones);
   problem.AddMeeting("m6", 0, 1, {6, 6}, 0.8);
   problem.AddMeeting("m14", 0, 1, {14, 14}, 0.8);
   Trajectory q = problem.StraightLine();
@@ -180,7 +166,7 @@ TEST(SecureSolve, MeetingsRespectTheSeparation) {
   for (SecureMethod method : {SecureMethod::kMeetings, SecureMethod::kBoth}) {
     SCOPED_TRACE(ToString(method));
     std::vector<ProtectedZone> zones;
-    Problem problem = Patrol(&zones);
+    Problem problem = testing::PatrolProblem(&zones);
     problem.AddSeparation("separation", 0.95);
     Trajectory q = problem.StraightLine();
     SecureSolveOptions options;
@@ -201,7 +187,7 @@ TEST(SecureSolve, MeetingsRespectTheSeparation) {
 // and the report does not claim one.
 TEST(SecureSolve, NoAuditWhenTheSolveIsRefused) {
   std::vector<ProtectedZone> zones;
-  Problem problem = Patrol(&zones);
+  Problem problem = testing::PatrolProblem(&zones);
   Trajectory q = problem.StraightLine();
   SolverOptions solver;
   solver.max_memory_bytes = 1;  // refused before any work
@@ -226,7 +212,7 @@ TEST(SecureSolve, MethodNames) {
 
 TEST(SecureSolve, ZeroBudgetStopsAfterTheFirstAudit) {
   std::vector<ProtectedZone> zones;
-  Problem problem = Patrol(&zones);
+  Problem problem = testing::PatrolProblem(&zones);
   Trajectory q = problem.StraightLine();
   SecureSolveOptions secure;
   secure.budget = 0;
@@ -243,7 +229,7 @@ TEST(SecureSolve, ZeroBudgetStopsAfterTheFirstAudit) {
 
 TEST(SecureSolve, SecureFromTheStartAddsNothing) {
   std::vector<ProtectedZone> zones;
-  Problem problem = Patrol(&zones);
+  Problem problem = testing::PatrolProblem(&zones);
   Trajectory q = problem.StraightLine();
   ObservationModel wide = Model();
   wide.distance = 2.0;  // the lanes are 1.6 m apart: always observed
@@ -275,7 +261,7 @@ TEST(SecureSolve, StopsWhenNoMeetingCanHelp) {
 
 TEST(SecureSolve, InvalidOptionsAreRejected) {
   std::vector<ProtectedZone> zones;
-  Problem problem = Patrol(&zones);
+  Problem problem = testing::PatrolProblem(&zones);
   Trajectory q = problem.StraightLine();
   SecureSolveSummary summary;
   for (auto edit :
@@ -300,7 +286,7 @@ TEST(SecureSolve, InvalidOptionsAreRejected) {
 // (reach) reach-set constraints had been added to the problem.
 TEST(SecureSolve, InvalidObservationModelIsRejectedBeforeSolving) {
   std::vector<ProtectedZone> zones;
-  const Problem patrol = Patrol(&zones);
+  const Problem patrol = testing::PatrolProblem(&zones);
   const Trajectory start = patrol.StraightLine();
   ObservationModel zero = Model(), nan = Model();
   zero.distance = 0.0;
@@ -316,7 +302,7 @@ TEST(SecureSolve, InvalidObservationModelIsRejectedBeforeSolving) {
        {Case{zero, zones}, Case{nan, zones}, Case{Model(), flat}}) {
     for (SecureMethod method : {SecureMethod::kReach, SecureMethod::kBoth}) {
       std::vector<ProtectedZone> unused;
-      Problem problem = Patrol(&unused);
+      Problem problem = testing::PatrolProblem(&unused);
       Trajectory q = start;
       SecureSolveOptions secure;
       secure.method = method;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "support/patrol_problem.h"
 #include "vigil/reach_set_constraint.h"
 #include "vigil/scenario.h"
 #include "vigil/solver.h"
@@ -160,24 +161,12 @@ TEST(SolverLifecycle, TheStateAndLayoutDescribeTheProblem) {
   EXPECT_EQ(state.rho.size(), static_cast<size_t>(s.problem.num_constraints()));
 }
 
-Problem Lanes(std::vector<ProtectedZone>* zones) {
-  Problem problem(2, 20, 1.0);
-  problem.AddAgent({"a", Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 0), {}});
-  problem.AddAgent(
-      {"b", Eigen::Vector2d(0, 1.6), Eigen::Vector2d(10, 1.6), {}});
-  const ConvexZone vault =
-      ConvexZone::Box(Eigen::Vector2d(4, -3), Eigen::Vector2d(6, -2));
-  problem.AddZone("vault", vault);
-  *zones = {{"vault", vault}};
-  return problem;
-}
-
 // Appended constraints get fresh rows (z = P(D(q)), 0 for a union's row,
 // u = 0, the starting penalty); the others keep theirs, and the next solve
 // resumes from the duals.
 TEST(SolverLifecycle, AppendConstraintsExtendsTheState) {
   std::vector<ProtectedZone> zones;
-  Problem problem = Lanes(&zones);
+  Problem problem = testing::PatrolProblem(&zones);
   Solver solver;
   ASSERT_EQ(solver.Setup(SolverOptions{}, &problem), "");
   Trajectory q = problem.StraightLine();
@@ -220,7 +209,7 @@ TEST(SolverLifecycle, AppendConstraintsExtendsTheState) {
 
 TEST(SolverLifecycle, AStateOfAnotherLayoutIsNotExtended) {
   std::vector<ProtectedZone> zones;
-  Problem problem = Lanes(&zones);
+  Problem problem = testing::PatrolProblem(&zones);
   Solver solver;
   ASSERT_EQ(solver.Setup(SolverOptions{}, &problem), "");
   SolverState state;
