@@ -194,7 +194,9 @@ def solve(problem, vigil, work, plans, references, args):
         row["verified"] = vrc == 0
         row["violation"] = (p.get("violations") or {}).get("worst")
     else:
-        row["stderr"] = err.strip()[-500:]
+        # Paths relative to the checkout, so that rows do not depend on
+        # where it lies.
+        row["stderr"] = err.strip().replace(REPO + os.sep, "")[-500:]
         if rc == EXIT_BAD_SCENARIO and problem["expect"] == "infeasible":
             # Refused at load (e.g. goals closer than the separation): the
             # error message names the field at fault.
