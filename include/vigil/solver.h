@@ -422,15 +422,22 @@ class Solver {
   bool is_setup() const;
 
  private:
+  friend void Solve(const SolverOptions& options, Problem* problem,
+                    Trajectory* trajectory, SolverSummary* summary,
+                    SolverState* state);
+  // Setup's validation and bookkeeping only (the one-shot Solve below).
+  std::string Adopt(const SolverOptions& options, Problem* problem);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
 // Solves `problem` from the initial guess in *trajectory and writes the
-// result there: Solver::Setup, WarmStart(*trajectory, *state) when `state`
-// is not null and not empty, and Solve; on return *state (when not null)
-// holds the final state.  The problem is non-const because constraints
-// may append terms (Constraint::UpdateTerms).
+// result there: a Solver set up for `options` and `problem` (the solve
+// builds the structure and analysis once), WarmStart(*trajectory, *state)
+// when `state` is not null and not empty, and Solve; on return *state
+// (when not null) holds the final state.  The problem is non-const because
+// constraints may append terms (Constraint::UpdateTerms).
 void Solve(const SolverOptions& options, Problem* problem,
            Trajectory* trajectory, SolverSummary* summary,
            SolverState* state = nullptr);

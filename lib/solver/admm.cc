@@ -24,8 +24,6 @@ SolverOptions InnerOptions(const SolverOptions& options) {
   SolverOptions inner = options;
   if (options.method == SolverMethod::kAugmentedLagrangian) {
     inner.proximal_weight = 0.0;
-    if (const char* e = std::getenv("VIGIL_AL_PROX"))
-      inner.proximal_weight = std::atof(e);
   }
   return inner;
 }

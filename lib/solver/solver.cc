@@ -153,7 +153,9 @@ struct Solver::Impl {
 Solver::Solver() : impl_(std::make_unique<Impl>()) {}
 Solver::~Solver() = default;
 
-std::string Solver::Setup(const SolverOptions& options, Problem* problem) {
+// Setup without its structure and analysis, which the first solve then
+// does itself.
+std::string Solver::Adopt(const SolverOptions& options, Problem* problem) {
   impl_ = std::make_unique<Impl>();
   if (problem == nullptr) return "Setup: the problem is null";
   if (std::string error = options.Validate(); !error.empty()) {
@@ -162,6 +164,13 @@ std::string Solver::Setup(const SolverOptions& options, Problem* problem) {
   impl_->options = options;
   impl_->problem = problem;
   impl_->AppendedFrom();
+  return "";
+}
+
+std::string Solver::Setup(const SolverOptions& options, Problem* problem) {
+  if (std::string error = Adopt(options, problem); !error.empty()) {
+    return error;
+  }
   // A problem over the memory limit is refused by its first solve, before
   // anything is allocated for it.
   SolverSummary refused;
@@ -268,8 +277,10 @@ void Solver::Solve(Trajectory* trajectory, SolverSummary* summary) {
 
 void Solve(const SolverOptions& options, Problem* problem,
            Trajectory* trajectory, SolverSummary* summary, SolverState* state) {
+  // One solve: its own structure and analysis are all it needs, so the
+  // set-up's (built, then rebuilt by the solve) would be done twice.
   Solver solver;
-  if (std::string error = solver.Setup(options, problem); !error.empty()) {
+  if (std::string error = solver.Adopt(options, problem); !error.empty()) {
     *summary = SolverSummary();
     summary->status = SolverStatus::kInvalidInput;
     summary->message = error;
