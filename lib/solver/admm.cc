@@ -11,6 +11,7 @@
 #include "solver/penalty.h"
 #include "solver/polish.h"
 #include "solver/structure_builder.h"
+#include "verify/verify_unless_stopped.h"
 
 namespace vigil::internal {
 namespace {
@@ -203,7 +204,15 @@ void Admm::BuildStructure() {
   // a solver's later solves start on the pattern it analysed: the symbolic
   // factorisation is then still valid.
   normal_ = std::move(normal);
-  if (cache_.Analyze(*normal_)) ++times_.num_analyses;
+  // CHOLMOD's analysis cannot be interrupted: it is refused when it would
+  // end past the limit (the q-step then stops before using it).
+  if (!cache_.Matches(*normal_) &&
+      !stop_.WouldOverrun(cholesky_.PredictedAnalysisSeconds(
+                              static_cast<double>(normal_->num_nonzeros())),
+                          "the symbolic analysis") &&
+      cache_.Analyze(*normal_)) {
+    ++times_.num_analyses;
+  }
   q_step_.Bind(jacobian_.get(), rows_.get(), normal_.get(), &cholesky_);
 }
 
@@ -220,6 +229,7 @@ void Admm::RefreshTerms() {
     old_end.push_back(rows_->row_end(c));
   }
   const bool had_structure = static_cast<bool>(jacobian_);
+  if (!had_structure) stop_.set_phase(SolvePhase::kStructure);
   BuildStructure();
   if (!had_structure) return;
   const std::vector<double> w = AdmmValuesAt(q_);
@@ -269,6 +279,7 @@ void Admm::UpdateDuals() {
 
 void Admm::Run() {
   summary_ = SolverSummary();
+  stop_.set_phase(SolvePhase::kSetUp);
   std::optional<ScopedTimer> setup(std::in_place, &times_.setup);
   if (std::string error = options_.Validate(); !error.empty()) {
     summary_.status = SolverStatus::kInvalidInput;
@@ -292,8 +303,11 @@ void Admm::Run() {
     }
   }
   if (options_.route_around_zones && (state_ == nullptr || state_->empty())) {
-    summary_.initial_detours = RouteAroundZones(problem_, &q_);
+    stop_.set_phase(SolvePhase::kInitialRepair);
+    summary_.initial_detours = RouteAroundZones(problem_, &q_, &stop_);
+    stop_.set_phase(SolvePhase::kSetUp);
   }
+  if (StoppedDuringSetUp()) return;
   if (options_.presolve) {
     ScopedTimer timer(&times_.presolve);
     reachability_ = Reachability(problem_, options_.feasibility_tolerance);
@@ -305,28 +319,31 @@ void Admm::Run() {
       reachability_.RestrictSegments(&problem_);
     }
   }
+  stop_.set_phase(SolvePhase::kTerms);
+  if (StoppedDuringSetUp()) return;
   RefreshTerms();
+  stop_.set_phase(SolvePhase::kStart);
+  if (StoppedDuringSetUp()) return;
   if (options_.method == SolverMethod::kAugmentedLagrangian) {
     StartSafeguarded();
+    if (StoppedDuringSetUp()) return;
   }
   InitializeDuals();
+  duals_ready_ = true;
+  if (StoppedDuringSetUp()) return;
   last_finite_ = q_;
   const auto objective_start = std::chrono::steady_clock::now();
   summary_.initial_objective = ObjectiveAt(problem_, q_, options_);
   objective_seconds_ = std::chrono::duration<double>(
                            std::chrono::steady_clock::now() - objective_start)
                            .count();
-  double start_violation = 0.0;
-  {
-    ScopedTimer timer(&times_.verifier);
-    start_violation = Verify(problem_, q_).worst;
-  }
-  guard_.Start(q_, summary_.initial_objective, start_violation, LengthScale());
+  // Verified once, so that the stop condition knows from the first
+  // iteration on how long ending takes, and a stop before it ends at once.
+  VerifyIterate();
+  verified_objective_ = summary_.initial_objective;
+  guard_.Start(q_, summary_.initial_objective, report_.worst, LengthScale());
   if (resume_ && !RestoreCarry(state_->carry)) UseDualsOnly();
   if (!Presolve()) return;
-  // Under a time limit the start is verified once, so that the stop
-  // condition knows from the first iteration on how long ending takes.
-  if (std::isfinite(options_.time_limit_seconds)) VerifyIterate();
   if (layout_.num_variables() == 0) {
     VerifyIterate();
     Finish(report_.worst <= options_.feasibility_tolerance
@@ -340,6 +357,7 @@ void Admm::Run() {
                      "          violation    inner  time(s)\n";
   }
   setup.reset();
+  stop_.set_phase(SolvePhase::kIterations);
   const bool safeguarded =
       options_.method == SolverMethod::kAugmentedLagrangian;
   for (int k = first_iteration_ + 1;
@@ -420,7 +438,10 @@ Admm::Next Admm::Iterate(int k) {
                        q_step_.current().admm_values, layout_.num_variables(),
                        z_, z_prev_, u_, rho_, options_);
   }
-  VerifyIterate();
+  if (!VerifyIterateUnlessStopped()) {
+    FinishStopped();
+    return Next::kStop;
+  }
   if (report_.worst <= options_.feasibility_tolerance) polish_failed_ = false;
   RecordIteration(k);
   if (Diverged(k)) return Next::kStop;
@@ -453,15 +474,43 @@ QStepResult Admm::RunQStep(const QStepLimits* limits) {
 // Verifies q_ into report_.  Ending the solve takes one more verification
 // and objective evaluation: the stop condition keeps their measured time
 // back from the limit.
-void Admm::VerifyIterate() {
+void Admm::VerifyIterate() { VerifyIterateUntil({}); }
+
+// VerifyIterate unless `stopped` cuts it short: false, report_ unchanged.
+bool Admm::VerifyIterateUntil(const std::function<bool()>& stopped) {
   const double before = times_.verifier;
+  std::optional<VerificationReport> report;
   {
     ScopedTimer timer(&times_.verifier);
-    report_ = Verify(problem_, q_);
+    report = VerifyUnlessStopped(problem_, q_, stopped);
   }
+  if (!report) return false;
+  report_ = std::move(*report);
   verified_ = q_.data();
   verified_objective_ = std::numeric_limits<double>::quiet_NaN();
   stop_.set_reserve(times_.verifier - before + objective_seconds_);
+  return true;
+}
+
+// Without an iterate verified before (new terms clear it), the
+// verification runs to its end.
+bool Admm::VerifyIterateUnlessStopped() {
+  if (verified_.size() != q_.data().size()) {
+    VerifyIterate();
+    return true;
+  }
+  if (VerifyIterateUntil(StopPredicate(&stop_))) return true;
+  q_.data() = verified_;
+  return false;
+}
+
+// Before the duals exist the plan is the start as far as it was repaired,
+// and the start's objective is the one Finish evaluates.
+bool Admm::StoppedDuringSetUp() {
+  if (stop_.Check() == StopReason::kNone) return false;
+  FinishStopped();
+  summary_.initial_objective = summary_.final_objective;
+  return true;
 }
 
 // The infeasibility detector's verdict on this iteration's duals, when the
@@ -681,10 +730,11 @@ void Admm::Finish(SolverStatus status, const std::string& message) {
   summary_.final_dual_residual = residuals_.dual();
   summary_.num_variables = layout_.num_variables();
   summary_.num_constraints = num_constraints_;
-  summary_.num_constraint_rows = constraint_rows();
-  summary_.num_terms = jacobian_->num_terms();
-  summary_.jacobian_nonzeros = jacobian_->num_nonzeros();
-  summary_.normal_nonzeros = normal_->num_nonzeros();
+  // A stop during the set-up may come before the structure.
+  summary_.num_constraint_rows = rows_ ? constraint_rows() : 0;
+  summary_.num_terms = jacobian_ ? jacobian_->num_terms() : 0;
+  summary_.jacobian_nonzeros = jacobian_ ? jacobian_->num_nonzeros() : 0;
+  summary_.normal_nonzeros = normal_ ? normal_->num_nonzeros() : 0;
   summary_.constraints.clear();
   for (int c = 0; c < num_constraints_; ++c) {
     const Constraint& constraint = problem_.constraint(c);
@@ -695,7 +745,7 @@ void Admm::Finish(SolverStatus status, const std::string& message) {
     if (c < static_cast<int>(detector_.growth().size())) {
       row.dual_growth = detector_.growth()[c];
     }
-    row.rho = rho_[c];
+    if (c < static_cast<int>(rho_.size())) row.rho = rho_[c];
     if (c < static_cast<int>(residuals_.constraints().size())) {
       row.primal_residual = residuals_.constraints()[c].primal;
     }
@@ -719,7 +769,8 @@ void Admm::Finish(SolverStatus status, const std::string& message) {
       }
     }
   }
-  if (state_ != nullptr) SaveState(state_);
+  // Before the duals, the caller's state still describes the solve.
+  if (state_ != nullptr && duals_ready_) SaveState(state_);
 }
 
 void Admm::RecordPhaseTimes() {

@@ -3,6 +3,7 @@
 #define VIGIL_SOLVER_ADMM_H_
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -74,6 +75,12 @@ class Admm {
   // The q-step under its clock; limits null: the options' own.
   QStepResult RunQStep(const QStepLimits* limits = nullptr);
   void VerifyIterate();
+  bool VerifyIterateUntil(const std::function<bool()>& stopped);
+  // As VerifyIterate, unless a stop cuts it short: then q_ returns to the
+  // iterate verified last, so that ending needs no verification; false.
+  bool VerifyIterateUnlessStopped();
+  // A stop seen during the set-up ends the solve with the start as it is.
+  bool StoppedDuringSetUp();
   bool DualsGrowInfeasibly();
   void FinishStopped();
   bool TryPolish();
@@ -138,6 +145,7 @@ class Admm {
   bool resume_ = false;      // the state carries more than duals
   std::vector<int> appended_from_;
   bool finished_ = false;
+  bool duals_ready_ = false;    // z, u and rho describe the structure
   double starting_rho_ = 0.0;   // computed once, at the first call
   bool polish_failed_ = false;  // and infeasible since
   IterateGuard guard_;

@@ -92,7 +92,10 @@ Admm::Next Admm::IterateSafeguarded(int k) {
                        q_step_.current().admm_values, layout_.num_variables(),
                        z_, z_prev_, u_, rho_, scaled_tolerances_);
   }
-  VerifyIterate();
+  if (!VerifyIterateUnlessStopped()) {
+    FinishStopped();
+    return Next::kStop;
+  }
   RecordIteration(k);
   if (Diverged(k)) return Next::kStop;
   if (CheckSafeguardedConvergence(step) == Next::kStop) return Next::kStop;

@@ -9,6 +9,7 @@
 #include "common/shortest_paths.h"
 #include "constraints/builtin_kind.h"
 #include "constraints/segment_zone_clip.h"
+#include "solver/stop_condition.h"
 #include "vigil/constraints.h"
 
 namespace vigil::internal {
@@ -189,9 +190,14 @@ std::vector<Box> KeepInBoxes(const Problem& problem) {
   return boxes;
 }
 
+bool Stopped(StopCondition* stop) {
+  return stop != nullptr && stop->Check() != StopReason::kNone;
+}
+
 }  // namespace
 
-int RouteAroundZones(const Problem& problem, Trajectory* q) {
+int RouteAroundZones(const Problem& problem, Trajectory* q,
+                     StopCondition* stop) {
   if (problem.dimension() != 2) return 0;
   const std::vector<Box> bounds = KeepInBoxes(problem);
   std::vector<ConvexZone> zones;
@@ -207,6 +213,7 @@ int RouteAroundZones(const Problem& problem, Trajectory* q) {
     for (const ConvexZone& zone : zones) {
       const ZoneRouter router(problem, zone, bounds);
       for (int agent = 0; agent < problem.num_agents(); ++agent) {
+        if (Stopped(stop)) return total + rerouted;
         rerouted += router.RouteAgent(agent, q);
       }
     }

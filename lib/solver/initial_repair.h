@@ -13,6 +13,8 @@
 
 namespace vigil::internal {
 
+class StopCondition;
+
 // For every 2-D zone constraint and agent, each maximal run of segments
 // q_a..q_b that meets the zone (grown by its margin) is replaced by the
 // shortest path from q_a to q_b round the zone, through its vertices grown
@@ -23,7 +25,12 @@ namespace vigil::internal {
 // (a fixed start or goal) or that have no path inside the bounds are left.
 // A few passes handle detours that enter another zone.  3-D problems are
 // left unchanged.  Returns the number of runs rerouted.
-int RouteAroundZones(const Problem& problem, Trajectory* q);
+//
+// `stop` (may be null) is checked before each zone and agent: once it
+// stops, the repair returns with the runs rerouted so far (each rerouted
+// whole, so q stays a complete plan).
+int RouteAroundZones(const Problem& problem, Trajectory* q,
+                     StopCondition* stop = nullptr);
 
 }  // namespace vigil::internal
 

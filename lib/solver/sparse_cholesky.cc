@@ -134,6 +134,28 @@ int SparseCholesky::size() const {
 bool SparseCholesky::Analyze(int n, const int* col_ptr, const int* row_index,
                              Ordering ordering,
                              const std::vector<int>& permutation) {
+  const auto start = std::chrono::steady_clock::now();
+  if (!AnalyzeUntimed(n, col_ptr, row_index, ordering, permutation)) {
+    return false;
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
+  if (seconds > 0.0) {
+    nonzeros_per_second_ = std::max(nonzeros_per_second_, col_ptr[n] / seconds);
+  }
+  return true;
+}
+
+double SparseCholesky::PredictedAnalysisSeconds(double nonzeros) const {
+  const double rate = nonzeros_per_second_ > 0.0 ? nonzeros_per_second_
+                                                 : kAssumedNonzerosPerSecond;
+  return nonzeros / rate;
+}
+
+bool SparseCholesky::AnalyzeUntimed(int n, const int* col_ptr,
+                                    const int* row_index, Ordering ordering,
+                                    const std::vector<int>& permutation) {
   Impl& m = *impl_;
   m.Release();
   figures_ = FactorFigures();

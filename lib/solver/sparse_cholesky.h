@@ -64,9 +64,16 @@ class SparseCholesky {
   // refusing work on it refuses only what cannot fit.
   double PredictedFactorSeconds() const;
   static constexpr double kAssumedFlopsPerSecond = 2e10;
+  // Seconds an Analyze() of a pattern with `nonzeros` entries should take:
+  // at the fastest rate (entries per second) measured so far, or at
+  // kAssumedNonzerosPerSecond before any; optimistic, as above.
+  double PredictedAnalysisSeconds(double nonzeros) const;
+  static constexpr double kAssumedNonzerosPerSecond = 1e8;
 
  private:
   struct Impl;
+  bool AnalyzeUntimed(int n, const int* col_ptr, const int* row_index,
+                      Ordering ordering, const std::vector<int>& permutation);
   bool AnalyzeWithMethods(const std::vector<int>* permutation);
   bool KeepFewestFlops(const std::vector<int>& permutation);
   bool AnalyzePermuted();
@@ -75,7 +82,8 @@ class SparseCholesky {
   std::unique_ptr<Impl> impl_;
   std::string last_error_;
   FactorFigures figures_;
-  double flops_per_second_ = 0.0;  // the fastest measured, 0 before any
+  double flops_per_second_ = 0.0;     // the fastest measured, 0 before any
+  double nonzeros_per_second_ = 0.0;  // of Analyze(), likewise
 };
 
 }  // namespace vigil::internal

@@ -6,6 +6,7 @@
 #include "constraints/builtin_kind.h"
 #include "verify/measure_context.h"
 #include "verify/measures.h"
+#include "verify/verify_unless_stopped.h"
 #include "vigil/verifier.h"
 
 namespace vigil {
@@ -42,35 +43,52 @@ ConstraintViolation MeasureConstraint(const MeasureContext& ctx,
                               }});
 }
 
+// The worst row; a NaN violation (overflow in extreme but finite data)
+// reads as violated.
+void Summarize(VerificationReport* report) {
+  for (ConstraintViolation& row : report->constraints) {
+    if (std::isnan(row.violation)) {
+      row.violation = std::numeric_limits<double>::infinity();
+    }
+    if (row.violation > report->worst) {
+      report->worst = row.violation;
+      report->worst_name = row.name;
+    }
+  }
+}
+
 }  // namespace
 
-VerificationReport Verify(const Problem& problem, const Trajectory& q) {
+namespace internal {
+
+std::optional<VerificationReport> VerifyUnlessStopped(
+    const Problem& problem, const Trajectory& q,
+    const std::function<bool()>& stopped) {
   const MeasureContext ctx(problem, q);
   VerificationReport report;
   for (int a = 0; a < problem.num_agents(); ++a) {
-    report.constraints.push_back(internal::MeasureStart(ctx, a));
+    if (stopped && a % kRowsPerStopCheck == 0 && stopped()) return std::nullopt;
+    report.constraints.push_back(MeasureStart(ctx, a));
     if (problem.agent(a).goal) {
-      report.constraints.push_back(internal::MeasureGoal(ctx, a));
+      report.constraints.push_back(MeasureGoal(ctx, a));
     }
   }
   for (int i = 0; i < problem.num_constraints(); ++i) {
+    if (stopped && stopped()) return std::nullopt;
     const Constraint& c = problem.constraint(i);
     ConstraintViolation row = MeasureConstraint(ctx, c);
     row.name = c.name();
     row.type = c.type();
     report.constraints.push_back(std::move(row));
   }
-  for (ConstraintViolation& row : report.constraints) {
-    // Overflow in extreme but finite data must read as violated, not NaN.
-    if (std::isnan(row.violation)) {
-      row.violation = std::numeric_limits<double>::infinity();
-    }
-    if (row.violation > report.worst) {
-      report.worst = row.violation;
-      report.worst_name = row.name;
-    }
-  }
+  Summarize(&report);
   return report;
+}
+
+}  // namespace internal
+
+VerificationReport Verify(const Problem& problem, const Trajectory& q) {
+  return *internal::VerifyUnlessStopped(problem, q, {});
 }
 
 }  // namespace vigil

@@ -14,6 +14,7 @@ vigil_add_test(solver_outer_test outer_invariance_test.cc
 vigil_add_test(solver_paper_test paper_experiments_test.cc)
 vigil_add_test(solver_scaling_test scaling_test.cc)
 vigil_add_test(solver_quality_test quality_guard_test.cc)
-vigil_add_test(solver_stop_test stop_condition_test.cc phase_times_test.cc)
+vigil_add_test(solver_stop_test stop_condition_test.cc stop_phases_test.cc
+               phase_times_test.cc)
 vigil_add_test(sparse_cholesky_test sparse_cholesky_test.cc)
 target_link_libraries(sparse_cholesky_test PRIVATE CHOLMOD::CHOLMOD)

@@ -13,12 +13,14 @@
 #include "solver/q_step.h"
 #include "solver/sparse_cholesky.h"
 #include "solver_test_problems.h"
+#include "stop_plan_checks.h"
 
 namespace vigil {
 namespace {
 
 using internal::StopCondition;
 using internal::StopReason;
+using testing::ExpectCompletePlan;
 
 constexpr double kNoLimit = std::numeric_limits<double>::infinity();
 
@@ -119,21 +121,6 @@ Problem DetourProblem(std::atomic<bool>* flag, int flag_at,
   return problem;
 }
 
-// The returned plan is complete: finite, the problem's shape and fixed
-// positions, and the summary's violation is the verifier's on it.
-void ExpectCompletePlan(const Problem& problem, const Trajectory& q,
-                        const SolverSummary& summary) {
-  ASSERT_TRUE(q.SameShape(problem.NewTrajectory()));
-  EXPECT_TRUE(internal::AllFinite(q.data()));
-  EXPECT_TRUE(summary.IsSolutionUsable());
-  EXPECT_EQ(summary.worst_violation, Verify(problem, q).worst);
-  EXPECT_EQ(summary.constraints.size(),
-            static_cast<size_t>(problem.num_constraints()));
-  Trajectory fixed = q;
-  problem.ApplyFixedPositions(&fixed);
-  EXPECT_EQ(fixed.data(), q.data());
-}
-
 // A flag set before the solve: the first q-step ends before its first
 // factorisation, with the start as the plan.
 TEST(StopFlag, SetBeforeTheSolveEndsBeforeAnyTrial) {
@@ -166,14 +153,19 @@ TEST(StopFlag, RaisedDuringAQStepEndsItAtTheNextCheck) {
     Problem problem = DetourProblem(&flag, flag_at, &energy);
     Trajectory q = problem.StraightLine();
     SolverOptions options;
+    options.route_around_zones = false;  // the start is then the guess
     options.stop_flag = &flag;
     options.max_inner_iterations = 50;
+    const Trajectory start = q;
     SolverSummary summary;
     Solve(options, &problem, &q, &summary);
     ASSERT_TRUE(flag) << flag_at;
     EXPECT_EQ(summary.status, SolverStatus::kUserStop) << flag_at;
-    EXPECT_EQ(energy->after_flag(), 1) << flag_at;  // Finish's objective
-    EXPECT_EQ(energy->evaluations(), flag_at + 1) << flag_at;
+    // Finish's objective, unless the plan is still the start, whose
+    // objective the set-up evaluated.
+    const int final_objective = q.data() == start.data() ? 0 : 1;
+    EXPECT_EQ(energy->after_flag(), final_objective) << flag_at;
+    EXPECT_EQ(energy->evaluations(), flag_at + final_objective) << flag_at;
     ExpectCompletePlan(problem, q, summary);
   }
 }
@@ -228,6 +220,27 @@ TEST(SparseCholeskyFigures, AnalysisPredictsFlopsAndFill) {
   ASSERT_TRUE(natural.Analyze(n, col_ptr.data(), rows.data(),
                               internal::Ordering::kNatural));
   EXPECT_EQ(natural.figures().factor_nonzeros, 2 * n - 1);  // no fill
+}
+
+// The analysis' own estimate, checked before an analysis starts: the
+// assumed rate until one was timed, then the measured one, proportional to
+// the pattern's entries either way.
+TEST(SparseCholeskyFigures, PredictsTheAnalysisFromItsEntries) {
+  constexpr int n = 200;
+  std::vector<int> col_ptr{0}, rows;
+  for (int j = 0; j < n; ++j) {
+    if (j > 0) rows.push_back(j - 1);
+    rows.push_back(j);
+    col_ptr.push_back(static_cast<int>(rows.size()));
+  }
+  internal::SparseCholesky cholesky;
+  EXPECT_EQ(cholesky.PredictedAnalysisSeconds(1e8),
+            1e8 / internal::SparseCholesky::kAssumedNonzerosPerSecond);
+  ASSERT_TRUE(cholesky.Analyze(n, col_ptr.data(), rows.data()));
+  const double one = cholesky.PredictedAnalysisSeconds(rows.size());
+  EXPECT_GT(one, 0.0);
+  EXPECT_DOUBLE_EQ(cholesky.PredictedAnalysisSeconds(2.0 * rows.size()),
+                   2.0 * one);
 }
 
 // The upper triangle of the 5-point Laplacian (+ shift) of a k x k grid.
