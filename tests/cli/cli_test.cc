@@ -208,6 +208,47 @@ meetings:
   - {name: m, agents: [a, b], window: [6, 10], distance: 0.3}
 )";
 
+// A box across both straight lines: the set-up has a repair to do.
+constexpr char kThroughABox[] = R"(format: vigil-scenario/1
+name: box
+dimension: 2
+horizon: 20
+max_step: 0.8
+agents:
+  - {name: a, start: [0, 0], goal: [10, 0]}
+  - {name: b, start: [0, 0.5], goal: [10, 0.5]}
+obstacles:
+  - {name: box, box: {min: [4, -1], max: [6, 1.5]}}
+bounds: {min: [-1, -4], max: [11, 5]}
+)";
+
+// A limit spent before the solve starts (it counts from the command's
+// start) stops the solve at its first check: exit 1, a complete plan of
+// the start with status time_limit, which `vigil verify` reads.
+TEST_F(Cli, TimeLimitSpentBeforeTheSolveStillWritesThePlan) {
+  const auto scenario = Write("box.yaml", kThroughABox);
+  const std::string plan = Path("p.json").string();
+  ASSERT_EQ(
+      Run({"solve", scenario.string(), "-o", plan, "--time-limit", "1e-9"}), 1)
+      << err_;
+  const auto json = ReadJson(plan);
+  EXPECT_EQ(json["status"], ToString(SolverStatus::kTimeLimit));
+  EXPECT_EQ(json["iterations"], 0);
+  ASSERT_EQ(json["agents"].size(), 2u);
+  for (const auto& agent : json["agents"]) {
+    ASSERT_EQ(agent["positions"].size(), 21u);
+    for (const auto& p : agent["positions"]) {
+      ASSERT_EQ(p.size(), 2u);
+      EXPECT_TRUE(p[0].is_number() && p[1].is_number());
+    }
+  }
+  EXPECT_EQ(json["agents"][0]["positions"][20],
+            nlohmann::json::array({10.0, 0.0}));
+  // The straight line through the box: the verifier says violated (2),
+  // not unreadable.
+  EXPECT_EQ(Run({"verify", scenario.string(), plan}), 2) << out_ << err_;
+}
+
 // --method overrides the scenario's solver.method: the solve equals the
 // one of a scenario that sets that method itself.
 TEST_F(Cli, MethodOverridesTheScenario) {

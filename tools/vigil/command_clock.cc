@@ -23,6 +23,10 @@ void CommandClock::Mark(std::string phase) {
   last_cpu_ = cpu;
 }
 
+double CommandClock::elapsed_seconds() const {
+  return std::chrono::duration<double>(Clock::now() - start_).count();
+}
+
 std::string CommandClock::Report() const {
   std::string out;
   double wall = 0.0, cpu = 0.0;

@@ -13,13 +13,16 @@ namespace vigil::cli {
 
 class CommandClock {
  public:
-  CommandClock() : last_(Clock::now()), last_cpu_(std::clock()) {}
+  CommandClock()
+      : start_(Clock::now()), last_(start_), last_cpu_(std::clock()) {}
   // Charges the wall and process CPU time since the previous mark (or the
   // clock's start) to `phase`.
   void Mark(std::string phase);
   // "load 3.10 s (CPU 1.20 s), ..., total 12.3 s (CPU 5.1 s)": on a
   // loaded machine the wall times mostly measure waiting.
   std::string Report() const;
+  // Wall seconds since the clock's start.
+  double elapsed_seconds() const;
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -27,7 +30,7 @@ class CommandClock {
     std::string name;
     double wall, cpu;
   };
-  Clock::time_point last_;
+  Clock::time_point start_, last_;
   std::clock_t last_cpu_;
   std::vector<Phase> phases_;
 };

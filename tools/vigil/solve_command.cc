@@ -1,6 +1,8 @@
 // `vigil solve SCENARIO -o PLAN`: plan trajectories and write the results.
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <iostream>
 #include <limits>
@@ -76,6 +78,14 @@ Trajectory InitialTrajectory(const SolveArgs& args, Scenario* scenario,
               << ")\n";
   }
   return q;
+}
+
+// The time limit counts from the command's start: the solve gets what the
+// loading left of it (a positive remainder, so that a limit already spent
+// stops the solve at its first check, with the start as the plan).
+double SolveTimeLimit(double limit, double elapsed) {
+  if (!std::isfinite(limit)) return limit;
+  return std::max(limit - elapsed, std::numeric_limits<double>::min());
 }
 
 // Plain solve; the plan carries the audit when the scenario has an
@@ -192,6 +202,8 @@ int RunSolve(const SolveArgs& args) {
   SolverState state;
   Trajectory q = InitialTrajectory(args, &scenario, &state);
   clock.Mark("start");
+  options.time_limit_seconds =
+      SolveTimeLimit(options.time_limit_seconds, clock.elapsed_seconds());
   const StopOnSignal stop;
   options.stop_flag = stop.flag();
   std::optional<ProgressLine> progress;
@@ -271,7 +283,8 @@ Runner AddSolveCommand(CLI::App* app) {
       ->check(IntegerIn(1, std::numeric_limits<int>::max()));
   solve
       ->add_option("--time-limit", args->time_limit,
-                   "Stop after this many seconds (status time_limit)")
+                   "Stop after this many seconds from the command's start "
+                   "(status time_limit; the plan is still written)")
       ->check(FiniteNumber(false));
   solve
       ->add_option("--max-memory", args->max_memory,
