@@ -277,7 +277,13 @@ void Admm::UpdateDuals() {
   for (size_t r = 0; r < u_.size(); ++r) u_[r] -= z_[r];
 }
 
+void Admm::set_start(std::chrono::steady_clock::time_point start) {
+  start_ = start;
+  stop_ = StopCondition(start, options_.time_limit_seconds, options_.stop_flag);
+}
+
 void Admm::Run() {
+  times_.setup += Seconds();  // since the solve began (set_start)
   summary_ = SolverSummary();
   stop_.set_phase(SolvePhase::kSetUp);
   std::optional<ScopedTimer> setup(std::in_place, &times_.setup);
@@ -302,10 +308,10 @@ void Admm::Run() {
       appended_from_.push_back(problem_.constraint(c).num_terms());
     }
   }
+  EvaluateStart();
+  if (StoppedDuringSetUp()) return;
   if (options_.route_around_zones && (state_ == nullptr || state_->empty())) {
-    stop_.set_phase(SolvePhase::kInitialRepair);
-    summary_.initial_detours = RouteAroundZones(problem_, &q_, &stop_);
-    stop_.set_phase(SolvePhase::kSetUp);
+    RepairStart();
   }
   if (StoppedDuringSetUp()) return;
   if (options_.presolve) {
@@ -332,15 +338,10 @@ void Admm::Run() {
   duals_ready_ = true;
   if (StoppedDuringSetUp()) return;
   last_finite_ = q_;
-  const auto objective_start = std::chrono::steady_clock::now();
-  summary_.initial_objective = ObjectiveAt(problem_, q_, options_);
-  objective_seconds_ = std::chrono::duration<double>(
-                           std::chrono::steady_clock::now() - objective_start)
-                           .count();
-  // Verified once, so that the stop condition knows from the first
-  // iteration on how long ending takes, and a stop before it ends at once.
-  VerifyIterate();
-  verified_objective_ = summary_.initial_objective;
+  if (verified_.empty()) {  // new terms: a user's constraint may measure them
+    VerifyIterate();
+    verified_objective_ = summary_.initial_objective;
+  }
   guard_.Start(q_, summary_.initial_objective, report_.worst, LengthScale());
   if (resume_ && !RestoreCarry(state_->carry)) UseDualsOnly();
   if (!Presolve()) return;
@@ -504,12 +505,38 @@ bool Admm::VerifyIterateUnlessStopped() {
   return false;
 }
 
-// Before the duals exist the plan is the start as far as it was repaired,
-// and the start's objective is the one Finish evaluates.
+// The start's objective and verification come first in the set-up: from
+// then on a stop ends the solve with nothing more to evaluate, and the
+// time limit keeps their measured time back for the end of the solve.
+void Admm::EvaluateStart() {
+  const auto objective_start = std::chrono::steady_clock::now();
+  summary_.initial_objective = ObjectiveAt(problem_, q_, options_);
+  objective_seconds_ = std::chrono::duration<double>(
+                           std::chrono::steady_clock::now() - objective_start)
+                           .count();
+  VerifyIterate();
+  verified_objective_ = summary_.initial_objective;
+}
+
+// The initial repair; a stop during it returns the start as it was (its
+// evaluation known), a repaired start is evaluated again.
+void Admm::RepairStart() {
+  stop_.set_phase(SolvePhase::kInitialRepair);
+  const Trajectory start = q_;
+  const int detours = RouteAroundZones(problem_, &q_, &stop_);
+  stop_.set_phase(SolvePhase::kSetUp);
+  if (stop_.reason() != StopReason::kNone) {
+    q_ = start;
+    return;
+  }
+  summary_.initial_detours = detours;
+  if (detours > 0) EvaluateStart();
+}
+
+// Before the duals exist the plan is the start, evaluated.
 bool Admm::StoppedDuringSetUp() {
   if (stop_.Check() == StopReason::kNone) return false;
   FinishStopped();
-  summary_.initial_objective = summary_.final_objective;
   return true;
 }
 

@@ -50,6 +50,10 @@ class Admm {
   void set_appended_from(std::vector<int> appended_from) {
     appended_from_ = std::move(appended_from);
   }
+  // The solve began at `start`, before the caller's own checks (the memory
+  // estimate): their time counts against the limit and on the set-up's
+  // clock.  Default: the construction.
+  void set_start(std::chrono::steady_clock::time_point start);
   // Copies the phase clocks and the total time into the summary; called
   // once Run() returned, so that they include its last statements.
   void RecordPhaseTimes();
@@ -81,6 +85,8 @@ class Admm {
   bool VerifyIterateUnlessStopped();
   // A stop seen during the set-up ends the solve with the start as it is.
   bool StoppedDuringSetUp();
+  void EvaluateStart();
+  void RepairStart();
   bool DualsGrowInfeasibly();
   void FinishStopped();
   bool TryPolish();

@@ -2,6 +2,7 @@
 #include "vigil/solver.h"
 
 #include <algorithm>
+#include <chrono>
 #include <optional>
 
 #include "solver/admm.h"
@@ -233,6 +234,7 @@ void Solver::Solve(Trajectory* trajectory, SolverSummary* summary) {
     summary->message = kNotSetUp;
     return;
   }
+  const auto began = std::chrono::steady_clock::now();
   Impl& impl = *impl_;
   Trajectory start = *trajectory;
   SolverState state;
@@ -257,6 +259,7 @@ void Solver::Solve(Trajectory* trajectory, SolverSummary* summary) {
   internal::Admm admm(impl.options, impl.problem, &start, summary, &state,
                       &impl.cache);
   admm.set_appended_from(impl.AppendedFrom());
+  admm.set_start(began);
   admm.Run();
   admm.RecordPhaseTimes();
   summary->num_analyses += impl.prepare_analyses;

@@ -79,8 +79,8 @@ class StopAtEveryCheck : public ::testing::TestWithParam<SolverMethod> {};
 // Every phase of the set-up is checked, and a stop at any check ends the
 // solve USER_STOP with a complete plan, the verifier's violation and the
 // objective of that plan, and its phase clocks filled.  A stop before the
-// iterations returns the start (as far as it was repaired), after no
-// factorisation.
+// iterations returns the start (unrepaired when it came during the
+// repair), after no factorisation.
 TEST_P(StopAtEveryCheck, EndsWithACompletePlan) {
   const SolverOptions options = FewIterations(GetParam());
   const Stopped full = SolveStoppingAt(0, options);
@@ -107,7 +107,10 @@ TEST_P(StopAtEveryCheck, EndsWithACompletePlan) {
     EXPECT_EQ(s.iterations, 0) << internal::ToString(phase);
     EXPECT_EQ(s.num_factorizations, 0);
     EXPECT_EQ(s.initial_objective, s.final_objective);
-    EXPECT_LE(s.initial_detours, full.summary.initial_detours);
+    if (phase == SolvePhase::kInitialRepair) {  // the start as it was
+      EXPECT_EQ(s.initial_detours, 0);
+      EXPECT_EQ(stopped.q.data(), problem.StraightLine().data());
+    }
   }
 }
 
