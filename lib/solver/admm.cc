@@ -193,8 +193,12 @@ void Admm::Prepare() {
 
 void Admm::BuildStructure() {
   ScopedTimer timer(&times_.analysis);
-  SolverStructure built = BuildSolverStructure(problem_, layout_, reachability_,
-                                               options_.num_threads);
+  // In the set-up (no structure yet) a stop cuts the build short and the
+  // solve ends with the start; later builds keep the state consistent.
+  SolverStructure built = BuildSolverStructure(
+      problem_, layout_, reachability_, options_.num_threads,
+      jacobian_ ? nullptr : StopPredicate(&stop_));
+  if (!built.normal) return;
   jacobian_ = std::move(built.jacobian);
   rows_ = std::move(built.rows);
   UpdateRowOffsets();
@@ -220,8 +224,11 @@ void Admm::BuildStructure() {
 // existing terms keep their z and u, new rows start at z = P(D), u = 0.
 void Admm::RefreshTerms() {
   ScopedTimer timer(&times_.terms);
-  const bool added = UpdateConstraintTerms(&problem_, q_);
+  // As in BuildStructure: only the set-up's terms may stop half-way.
+  const bool added = UpdateConstraintTerms(
+      &problem_, q_, jacobian_ ? nullptr : StopPredicate(&stop_));
   if (!added && jacobian_) return;
+  if (!jacobian_ && stop_.reason() != StopReason::kNone) return;
   verified_.clear();  // a constraint's measure may read its terms
   std::vector<int> old_begin, old_end;
   for (int c = 0; rows_ && c < num_constraints_; ++c) {

@@ -17,9 +17,11 @@ std::vector<const StencilFunction*> StackedFunctions(const Problem& problem) {
   return functions;
 }
 
-bool UpdateConstraintTerms(Problem* problem, const Trajectory& q) {
+bool UpdateConstraintTerms(Problem* problem, const Trajectory& q,
+                           const std::function<bool()>& stopped) {
   bool added = false;
   for (int c = 0; c < problem->num_constraints(); ++c) {
+    if (stopped && stopped()) break;
     added |= problem->mutable_constraint(c).UpdateTerms(q);
   }
   return added;
@@ -28,12 +30,16 @@ bool UpdateConstraintTerms(Problem* problem, const Trajectory& q) {
 SolverStructure BuildSolverStructure(const Problem& problem,
                                      const VariableLayout& layout,
                                      const Reachability& reachability,
-                                     int num_threads) {
+                                     int num_threads,
+                                     const std::function<bool()>& stopped) {
   SolverStructure s;
+  if (stopped && stopped()) return s;
   s.jacobian = std::make_unique<StackedJacobian>(StackedFunctions(problem),
                                                  layout, num_threads);
+  if (stopped && stopped()) return s;
   s.rows =
       std::make_unique<AdmmConstraints>(problem, *s.jacobian, reachability);
+  if (stopped && stopped()) return s;
   s.normal = std::make_unique<NormalMatrix>(*s.jacobian, layout);
   return s;
 }

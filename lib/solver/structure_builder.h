@@ -6,6 +6,7 @@
 #ifndef VIGIL_SOLVER_STRUCTURE_BUILDER_H_
 #define VIGIL_SOLVER_STRUCTURE_BUILDER_H_
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -26,7 +27,10 @@ std::vector<const StencilFunction*> StackedFunctions(const Problem& problem);
 // Lets every constraint add the terms it needs at q (Constraint::
 // UpdateTerms, e.g. the separation pairs now near); returns whether any
 // constraint added one, i.e. whether the structure must be built again.
-bool UpdateConstraintTerms(Problem* problem, const Trajectory& q);
+// `stopped` (may be empty) is checked before each constraint: once it
+// returns true the rest are left as they are.
+bool UpdateConstraintTerms(Problem* problem, const Trajectory& q,
+                           const std::function<bool()>& stopped = {});
 
 struct SolverStructure {
   std::unique_ptr<StackedJacobian> jacobian;
@@ -36,10 +40,13 @@ struct SolverStructure {
 
 // The structure of problem's current terms; `reachability` restricts the
 // unions' members (AdmmConstraints) and must outlive the result.
+// `stopped` (may be empty) is checked before each of its three parts: once
+// it returns true the parts not built yet stay null.
 SolverStructure BuildSolverStructure(const Problem& problem,
                                      const VariableLayout& layout,
                                      const Reachability& reachability,
-                                     int num_threads);
+                                     int num_threads,
+                                     const std::function<bool()>& stopped = {});
 
 }  // namespace vigil::internal
 
