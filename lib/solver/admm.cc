@@ -366,6 +366,7 @@ void Admm::Run() {
   }
   setup.reset();
   stop_.set_phase(SolvePhase::kIterations);
+  stop_.set_reserve(verify_seconds_ + objective_seconds_);
   const bool safeguarded =
       options_.method == SolverMethod::kAugmentedLagrangian;
   for (int k = first_iteration_ + 1;
@@ -479,9 +480,9 @@ QStepResult Admm::RunQStep(const QStepLimits* limits) {
                            : q_step_.Run(rho_, u_, &q_, *limits);
 }
 
-// Verifies q_ into report_.  Ending the solve takes one more verification
-// and objective evaluation: the stop condition keeps their measured time
-// back from the limit.
+// Verifies q_ into report_.  Ending the solve after an iteration takes one
+// more verification and objective evaluation: the stop condition keeps
+// their measured time back from the limit.
 void Admm::VerifyIterate() { VerifyIterateUntil({}); }
 
 // VerifyIterate unless `stopped` cuts it short: false, report_ unchanged.
@@ -496,7 +497,12 @@ bool Admm::VerifyIterateUntil(const std::function<bool()>& stopped) {
   report_ = std::move(*report);
   verified_ = q_.data();
   verified_objective_ = std::numeric_limits<double>::quiet_NaN();
-  stop_.set_reserve(times_.verifier - before + objective_seconds_);
+  verify_seconds_ = times_.verifier - before;
+  // In the set-up the plan to return is the start, already evaluated:
+  // nothing to keep back until the iterations move it.
+  if (stop_.phase() == SolvePhase::kIterations) {
+    stop_.set_reserve(verify_seconds_ + objective_seconds_);
+  }
   return true;
 }
 

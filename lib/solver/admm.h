@@ -144,6 +144,7 @@ class Admm {
   double verified_objective_ = 0.0;  // f at verified_; NaN: not evaluated
   std::vector<int> row_offsets_;     // see UpdateRowOffsets
   double objective_seconds_ = 0.0;   // one objective evaluation, measured
+  double verify_seconds_ = 0.0;      // the last verification, measured
   VerificationReport report_;
   int last_polish_iteration_ = -1000000;
   int acceptable_count_ = 0;
