@@ -4,6 +4,8 @@
 #ifndef VIGIL_CONSTRAINT_H_
 #define VIGIL_CONSTRAINT_H_
 
+#include <functional>
+#include <memory>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -37,7 +39,6 @@ class StencilFunction {
  public:
   explicit StencilFunction(int dimension) : dimension_(dimension) {}
   virtual ~StencilFunction() = default;
-  StencilFunction(const StencilFunction&) = delete;
   StencilFunction& operator=(const StencilFunction&) = delete;
 
   int dimension() const { return dimension_; }
@@ -64,12 +65,23 @@ class StencilFunction {
     stencil_offsets_.push_back(static_cast<int>(stencil_.size()));
     row_offsets_.push_back(row_offsets_.back() + rows);
   }
+  // For a Constraint's Clone(): the copy has the same terms.
+  StencilFunction(const StencilFunction&) = default;
 
  private:
   int dimension_;
   std::vector<PositionRef> stencil_;
   std::vector<int> stencil_offsets_{0};
   std::vector<int> row_offsets_{0};
+};
+
+// How a term update may be cut short (Constraint::UpdateTerms).
+struct TermUpdateOptions {
+  // Polled between chunks of the update (an agent's units, a step's pairs);
+  // once it returns true the update returns with the terms appended so far,
+  // and a later update appends the rest.  Empty: the update runs to its end.
+  std::function<bool()> cancel;
+  bool Cancelled() const { return cancel && cancel(); }
 };
 
 // A named constraint D(q) in Z, D a StencilFunction.
@@ -91,10 +103,12 @@ class Constraint : public StencilFunction {
   // z and v may be the same array.
   virtual void Project(const double* v, double* z) const = 0;
 
-  // Appends terms that the current trajectory makes relevant (e.g. pairs of
-  // agents that came close).  Returns true when terms were added; the
-  // solver then re-analyses the sparsity pattern.
-  virtual bool UpdateTerms(const Trajectory& /*q*/) { return false; }
+  // Appends terms that the trajectory q makes relevant (e.g. pairs of
+  // agents that came close): DoUpdateTerms().  Returns true when terms were
+  // added; the solver then rebuilds the sparsity pattern.
+  bool UpdateTerms(const Trajectory& q, const TermUpdateOptions& options = {}) {
+    return DoUpdateTerms(q, options);
+  }
 
   // Appends the term that reads `stencil`, one that UpdateTerms() could
   // have appended, when the constraint lacks it: how a saved solver state
@@ -105,6 +119,13 @@ class Constraint : public StencilFunction {
     return false;
   }
 
+  // A copy with the same terms and parameters, to which a solver appends
+  // the terms of its solve, so that the problem solved keeps its own.  A
+  // constraint whose terms change (it overrides DoUpdateTerms or
+  // RestoreTerm) must override it; the default, null, says that the terms
+  // never change: solvers then share the constraint and never update it.
+  virtual std::unique_ptr<Constraint> Clone() const { return nullptr; }
+
   // The parameters of a built-in kind, which tools read through it; null
   // for a user's constraint.  Only the built-in classes can set it, so a
   // spec alternative always names the constraint's class (Spec::Class).
@@ -113,6 +134,15 @@ class Constraint : public StencilFunction {
   // Whether Project() acts on each term alone (SeparableConstraint); the
   // solver then gives every row its own multiplier, else one for the set.
   virtual bool separable() const { return false; }
+
+ protected:
+  Constraint(const Constraint&) = default;
+  // UpdateTerms(): appends the terms q makes relevant, polling
+  // options.cancel between chunks of the work.  The default appends none.
+  virtual bool DoUpdateTerms(const Trajectory& /*q*/,
+                             const TermUpdateOptions& /*options*/) {
+    return false;
+  }
 
  private:
   template <class Base, class Spec>
@@ -173,6 +203,11 @@ class BuiltinConstraint : public Base {
     if (!message.empty()) {
       throw std::invalid_argument("'" + this->name() + "': " + message);
     }
+    Constraint::spec_ = &own_spec_;
+  }
+  // The copy's spec() is its own.
+  BuiltinConstraint(const BuiltinConstraint& other)
+      : Base(other), own_spec_(other.own_spec_) {
     Constraint::spec_ = &own_spec_;
   }
 

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <limits>
+#include <memory>
 #include <string>
 #include <unordered_set>
 #include <vector>
@@ -61,12 +62,16 @@ class ZoneConstraint
   void EvaluateTerm(int t, const double* x, double* d,
                     double* jacobian) const override;
   void ProjectTerm(int t, const double* v, double* z) const override;
-  bool UpdateTerms(const Trajectory& q) override;
   bool RestoreTerm(std::span<const PositionRef> stencil) override;
+  std::unique_ptr<Constraint> Clone() const override;
   const ConvexZone& zone() const { return params().zone; }
   const ZoneOptions& options() const { return params().options; }
   // Whether terms come from the broad phase (see above).
   bool broad_phase() const { return broad_phase_; }
+
+ protected:
+  bool DoUpdateTerms(const Trajectory& q,
+                     const TermUpdateOptions& options) override;
 
  private:
   // Segments (or positions) per agent: T (or T + 1).
@@ -111,8 +116,8 @@ class WaypointConstraint
                     double* jacobian) const override;
   double MemberGap(int t, const double* v) const override;
   void ProjectMember(int t, const double* v, double* z) const override;
-  bool UpdateTerms(const Trajectory& q) override;
   bool RestoreTerm(std::span<const PositionRef> stencil) override;
+  std::unique_ptr<Constraint> Clone() const override;
   const Eigen::VectorXd& point() const { return params().point; }
   double radius() const { return params().radius; }
   StepWindow window() const { return params().window; }
@@ -124,6 +129,10 @@ class WaypointConstraint
   // whole segment by default): the solver's presolve keeps a segment to
   // the part the travel bounds can bring within the radius.
   void RestrictSegment(int t, double lo, double hi);
+
+ protected:
+  bool DoUpdateTerms(const Trajectory& q,
+                     const TermUpdateOptions& options) override;
 
  private:
   // Segments (or the one position) of the window per agent.
@@ -189,12 +198,16 @@ class SeparationConstraint
   void EvaluateTerm(int t, const double* x, double* d,
                     double* jacobian) const override;
   void ProjectTerm(int t, const double* v, double* z) const override;
-  bool UpdateTerms(const Trajectory& q) override;
   bool RestoreTerm(std::span<const PositionRef> stencil) override;
+  std::unique_ptr<Constraint> Clone() const override;
   double distance() const { return params().distance; }
   // Pairs whose positions at a step are within this distance get terms for
   // both segments ending at that step: distance + 2 max(max_steps).
   double activation_radius() const { return activation_radius_; }
+
+ protected:
+  bool DoUpdateTerms(const Trajectory& q,
+                     const TermUpdateOptions& options) override;
 
  private:
   // Key of the term for agents a < b on segment j -> j+1.

@@ -113,6 +113,17 @@ class Problem {
   void ApplyFixedPositions(Trajectory* q) const;
 
  private:
+  friend class Solver;
+  // Shallow: both problems share every constraint and objective term.
+  Problem(const Problem&) = default;
+  // The copy a solver works on: agents, objective terms and the constraints
+  // whose terms never change are shared with this problem, the others are
+  // copies (Constraint::Clone) to which the solves append their terms, so
+  // that solving leaves this problem as it is.  With `earlier` (such a copy
+  // made before constraints were appended to this problem), the copy keeps
+  // earlier's constraints, with the terms solves appended to them.
+  Problem CopyForSolving(const Problem* earlier = nullptr) const;
+
   void CheckName(const std::string& name) const;
   // Throws unless the window ends by the horizon (its order is the spec's
   // rule).
@@ -128,8 +139,9 @@ class Problem {
   int dimension_, horizon_;
   double max_step_;
   std::vector<Agent> agents_;
-  std::vector<std::unique_ptr<Constraint>> constraints_;
-  std::vector<std::unique_ptr<ObjectiveTerm>> objective_terms_;
+  // Shared with the solvers' copies (CopyForSolving).
+  std::vector<std::shared_ptr<Constraint>> constraints_;
+  std::vector<std::shared_ptr<ObjectiveTerm>> objective_terms_;
   std::vector<int> variable_index_;  // per (agent, step)
   std::unordered_map<std::string, int> agent_index_, constraint_index_;
   int num_variables_ = 0;

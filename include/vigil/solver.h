@@ -376,10 +376,12 @@ class Solver {
   // Validates `options` (SolverOptions::Validate), builds the problem's
   // structure (variables, stacked Jacobian, normal-matrix pattern) and its
   // symbolic analysis, which every solve whose pattern is the same reuses.
-  // `problem` must outlive the solver's use of it; solves append terms to
-  // its constraints (Constraint::UpdateTerms).  Returns "" or the error
-  // (the solver is then not set up, and Solve reports kInvalidInput).
-  std::string Setup(const SolverOptions& options, Problem* problem);
+  // `problem` must outlive the solver's use of it.  Solving leaves it as it
+  // is: the terms a solve appends (Constraint::UpdateTerms) go to the
+  // solver's copies of the constraints (Constraint::Clone).  Returns "" or
+  // the error (the solver is then not set up, and Solve reports
+  // kInvalidInput).
+  std::string Setup(const SolverOptions& options, const Problem* problem);
 
   // The options of the next solves.  What may change: tolerances, limits,
   // penalty and damping parameters, polishing, callbacks, log, stop flag.
@@ -389,9 +391,9 @@ class Solver {
   std::string UpdateOptions(const SolverOptions& options);
 
   // The next Solve resumes from `state` (e.g. state() of an earlier solve,
-  // or a plan's, vigil/plan.h).  The state first gives the problem the
-  // terms its solves appended; then, when its layout describes the
-  // problem, its iterate, duals, penalties and bookkeeping continue that
+  // or a plan's, vigil/plan.h).  The state first gives the solver's copy of
+  // the problem the terms its solves appended; then, when its layout describes
+  // the problem, its iterate, duals, penalties and bookkeeping continue that
   // solve exactly (summary.warm_start_status kResumed; a state holding only
   // duals and penalties: kDualsOnly, from `trajectory`).  A state that
   // does not describe the problem is ignored with the reason
@@ -410,7 +412,9 @@ class Solver {
   std::string AppendConstraints(const Trajectory& q);
 
   // Solves from *trajectory (its fixed positions are overwritten with the
-  // problem's), or from the warm start, and writes the result there.
+  // problem's), or from the warm start, and writes the result there.  A
+  // cold solve starts from the problem's own terms, whatever earlier solves
+  // appended, so that it gives what a new solver would.
   void Solve(Trajectory* trajectory, SolverSummary* summary);
 
   // The state at the end of the last solve (empty before any).
@@ -422,11 +426,11 @@ class Solver {
   bool is_setup() const;
 
  private:
-  friend void Solve(const SolverOptions& options, Problem* problem,
+  friend void Solve(const SolverOptions& options, const Problem* problem,
                     Trajectory* trajectory, SolverSummary* summary,
                     SolverState* state);
   // Setup's validation and bookkeeping only (the one-shot Solve below).
-  std::string Adopt(const SolverOptions& options, Problem* problem);
+  std::string Adopt(const SolverOptions& options, const Problem* problem);
 
   struct Impl;
   std::unique_ptr<Impl> impl_;
@@ -436,9 +440,8 @@ class Solver {
 // result there: a Solver set up for `options` and `problem` (the solve
 // builds the structure and analysis once), WarmStart(*trajectory, *state)
 // when `state` is not null and not empty, and Solve; on return *state
-// (when not null) holds the final state.  The problem is non-const because
-// constraints may append terms (Constraint::UpdateTerms).
-void Solve(const SolverOptions& options, Problem* problem,
+// (when not null) holds the final state.  The problem is left as it is.
+void Solve(const SolverOptions& options, const Problem* problem,
            Trajectory* trajectory, SolverSummary* summary,
            SolverState* state = nullptr);
 

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "constraints/argument_checks.h"
@@ -136,14 +137,17 @@ void SeparationConstraint::CollectCandidates(const Trajectory& q, int step) {
   }
 }
 
-bool SeparationConstraint::UpdateTerms(const Trajectory& q) {
+bool SeparationConstraint::DoUpdateTerms(const Trajectory& q,
+                                         const TermUpdateOptions& options) {
   if (q.num_agents() != num_agents_ || q.horizon() != horizon_ ||
       q.dimension() != dimension()) {
     throw std::invalid_argument("separation '" + name() +
                                 "': trajectory shape does not match");
   }
   new_keys_.clear();
-  for (int step = 0; step <= horizon_; ++step) CollectCandidates(q, step);
+  for (int step = 0; step <= horizon_ && !options.Cancelled(); ++step) {
+    CollectCandidates(q, step);
+  }
   std::sort(new_keys_.begin(), new_keys_.end());
   new_keys_.erase(std::unique(new_keys_.begin(), new_keys_.end()),
                   new_keys_.end());
@@ -159,6 +163,10 @@ bool SeparationConstraint::UpdateTerms(const Trajectory& q) {
     AddTerm(stencil, 1);
   }
   return !new_keys_.empty();
+}
+
+std::unique_ptr<Constraint> SeparationConstraint::Clone() const {
+  return std::make_unique<SeparationConstraint>(*this);
 }
 
 // A pair's segment term: {a, j}, {a, j + 1}, {b, j}, {b, j + 1}, a < b.

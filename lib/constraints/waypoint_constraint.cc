@@ -2,6 +2,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include "constraints/argument_checks.h"
@@ -114,7 +115,8 @@ double WaypointConstraint::UnitDistance(const Trajectory& q, int agent,
 // 2 L_a before the next update cannot reach the point's radius without
 // one.  The nearest unit is added too, so that the projection, which moves
 // only the nearest member, moves the same member as with every term.
-bool WaypointConstraint::UpdateTerms(const Trajectory& q) {
+bool WaypointConstraint::DoUpdateTerms(const Trajectory& q,
+                                       const TermUpdateOptions& options) {
   if (!broad_phase_) return false;
   if (q.dimension() != dimension() || q.horizon() < window().last) {
     throw std::invalid_argument("waypoint '" + name() +
@@ -127,6 +129,9 @@ bool WaypointConstraint::UpdateTerms(const Trajectory& q) {
   double nearest = std::numeric_limits<double>::infinity();
   size_t nearest_bit = 0;
   for (size_t k = 0; k < agents().size(); ++k) {
+    // Cut short, the scan has not seen every unit: the nearest is left to
+    // the update that completes it.
+    if (options.Cancelled()) return added;
     const int agent = agents()[k];
     if (agent < 0 || agent >= q.num_agents()) {
       throw std::invalid_argument("waypoint '" + name() +
@@ -201,6 +206,10 @@ double WaypointConstraint::MemberGap(int /*t*/, const double* v) const {
 void WaypointConstraint::ProjectMember(int /*t*/, const double* v,
                                        double* z) const {
   z[0] = std::min(v[0], radius());
+}
+
+std::unique_ptr<Constraint> WaypointConstraint::Clone() const {
+  return std::make_unique<WaypointConstraint>(*this);
 }
 
 // A unit's term: {agent, j} (and {agent, j + 1} for a window of segments).

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "constraints/argument_checks.h"
@@ -102,7 +103,8 @@ void ZoneConstraint::AddUnitTerm(int agent, int unit) {
   }
 }
 
-bool ZoneConstraint::UpdateTerms(const Trajectory& q) {
+bool ZoneConstraint::DoUpdateTerms(const Trajectory& q,
+                                   const TermUpdateOptions& options) {
   if (!broad_phase_) return false;
   if (q.num_agents() != num_agents_ || q.horizon() != horizon_ ||
       q.dimension() != dimension()) {
@@ -110,7 +112,9 @@ bool ZoneConstraint::UpdateTerms(const Trajectory& q) {
                                 "': trajectory shape does not match");
   }
   bool added = false;
-  for (int a = 0; a < num_agents_; ++a) added |= UpdateAgentTerms(q, a);
+  for (int a = 0; a < num_agents_ && !options.Cancelled(); ++a) {
+    added |= UpdateAgentTerms(q, a);
+  }
   return added;
 }
 
@@ -182,6 +186,10 @@ void ZoneConstraint::EvaluateTerm(int /*t*/, const double* x, double* d,
 
 void ZoneConstraint::ProjectTerm(int /*t*/, const double* v, double* z) const {
   z[0] = std::min(v[0], -options().margin);
+}
+
+std::unique_ptr<Constraint> ZoneConstraint::Clone() const {
+  return std::make_unique<ZoneConstraint>(*this);
 }
 
 // A unit's term, {agent, j} (and {agent, j + 1} for segments).

@@ -188,6 +188,19 @@ Constraint& Problem::AddConstraint(std::unique_ptr<Constraint> constraint) {
   return Append(std::move(constraint));
 }
 
+Problem Problem::CopyForSolving(const Problem* earlier) const {
+  Problem copy(*this);
+  for (int c = 0; c < num_constraints(); ++c) {
+    std::shared_ptr<Constraint>& constraint = copy.constraints_[c];
+    if (earlier != nullptr && c < earlier->num_constraints()) {
+      constraint = earlier->constraints_[c];
+    } else if (std::unique_ptr<Constraint> own = constraint->Clone()) {
+      constraint = std::move(own);
+    }
+  }
+  return copy;
+}
+
 ZoneConstraint& Problem::AddZone(const std::string& name,
                                  const ConvexZone& zone, ZoneOptions options) {
   const std::string what = "zone '" + name + "'";

@@ -211,7 +211,9 @@ void Admm::BuildStructure() {
 // existing terms keep their z and u, new rows start at z = P(D), u = 0.
 void Admm::RefreshTerms() {
   ScopedTimer timer(&times_.terms);
-  const bool added = UpdateConstraintTerms(&problem_, q_);
+  TermUpdateOptions update;
+  update.cancel = [this] { return stop_.Check() != StopReason::kNone; };
+  const bool added = UpdateConstraintTerms(&problem_, q_, update);
   if (!added && jacobian_) return;
   verified_.clear();  // a constraint's measure may read its terms
   std::vector<int> old_begin, old_end;

@@ -31,7 +31,8 @@ const char* StructuralChange(const SolverOptions& a, const SolverOptions& b) {
 
 // Constraints append terms for the start (separation pairs, broad phases)
 // before the first structure is built; they belong in the estimate.  Bad
-// shapes and non-finite starts are left for Admm::Run to report.
+// shapes and non-finite starts are left for Admm::Run to report.  `problem`
+// is the solver's copy.
 void AppendStartTerms(Problem* problem, const Trajectory& trajectory) {
   if (!trajectory.SameShape(problem->NewTrajectory())) return;
   Trajectory start = trajectory;
@@ -91,11 +92,24 @@ struct Solver::Impl {
     SolverState state;
   };
 
+  // The copy of the problem that the solves work on.
+  Problem& Working() {
+    if (!working) working.emplace(problem->CopyForSolving());
+    return *working;
+  }
+  // Before a solve: a new copy when a solve appended terms to the last, so
+  // that a cold solve starts from the problem's own terms (a warm one gets
+  // the state's back, RestoreTerms).
+  void RenewWorking() {
+    if (working_used) working.emplace(problem->CopyForSolving());
+    working_used = false;
+  }
+
   // Builds the structure of the problem's current terms and analyses it.
   void Prepare() {
     Trajectory q = problem->NewTrajectory();
     SolverSummary times;
-    internal::Admm admm(options, problem, &q, &times, nullptr, &cache);
+    internal::Admm admm(options, &Working(), &q, &times, nullptr, &cache);
     admm.Prepare();
     admm.RecordPhaseTimes();
     prepare_analyses += times.num_analyses;
@@ -112,10 +126,11 @@ struct Solver::Impl {
   }
   // Gives the problem the warm state's terms; the reason when it cannot.
   std::string RestoreTerms(const SolverState& warm) {
-    std::string why = internal::RestoreTerms(warm.layout, problem);
-    if (why.empty()) why = internal::LayoutMismatch(warm.layout, *problem);
+    Problem& copy = Working();
+    std::string why = internal::RestoreTerms(warm.layout, &copy);
+    if (why.empty()) why = internal::LayoutMismatch(warm.layout, copy);
     if (!why.empty()) return why;
-    const std::vector<int> from = internal::AppendedFrom(warm.layout, *problem);
+    const std::vector<int> from = internal::AppendedFrom(warm.layout, copy);
     AppendedFrom();
     for (size_t c = 0; c < from.size(); ++c) {
       appended_from[c] = std::min(appended_from[c], from[c]);
@@ -135,11 +150,15 @@ struct Solver::Impl {
       rho = std::clamp(options.initial_rho / (length * length), options.min_rho,
                        options.max_rho);
     }
-    return internal::ExtendState(*problem, q, rho, extended);
+    return internal::ExtendState(*working, q, rho, extended);
   }
 
   SolverOptions options;
-  Problem* problem = nullptr;
+  const Problem* problem = nullptr;
+  // The copy the solves work on (Problem::CopyForSolving), and whether a
+  // solve appended terms to it since it was made.
+  std::optional<Problem> working;
+  bool working_used = false;
   internal::SymbolicCache cache;
   std::vector<int> appended_from;
   std::optional<Warm> warm;
@@ -155,7 +174,8 @@ Solver::~Solver() = default;
 
 // Setup without its structure and analysis, which the first solve then
 // does itself.
-std::string Solver::Adopt(const SolverOptions& options, Problem* problem) {
+std::string Solver::Adopt(const SolverOptions& options,
+                          const Problem* problem) {
   impl_ = std::make_unique<Impl>();
   if (problem == nullptr) return "Setup: the problem is null";
   if (std::string error = options.Validate(); !error.empty()) {
@@ -167,7 +187,8 @@ std::string Solver::Adopt(const SolverOptions& options, Problem* problem) {
   return "";
 }
 
-std::string Solver::Setup(const SolverOptions& options, Problem* problem) {
+std::string Solver::Setup(const SolverOptions& options,
+                          const Problem* problem) {
   if (std::string error = Adopt(options, problem); !error.empty()) {
     return error;
   }
@@ -186,7 +207,8 @@ const SolverState& Solver::state() const { return impl_->state; }
 
 std::vector<StateBlock> Solver::layout() const {
   if (!is_setup()) return {};
-  return internal::StateLayoutOf(*impl_->problem, impl_->AppendedFrom());
+  const Problem& now = impl_->working ? *impl_->working : *impl_->problem;
+  return internal::StateLayoutOf(now, impl_->AppendedFrom());
 }
 
 std::string Solver::UpdateOptions(const SolverOptions& options) {
@@ -213,6 +235,12 @@ std::string Solver::AppendConstraints(const Trajectory& q) {
   if (!is_setup()) return kNotSetUp;
   Impl& impl = *impl_;
   impl.AppendedFrom();
+  // The states to extend describe the terms that the earlier constraints
+  // have in the solver's copy, so the new copy keeps them (the next solve
+  // still starts from a new copy, given back a warm state's terms).
+  if (impl.working) {
+    impl.working.emplace(impl.problem->CopyForSolving(&*impl.working));
+  }
   impl.Prepare();
   if (impl.warm && !impl.warm->state.empty() &&
       !impl.ExtendState(q, &impl.warm->state)) {
@@ -234,6 +262,7 @@ void Solver::Solve(Trajectory* trajectory, SolverSummary* summary) {
     return;
   }
   Impl& impl = *impl_;
+  impl.RenewWorking();
   Trajectory start = *trajectory;
   SolverState state;
   std::string ignored;
@@ -250,11 +279,13 @@ void Solver::Solve(Trajectory* trajectory, SolverSummary* summary) {
     start = impl.warm->trajectory;
   }
   impl.warm.reset();
+  Problem& copy = impl.Working();
+  impl.working_used = true;
   if (impl.options.max_memory_bytes > 0.0) {
-    AppendStartTerms(impl.problem, start);  // the solve would append them
-    if (OverMemoryLimit(impl.options, *impl.problem, summary)) return;
+    AppendStartTerms(&copy, start);  // the solve would append them
+    if (OverMemoryLimit(impl.options, copy, summary)) return;
   }
-  internal::Admm admm(impl.options, impl.problem, &start, summary, &state,
+  internal::Admm admm(impl.options, &copy, &start, summary, &state,
                       &impl.cache);
   admm.set_appended_from(impl.AppendedFrom());
   admm.Run();
@@ -275,7 +306,7 @@ void Solver::Solve(Trajectory* trajectory, SolverSummary* summary) {
   }
 }
 
-void Solve(const SolverOptions& options, Problem* problem,
+void Solve(const SolverOptions& options, const Problem* problem,
            Trajectory* trajectory, SolverSummary* summary, SolverState* state) {
   // One solve: its own structure and analysis are all it needs, so the
   // set-up's (built, then rebuilt by the solve) would be done twice.

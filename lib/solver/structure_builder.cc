@@ -17,10 +17,11 @@ std::vector<const StencilFunction*> StackedFunctions(const Problem& problem) {
   return functions;
 }
 
-bool UpdateConstraintTerms(Problem* problem, const Trajectory& q) {
+bool UpdateConstraintTerms(Problem* problem, const Trajectory& q,
+                           const TermUpdateOptions& options) {
   bool added = false;
-  for (int c = 0; c < problem->num_constraints(); ++c) {
-    added |= problem->mutable_constraint(c).UpdateTerms(q);
+  for (int c = 0; c < problem->num_constraints() && !options.Cancelled(); ++c) {
+    added |= problem->mutable_constraint(c).UpdateTerms(q, options);
   }
   return added;
 }

@@ -26,7 +26,10 @@ std::vector<const StencilFunction*> StackedFunctions(const Problem& problem);
 // Lets every constraint add the terms it needs at q (Constraint::
 // UpdateTerms, e.g. the separation pairs now near); returns whether any
 // constraint added one, i.e. whether the structure must be built again.
-bool UpdateConstraintTerms(Problem* problem, const Trajectory& q);
+// `options.cancel` is polled within each constraint's update and between
+// constraints; once it fires, the constraints left are not updated.
+bool UpdateConstraintTerms(Problem* problem, const Trajectory& q,
+                           const TermUpdateOptions& options = {});
 
 struct SolverStructure {
   std::unique_ptr<StackedJacobian> jacobian;

@@ -1,4 +1,5 @@
 vigil_add_test(constraints_test
+  broad_phase_cancel_test.cc
   constraint_checks_test.cc
   constraint_spec_test.cc
   constructor_test.cc

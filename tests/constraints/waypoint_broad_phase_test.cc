@@ -157,9 +157,10 @@ TEST(WaypointBroadPhase, SolveWithLazyTermsIsFeasible) {
       std::vector<int>{0, 1, 2}, ZoneOptions::kBroadPhase);
   const WaypointConstraint& w = *waypoint;
   problem.AddConstraint(std::move(waypoint));
-  testing::ExpectLazySolveFeasible(&problem);
-  EXPECT_GT(w.num_terms(), 0);
-  EXPECT_LT(w.num_terms(), 3 * 10);
+  const StateBlock solved = testing::ExpectLazySolveFeasible(&problem, "visit");
+  EXPECT_GT(solved.terms, 0);
+  EXPECT_LT(solved.terms, 3 * 10);
+  EXPECT_EQ(w.num_terms(), 0);  // the problem keeps its own
 }
 
 }  // namespace

@@ -241,12 +241,17 @@ TEST(ZoneBroadPhase, SolveWithLazyTermsIsFeasible) {
       "box", ConvexZone::Box(Eigen::Vector2d(4, 0.1), Eigen::Vector2d(6, 3)),
       {0.05, true, ZoneOptions::kBroadPhase});
   EXPECT_EQ(zone.num_terms(), 0);
-  testing::ExpectLazySolveFeasible(&problem);
+  const StateBlock solved = testing::ExpectLazySolveFeasible(&problem, "box");
   // Agent a's segments near the box have terms; agent b (3 m away) has none.
-  const std::set<Unit> units = TermUnits(zone);
+  ASSERT_EQ(solved.appended_terms.size(), static_cast<size_t>(solved.terms));
+  std::set<Unit> units;
+  for (const std::vector<PositionRef>& stencil : solved.appended_terms) {
+    units.insert({stencil[0].agent, stencil[0].step});
+  }
   EXPECT_FALSE(units.empty());
   for (const Unit& u : units) EXPECT_EQ(u.first, 0);
-  EXPECT_LT(zone.num_terms(), horizon);
+  EXPECT_LT(solved.terms, horizon);
+  EXPECT_EQ(zone.num_terms(), 0);  // the problem keeps its own
 }
 
 }  // namespace

@@ -313,9 +313,17 @@ TEST(Solve, SkipsReanalysisWhenAppendedTermsKeepThePattern) {
   Trajectory q = problem.StraightLine();
   ASSERT_FALSE(box.UpdateTerms(q));  // no term at the straight line
   SolverSummary summary;
-  Solve(SolverOptions(), &problem, &q, &summary);
+  Solver solver;
+  ASSERT_EQ(solver.Setup(SolverOptions(), &problem), "");
+  solver.Solve(&q, &summary);
   EXPECT_EQ(summary.status, SolverStatus::kConverged) << summary.FullReport();
-  EXPECT_GT(box.num_terms(), 0);
+  // The terms went to the solver's copy of the zone.
+  const std::vector<StateBlock> layout = solver.layout();
+  const auto solved = std::find_if(
+      layout.begin(), layout.end(),
+      [](const StateBlock& block) { return block.name == "box"; });
+  ASSERT_NE(solved, layout.end());
+  EXPECT_GT(solved->terms, 0);
   EXPECT_EQ(summary.num_analyses, 1);
   EXPECT_LE(Verify(problem, q).worst, 1e-6);
 }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <string>
 
 #include "support/path_energy.h"
 #include "vigil/autodiff_objective.h"
@@ -42,16 +43,25 @@ inline Trajectory RandomWalks(int agents, int horizon, int dim, double side,
 // run is reproducible) and checks that the solve converged and that the
 // verifier, which measures every unit whether it has a term or not, finds
 // the result feasible.  Constraints with a broad phase get their terms only
-// from UpdateTerms during the solve.
-inline void ExpectLazySolveFeasible(Problem* problem) {
+// from UpdateTerms during the solve, in the solver's copy: returns the
+// layout block of constraint `name` there (its terms, those appended).
+inline StateBlock ExpectLazySolveFeasible(Problem* problem,
+                                          const std::string& name) {
   AddPathEnergy(problem);
   Trajectory q = problem->StraightLine();
   SolverOptions options;
   options.num_threads = 1;
+  Solver solver;
+  EXPECT_EQ(solver.Setup(options, problem), "");
   SolverSummary summary;
-  Solve(options, problem, &q, &summary);
+  solver.Solve(&q, &summary);
   EXPECT_EQ(summary.status, SolverStatus::kConverged) << summary.FullReport();
   EXPECT_LE(Verify(*problem, q).worst, 1e-6);
+  for (const StateBlock& block : solver.layout()) {
+    if (block.name == name) return block;
+  }
+  ADD_FAILURE() << "no constraint '" << name << "'";
+  return {};
 }
 
 }  // namespace vigil::testing
