@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 
 #include "io/input_file.h"
 #include "io/printable_text.h"
@@ -50,6 +51,20 @@ template <class Spec>
 void CheckSpec(const YamlField& parent, const Spec& spec) {
   const std::string rule = spec.Validate();
   if (!rule.empty()) parent.FailAtNamedChild(rule);
+}
+
+// CheckSpec for a spec whose field `spec_field` is read from the key `key`.
+template <class Spec>
+void CheckSpec(const YamlField& parent, const Spec& spec,
+               const std::vector<std::pair<std::string, std::string>>& keys) {
+  const std::string rule = spec.Validate();
+  if (rule.empty()) return;
+  for (const auto& [spec_field, key] : keys) {
+    if (rule.rfind(spec_field + " ", 0) == 0 && parent.Has(key.c_str())) {
+      parent[key.c_str()].Fail(rule);
+    }
+  }
+  parent.FailAtNamedChild(rule);
 }
 
 // A fixed point of an agent (start or goal) that constraints must allow.
@@ -631,8 +646,8 @@ void Loader::CheckProtected(
       "{distance: D})");
 }
 
-// Margin of a reach-set constraint: > 0, so that the solver's tolerance
-// cannot leave the audit a breach of 1e-6 m.
+// Margin of a reach-set constraint: > 0 in a scenario (the spec allows 0),
+// so that the solver's tolerance cannot leave the audit a breach of 1e-6 m.
 constexpr double kDefaultReachMargin = 0.05;
 
 double ReachMargin(const YamlField& parent) {
@@ -700,21 +715,22 @@ void Loader::ReadReachEntry(const YamlField& entry,
                  "distance)");
     }
   }
-  if (steps[0] >= steps[1]) {
-    entry["to"].Fail("expected a step after from (" + std::to_string(steps[0]) +
-                     ")");
-  }
+  const ReachSetSpec spec{agent,
+                          steps[0],
+                          steps[1],
+                          problem->max_step(agent),
+                          ReadReachZones(entry),
+                          ReachMargin(entry)};
+  CheckSpec(entry, spec, {{"step_from", "from"}, {"step_to", "to"}});
   const std::string name = entry.Has("name")
                                ? entry["name"].String()
                                : "reach/" + problem->agent(agent).name + "/" +
                                      std::to_string(steps[0]) + "-" +
                                      std::to_string(steps[1]);
-  const double margin = ReachMargin(entry);
-  const std::vector<ProtectedZone> zones = ReadReachZones(entry);
   const YamlField where = entry.Has("name") ? entry["name"] : entry;
   AtField(where, [&] {
-    return &AddReachSetConstraint(problem, name, agent, steps[0], steps[1],
-                                  zones, margin);
+    return &AddReachSetConstraint(problem, name, agent, spec.step_from,
+                                  spec.step_to, spec.zones, spec.margin);
   });
 }
 

@@ -174,6 +174,8 @@ TEST(ScenarioReachSets, ExplicitEntries) {
   EXPECT_EQ(Reach(s, "reach/r2/0-4")->zones().size(), 2u);
 }
 
+// `what`: a phrase of the message, for the loader's own rules; empty for a
+// rule of the spec (ReachSetSpec::Validate), whose wording is its own.
 struct ReachRejection {
   const char* label;
   std::string observation;
@@ -215,7 +217,9 @@ TEST(ScenarioReachSets, BadValuesAreRejectedWithTheFieldPath) {
       {"WindowNotScheduled", both + "reach: [{agent: r1, from: 4, to: 7}]}",
        "observation.reach[0].to", "scheduled: 0, 4, 10"},
       {"Backwards", both + "reach: [{agent: r1, from: 4, to: 0}]}",
-       "observation.reach[0].to", "after from (4)"},
+       "observation.reach[0].to", ""},
+      {"EmptyGap", both + "reach: [{agent: r1, from: 4, to: 4}]}",
+       "observation.reach[0].to", ""},
       {"EntryMargin",
        both + "reach: [{agent: r1, from: 0, to: 4, margin: "
               "-1}]}",
@@ -244,7 +248,9 @@ TEST(ScenarioReachSets, BadValuesAreRejectedWithTheFieldPath) {
           << message;
       EXPECT_NE(message.find(": " + c.field + ": "), std::string::npos)
           << message;
-      EXPECT_NE(message.find(c.what), std::string::npos) << message;
+      if (!c.what.empty()) {
+        EXPECT_NE(message.find(c.what), std::string::npos) << message;
+      }
     }
   }
 }

@@ -44,6 +44,15 @@ std::vector<Rule> Rules() {
        SeparationSpec{0.0}},
       {"AgentMaxStep", Plus("  - {name: r3, start: [9, 9], max_step: 0}\n"),
        "agents[2].max_step", TravelBoundSpec{2, 0.0}},
+      // The spec's step_to is the entry's `to`.
+      {"ReachSetOrder",
+       Plus("obstacles:\n"
+            "  - {name: vault, box: {min: [1, 3], max: [2, 4]}, protected: "
+            "true}\n"
+            "meetings: [{agents: [r1, r2], window: [4, 4], distance: 0.8}]\n"
+            "observation: {distance: 1, checkpoints: [start, goal], reach: "
+            "[{agent: r1, from: 4, to: 0}]}\n"),
+       "observation.reach[0].to", ReachSetSpec{0, 4, 0, 1.0, {}, 0.05}},
   };
 }
 
