@@ -92,19 +92,26 @@ Scene Gather(const Problem& problem, const Trajectory& q,
   scene.protected_zones = options.protected_zones;
   if (options.audit) scene.audit = &*options.audit;
   for (int c = 0; c < problem.num_constraints(); ++c) {
-    const Constraint* constraint = &problem.constraint(c);
-    if (auto* b = internal::KindIf<BoundsSpec>(*constraint)) {
-      scene.bounds = b;
-    } else if (auto* z = internal::KindIf<ZoneSpec>(*constraint)) {
-      scene.zones.push_back(z);
-      const bool guarded = scene.IsProtected(z->name());
-      scene.any_protected |= guarded;
-      scene.any_forbidden_only |= !guarded;
-    } else if (auto* w = internal::KindIf<WaypointSpec>(*constraint)) {
-      scene.waypoints.push_back(w);
-    } else if (auto* m = internal::KindIf<MeetingSpec>(*constraint)) {
-      scene.meetings.push_back(m);
-    }
+    const Constraint& constraint = problem.constraint(c);
+    if (constraint.spec() == nullptr) continue;  // a user's: not drawn
+    // Every kind is named, so that a new one must be given a drawing or
+    // left out here.  Travel bounds, separation and reach sets are seen in
+    // the paths and the audit's marks.
+    internal::VisitBuiltin(
+        constraint,
+        internal::Overloaded{
+            [&](const BoundsConstraint& b) { scene.bounds = &b; },
+            [&](const ZoneConstraint& z) {
+              scene.zones.push_back(&z);
+              const bool guarded = scene.IsProtected(z.name());
+              scene.any_protected |= guarded;
+              scene.any_forbidden_only |= !guarded;
+            },
+            [&](const WaypointConstraint& w) { scene.waypoints.push_back(&w); },
+            [&](const MeetingConstraint& m) { scene.meetings.push_back(&m); },
+            [](const TravelBoundConstraint&) {},
+            [](const SeparationConstraint&) {},
+            [](const ReachSetConstraint&) {}});
   }
   if (const InformationObjective* info = problem.information()) {
     scene.heat = internal::ComputeHeatField(*info, q);
