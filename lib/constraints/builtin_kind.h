@@ -2,9 +2,10 @@
 //
 // VisitBuiltin() is exhaustive: a visitor without an overload for some
 // kind does not compile, so a new ConstraintSpec alternative makes the
-// compiler name every site that must handle each kind (the verifier).
-// KindIf() serves sites that read one kind and pass over the others (the
-// renderer, initial repair, free space, the observation schedule).
+// compiler name every site that must handle each kind (the verifier and
+// the renderer).  KindIf() serves sites that read one kind and pass over
+// the others (initial repair, free space, the observation schedule,
+// presolve, secure solve).
 #ifndef VIGIL_CONSTRAINTS_BUILTIN_KIND_H_
 #define VIGIL_CONSTRAINTS_BUILTIN_KIND_H_
 
