@@ -224,9 +224,11 @@ void Admm::BuildStructure() {
 // existing terms keep their z and u, new rows start at z = P(D), u = 0.
 void Admm::RefreshTerms() {
   ScopedTimer timer(&times_.terms);
-  // As in BuildStructure: only the set-up's terms may stop half-way.
-  const bool added = UpdateConstraintTerms(
-      &problem_, q_, jacobian_ ? nullptr : StopPredicate(&stop_));
+  // A stop may cut the update short at any time: the terms appended so far
+  // are valid terms, and a later update appends the rest.
+  TermUpdateOptions update;
+  update.cancel = StopPredicate(&stop_);
+  const bool added = UpdateConstraintTerms(&problem_, q_, update);
   if (!added && jacobian_) return;
   if (!jacobian_ && stop_.reason() != StopReason::kNone) return;
   verified_.clear();  // a constraint's measure may read its terms

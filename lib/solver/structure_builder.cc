@@ -18,11 +18,10 @@ std::vector<const StencilFunction*> StackedFunctions(const Problem& problem) {
 }
 
 bool UpdateConstraintTerms(Problem* problem, const Trajectory& q,
-                           const std::function<bool()>& stopped) {
+                           const TermUpdateOptions& options) {
   bool added = false;
-  for (int c = 0; c < problem->num_constraints(); ++c) {
-    if (stopped && stopped()) break;
-    added |= problem->mutable_constraint(c).UpdateTerms(q);
+  for (int c = 0; c < problem->num_constraints() && !options.Cancelled(); ++c) {
+    added |= problem->mutable_constraint(c).UpdateTerms(q, options);
   }
   return added;
 }
