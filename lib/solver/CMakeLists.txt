@@ -17,6 +17,7 @@ target_sources(vigil PRIVATE
   reachability.cc
   residuals.cc
   safeguarded_penalty.cc
+  schedule_restart.cc
   solver.cc
   solver_options.cc
   solver_summary.cc

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "solver/admm.h"
+#include "solver/schedule_restart.h"
 #include "solver/state_layout.h"
 #include "vigil/memory_estimate.h"
 
@@ -254,11 +255,20 @@ void Solver::Solve(Trajectory* trajectory, SolverSummary* summary) {
     AppendStartTerms(impl.problem, start);  // the solve would append them
     if (OverMemoryLimit(impl.options, *impl.problem, summary)) return;
   }
-  internal::Admm admm(impl.options, impl.problem, &start, summary, &state,
-                      &impl.cache);
-  admm.set_appended_from(impl.AppendedFrom());
-  admm.Run();
-  admm.RecordPhaseTimes();
+  const Trajectory guess = start;
+  const bool warm = !state.empty();
+  {
+    internal::Admm admm(impl.options, impl.problem, &start, summary, &state,
+                        &impl.cache);
+    admm.set_appended_from(impl.AppendedFrom());
+    admm.Run();
+    admm.RecordPhaseTimes();
+  }
+  if (internal::ChecksVerdictFromSchedule(*summary, warm)) {
+    internal::CheckVerdictFromSchedule(impl.options, impl.problem, guess,
+                                       impl.AppendedFrom(), &impl.cache, &start,
+                                       summary, &state);
+  }
   summary->num_analyses += impl.prepare_analyses;
   summary->analysis_seconds += impl.prepare_seconds;
   summary->total_seconds += impl.prepare_seconds;
