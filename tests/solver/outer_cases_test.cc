@@ -88,5 +88,36 @@ TEST(ZeroRadiusCase, AdmmNeverReturnsADivergentIterate) {
   }
 }
 
+// From the straight line both agents of three-d-separation run through the
+// middle of the cube at the same step; u1 leaves it on the side from which
+// its waypoint is out of reach and the detector certifies that local
+// infeasibility (travel/u1, cube, high).  The schedule start
+// (lib/solver/schedule_restart.h) overrules the verdict.
+TEST(ThreeDSeparationCase, AdmmConvergesFromTheScheduleStart) {
+  Scenario s = LoadScenario(CasePath("three-d-separation.yaml"));
+  Trajectory q;
+  const SolverSummary summary = SolveCase("three-d-separation", s.solver, &q);
+  EXPECT_EQ(summary.status, SolverStatus::kConverged) << summary.message;
+  EXPECT_LE(Verify(s.problem, q).worst, 1e-6);
+}
+
+// With the tangential curvature the straight line's solve ends INFEASIBLE
+// at every initial_penalty_factor tried (5 to 50), in place and shifted
+// by (100, -50, 20) m.
+TEST(ThreeDSeparationCase, TheCurvedModelConvergesInPlaceAndShifted) {
+  for (const char* name :
+       {"three-d-separation", "three-d-separation-shifted"}) {
+    Scenario s = LoadScenario(CasePath(std::string(name) + ".yaml"));
+    SolverOptions options = s.solver;
+    options.method = SolverMethod::kAugmentedLagrangian;
+    options.ball_tangential_curvature = true;
+    Trajectory q;
+    const SolverSummary summary = SolveCase(name, options, &q);
+    EXPECT_EQ(summary.status, SolverStatus::kConverged)
+        << name << ": " << summary.message;
+    EXPECT_LE(Verify(s.problem, q).worst, 1e-6) << name;
+  }
+}
+
 }  // namespace
 }  // namespace vigil
