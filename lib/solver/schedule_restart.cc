@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "constraints/builtin_kind.h"
@@ -40,7 +41,7 @@ class ScheduleBuilder {
 
   void PinWaypoint(const WaypointConstraint& w) {
     int best_agent = -1;
-    double best = INFINITY;
+    double best = std::numeric_limits<double>::infinity();
     for (int a : w.agents()) {
       for (int j = w.window().first; j <= w.window().last; ++j) {
         const double d = (q_.position(a, j) - w.point()).norm();
@@ -55,7 +56,7 @@ class ScheduleBuilder {
   void PinMeeting(const MeetingConstraint& m) {
     const int a = m.agent_a(), b = m.agent_b();
     int step = m.window().first;
-    double gap = INFINITY;
+    double gap = std::numeric_limits<double>::infinity();
     for (int j = m.window().first; j <= m.window().last; ++j) {
       const double d = (q_.position(a, j) - q_.position(b, j)).norm();
       if (d < gap) gap = d, step = j;
@@ -152,8 +153,10 @@ void CheckVerdictFromSchedule(const SolverOptions& options, Problem* problem,
   Trajectory start = ScheduleStart(*problem, guess);
   SolverOptions second_options = options;
   second_options.time_limit_seconds -= summary->total_seconds;
-  if (start.data() == guess.data() || !(second_options.time_limit_seconds > 0))
-    return;
+  if (start.data() == guess.data() ||
+      !(second_options.time_limit_seconds > 0.0)) {
+    return;  // no second start, or no time left for it
+  }
   SolverSummary second;
   SolverState second_state;
   Admm admm(second_options, problem, &start, &second, &second_state, cache);
