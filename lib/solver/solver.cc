@@ -2,10 +2,14 @@
 #include "vigil/solver.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <optional>
 
 #include "solver/admm.h"
 #include "solver/state_layout.h"
+#include "solver/stop_condition.h"
+#include "solver/structure_builder.h"
 #include "vigil/memory_estimate.h"
 
 namespace vigil {
@@ -33,14 +37,13 @@ const char* StructuralChange(const SolverOptions& a, const SolverOptions& b) {
 // before the first structure is built; they belong in the estimate.  Bad
 // shapes and non-finite starts are left for Admm::Run to report.  `problem`
 // is the solver's copy.
-void AppendStartTerms(Problem* problem, const Trajectory& trajectory) {
+void AppendStartTerms(Problem* problem, const Trajectory& trajectory,
+                      const TermUpdateOptions& options) {
   if (!trajectory.SameShape(problem->NewTrajectory())) return;
   Trajectory start = trajectory;
   problem->ApplyFixedPositions(&start);
   if (!internal::AllFinite(start.data())) return;
-  for (int c = 0; c < problem->num_constraints(); ++c) {
-    problem->mutable_constraint(c).UpdateTerms(start);
-  }
+  internal::UpdateConstraintTerms(problem, start, options);
 }
 
 // kMemoryLimit before the solver's working set exists, when the estimate
@@ -281,12 +284,26 @@ void Solver::Solve(Trajectory* trajectory, SolverSummary* summary) {
   impl.warm.reset();
   Problem& copy = impl.Working();
   impl.working_used = true;
-  if (impl.options.max_memory_bytes > 0.0) {
-    AppendStartTerms(&copy, start);  // the solve would append them
-    if (OverMemoryLimit(impl.options, copy, summary)) return;
+  // The start's terms (the estimate's) come under the solve's time limit
+  // and stop flag too: their time is taken from the limit the run gets.
+  internal::StopCondition stop(internal::StopCondition::Clock::now(),
+                               impl.options.time_limit_seconds,
+                               impl.options.stop_flag);
+  SolverOptions options = impl.options;
+  if (options.max_memory_bytes > 0.0) {
+    TermUpdateOptions update;
+    update.cancel = [&stop] {
+      return stop.Check() != internal::StopReason::kNone;
+    };
+    AppendStartTerms(&copy, start, update);  // the solve would append them
+    if (OverMemoryLimit(options, copy, summary)) return;
+    if (std::isfinite(options.time_limit_seconds)) {
+      options.time_limit_seconds =
+          std::max(options.time_limit_seconds - stop.elapsed_seconds(),
+                   std::numeric_limits<double>::min());
+    }
   }
-  internal::Admm admm(impl.options, &copy, &start, summary, &state,
-                      &impl.cache);
+  internal::Admm admm(options, &copy, &start, summary, &state, &impl.cache);
   admm.set_appended_from(impl.AppendedFrom());
   admm.Run();
   admm.RecordPhaseTimes();

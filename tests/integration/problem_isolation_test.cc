@@ -186,8 +186,11 @@ class Tripwire : public SeparableConstraint {
 
 // The stop, raised before the broad phases of the first term update, ends
 // them at their first poll: the zone and separation get no term, and the
-// solve returns the start as a complete, finite plan.
-TEST(ProblemIsolation, AStopDuringTheBroadPhasesEndsTheSolve) {
+// solve returns the start as a complete, finite plan.  With a memory limit
+// the first update is the estimate's, before the run.
+class StopInBroadPhase : public ::testing::TestWithParam<double> {};
+
+TEST_P(StopInBroadPhase, EndsTheSolveWithAFinitePlan) {
   std::atomic<bool> stop{false};
   Problem problem(2, 30, 0.5);
   problem.AddAgent(MakeAgent("a", {0, 0}, {8, 0}));
@@ -203,6 +206,7 @@ TEST(ProblemIsolation, AStopDuringTheBroadPhasesEndsTheSolve) {
 
   SolverOptions options = OneThread();
   options.route_around_zones = false;
+  options.max_memory_bytes = GetParam();
   options.stop_flag = &stop;
   Solver solver;
   ASSERT_EQ(solver.Setup(options, &problem), "");
@@ -227,6 +231,9 @@ TEST(ProblemIsolation, AStopDuringTheBroadPhasesEndsTheSolve) {
   EXPECT_GT(SolverTerms(solver, "box"), 0);
   EXPECT_GT(SolverTerms(solver, "apart"), 0);
 }
+
+INSTANTIATE_TEST_SUITE_P(MemoryLimit, StopInBroadPhase,
+                         ::testing::Values(0.0, 1e15));
 
 }  // namespace
 }  // namespace vigil
