@@ -8,6 +8,8 @@
 #include "solver/admm.h"
 #include "solver/schedule_restart.h"
 #include "solver/state_layout.h"
+#include "solver/stop_condition.h"
+#include "solver/structure_builder.h"
 #include "vigil/memory_estimate.h"
 
 namespace vigil {
@@ -35,14 +37,13 @@ const char* StructuralChange(const SolverOptions& a, const SolverOptions& b) {
 // before the first structure is built; they belong in the estimate.  Bad
 // shapes and non-finite starts are left for Admm::Run to report.  `problem`
 // is the solver's copy.
-void AppendStartTerms(Problem* problem, const Trajectory& trajectory) {
+void AppendStartTerms(Problem* problem, const Trajectory& trajectory,
+                      const TermUpdateOptions& options) {
   if (!trajectory.SameShape(problem->NewTrajectory())) return;
   Trajectory start = trajectory;
   problem->ApplyFixedPositions(&start);
   if (!internal::AllFinite(start.data())) return;
-  for (int c = 0; c < problem->num_constraints(); ++c) {
-    problem->mutable_constraint(c).UpdateTerms(start);
-  }
+  internal::UpdateConstraintTerms(problem, start, options);
 }
 
 // kMemoryLimit before the solver's working set exists, when the estimate
@@ -284,8 +285,15 @@ void Solver::Solve(Trajectory* trajectory, SolverSummary* summary) {
   impl.warm.reset();
   Problem& copy = impl.Working();
   impl.working_used = true;
+  // The start's terms (the estimate's) come under the solve's time limit
+  // and stop flag too; the solve's clock starts at `began`, so their time
+  // is taken from the limit.
   if (impl.options.max_memory_bytes > 0.0) {
-    AppendStartTerms(&copy, start);  // the solve would append them
+    internal::StopCondition stop(began, impl.options.time_limit_seconds,
+                                 impl.options.stop_flag);
+    TermUpdateOptions update;
+    update.cancel = internal::StopPredicate(&stop);
+    AppendStartTerms(&copy, start, update);  // the solve would append them
     if (OverMemoryLimit(impl.options, copy, summary)) return;
   }
   const Trajectory guess = start;
