@@ -124,7 +124,10 @@ TEST(Solve, TimeLimitStops) {
   SolverSummary summary;
   Solve(options, &problem, &q, &summary);
   EXPECT_EQ(summary.status, SolverStatus::kTimeLimit);
-  EXPECT_EQ(summary.iterations, 1);
+  // Spent before the set-up's first check: the start is returned.
+  EXPECT_EQ(summary.iterations, 0);
+  EXPECT_EQ(summary.num_factorizations, 0);
+  EXPECT_TRUE(summary.IsSolutionUsable());
 }
 
 TEST(Solve, MaxIterationsStops) {
