@@ -198,7 +198,7 @@ struct SolverOptions {
   // constraints whose duals grow.  The first window is not judged.
   bool detect_infeasibility = true;
   int infeasibility_window = 50;
-  double infeasibility_threshold = 1e-2;
+  double infeasibility_threshold = 1e-3;
 
   // Levenberg-Marquardt (q-step): damping lambda * max(diag(H), 1e-12),
   // raised after a rejected step or a non-positive-definite matrix, at
