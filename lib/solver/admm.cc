@@ -188,16 +188,16 @@ double Admm::RhoMean() const {
 
 void Admm::Prepare() {
   ScopedTimer timer(&times_.setup);
-  BuildStructure();
+  BuildStructure(/*may_stop=*/false);  // no solve yet: no limit to keep
 }
 
-void Admm::BuildStructure() {
+void Admm::BuildStructure(bool may_stop) {
   ScopedTimer timer(&times_.analysis);
   // In the set-up (no structure yet) a stop cuts the build short and the
   // solve ends with the start; later builds keep the state consistent.
   SolverStructure built = BuildSolverStructure(
       problem_, layout_, reachability_, options_.num_threads,
-      jacobian_ ? nullptr : StopPredicate(&stop_));
+      may_stop && !jacobian_ ? StopPredicate(&stop_) : nullptr);
   if (!built.normal) return;
   jacobian_ = std::move(built.jacobian);
   rows_ = std::move(built.rows);
@@ -211,9 +211,10 @@ void Admm::BuildStructure() {
   // CHOLMOD's analysis cannot be interrupted: it is refused when it would
   // end past the limit (the q-step then stops before using it).
   if (!cache_.Matches(*normal_) &&
-      !stop_.WouldOverrun(cholesky_.PredictedAnalysisSeconds(
-                              static_cast<double>(normal_->num_nonzeros())),
-                          "the symbolic analysis") &&
+      !(may_stop &&
+        stop_.WouldOverrun(cholesky_.PredictedAnalysisSeconds(
+                               static_cast<double>(normal_->num_nonzeros())),
+                           "the symbolic analysis")) &&
       cache_.Analyze(*normal_)) {
     ++times_.num_analyses;
   }

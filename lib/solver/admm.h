@@ -62,7 +62,9 @@ class Admm {
   enum class Next { kContinue, kStop };
 
   bool Presolve();
-  void BuildStructure();
+  // may_stop: the stop condition may cut the set-up's build short and
+  // refuse an analysis that would overrun.
+  void BuildStructure(bool may_stop = true);
   void InitializeDuals();
   // Warm start (admm_state.cc): the state's duals, penalties and, when it
   // has them, every quantity carried across iterations.

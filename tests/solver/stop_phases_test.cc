@@ -172,5 +172,22 @@ TEST(StopDuringSetUp, KeepsTheWarmStartState) {
   EXPECT_EQ(state.carry, before.carry);
 }
 
+// Solver::Setup is no solve: its structure and analysis are built whole
+// even under a time limit already spent (the solve then stops at once and
+// reports the set-up's analysis as its own).
+TEST(StopDuringSetUp, SetupIsNotCutShortByTheLimit) {
+  Problem problem = testing::DetourProblem();
+  SolverOptions options = FewIterations(SolverMethod::kAdmm);
+  options.time_limit_seconds = 1e-9;
+  Solver solver;
+  ASSERT_EQ(solver.Setup(options, &problem), "");
+  Trajectory q = problem.StraightLine();
+  SolverSummary summary;
+  solver.Solve(&q, &summary);
+  EXPECT_EQ(summary.status, SolverStatus::kTimeLimit);
+  EXPECT_EQ(summary.iterations, 0);
+  EXPECT_EQ(summary.num_analyses, 1);
+}
+
 }  // namespace
 }  // namespace vigil
