@@ -136,8 +136,9 @@ ReachSetConstraint& AddReachSetConstraint(
   auto constraint = std::make_unique<ReachSetConstraint>(
       name, problem->dimension(), agent, step_from, step_to,
       problem->max_step(agent), zones, margin);
-  return static_cast<ReachSetConstraint&>(
-      problem->AddConstraint(std::move(constraint)));
+  ReachSetConstraint& added = *constraint;
+  problem->AddConstraint(std::move(constraint));
+  return added;
 }
 
 }  // namespace vigil

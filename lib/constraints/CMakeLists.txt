@@ -1,15 +1,6 @@
 # Sources of the constraints part of libvigil: zone geometry and the
-# built-in constraints (paper sections IV-A and VI).
-target_sources(vigil PRIVATE
-  bounds_constraint.cc
-  constraint_checks.cc
-  constraint_spec.cc
-  convex_zone.cc
-  meeting_constraint.cc
-  separation_constraint.cc
-  travel_bound_constraint.cc
-  union_constraint.cc
-  waypoint_constraint.cc
-  zone_bounding_box.cc
-  zone_constraint.cc
-  zone_depth.cc)
+# built-in constraints (paper sections IV-A and VI).  Every source in this
+# folder is compiled, so a new kind's source needs no entry here.
+file(GLOB constraint_sources CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+target_sources(vigil PRIVATE ${constraint_sources})

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <optional>
 #include <tuple>
+#include <variant>
 
 #include "constraints/builtin_kind.h"
 #include "render/axis_ticks.h"
@@ -86,6 +87,29 @@ struct Scene {
   }
 };
 
+// Every kind has an AddToScene overload (a kind without one does not
+// compile), so a new kind is given a drawing or left out here explicitly.
+// Travel bounds, separation and reach sets are seen in the paths and the
+// audit's marks.
+void AddToScene(const Constraint& c, const BoundsSpec&, Scene* scene) {
+  scene->bounds = internal::KindIf<BoundsSpec>(c);
+}
+void AddToScene(const Constraint& c, const ZoneSpec&, Scene* scene) {
+  scene->zones.push_back(internal::KindIf<ZoneSpec>(c));
+  const bool guarded = scene->IsProtected(c.name());
+  scene->any_protected |= guarded;
+  scene->any_forbidden_only |= !guarded;
+}
+void AddToScene(const Constraint& c, const WaypointSpec&, Scene* scene) {
+  scene->waypoints.push_back(internal::KindIf<WaypointSpec>(c));
+}
+void AddToScene(const Constraint& c, const MeetingSpec&, Scene* scene) {
+  scene->meetings.push_back(internal::KindIf<MeetingSpec>(c));
+}
+void AddToScene(const Constraint&, const TravelBoundSpec&, Scene*) {}
+void AddToScene(const Constraint&, const SeparationSpec&, Scene*) {}
+void AddToScene(const Constraint&, const ReachSetSpec&, Scene*) {}
+
 Scene Gather(const Problem& problem, const Trajectory& q,
              const RenderOptions& options) {
   Scene scene;
@@ -94,24 +118,8 @@ Scene Gather(const Problem& problem, const Trajectory& q,
   for (int c = 0; c < problem.num_constraints(); ++c) {
     const Constraint& constraint = problem.constraint(c);
     if (constraint.spec() == nullptr) continue;  // a user's: not drawn
-    // Every kind is named, so that a new one must be given a drawing or
-    // left out here.  Travel bounds, separation and reach sets are seen in
-    // the paths and the audit's marks.
-    internal::VisitBuiltin(
-        constraint,
-        internal::Overloaded{
-            [&](const BoundsConstraint& b) { scene.bounds = &b; },
-            [&](const ZoneConstraint& z) {
-              scene.zones.push_back(&z);
-              const bool guarded = scene.IsProtected(z.name());
-              scene.any_protected |= guarded;
-              scene.any_forbidden_only |= !guarded;
-            },
-            [&](const WaypointConstraint& w) { scene.waypoints.push_back(&w); },
-            [&](const MeetingConstraint& m) { scene.meetings.push_back(&m); },
-            [](const TravelBoundConstraint&) {},
-            [](const SeparationConstraint&) {},
-            [](const ReachSetConstraint&) {}});
+    std::visit([&](const auto& spec) { AddToScene(constraint, spec, &scene); },
+               *constraint.spec());
   }
   if (const InformationObjective* info = problem.information()) {
     scene.heat = internal::ComputeHeatField(*info, q);

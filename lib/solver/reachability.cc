@@ -205,15 +205,15 @@ Reachability::Reachability(const Problem& problem, double slack) {
 
 void Reachability::RestrictSegments(Problem* problem) const {
   for (const PartialSegment& s : partial_segments_) {
-    static_cast<WaypointConstraint&>(problem->mutable_constraint(s.constraint))
-        .RestrictSegment(s.term, s.part.lo, s.part.hi);
+    KindIf<WaypointSpec>(problem->mutable_constraint(s.constraint))
+        ->RestrictSegment(s.term, s.part.lo, s.part.hi);
   }
 }
 
 void Reachability::RestoreSegments(Problem* problem) const {
   for (const PartialSegment& s : partial_segments_) {
-    static_cast<WaypointConstraint&>(problem->mutable_constraint(s.constraint))
-        .RestrictSegment(s.term, 0.0, 1.0);
+    KindIf<WaypointSpec>(problem->mutable_constraint(s.constraint))
+        ->RestrictSegment(s.term, 0.0, 1.0);
   }
 }
 

@@ -6,8 +6,7 @@
 
 namespace vigil::internal {
 
-ConstraintViolation MeasureBounds(const MeasureContext& ctx,
-                                  const BoundsConstraint& c) {
+ConstraintViolation Measure(const MeasureContext& ctx, const BoundsSpec& c) {
   ConstraintViolation row;
   const int m = ctx.dimension();
   if (ctx.SetFirstNonFinite(&row)) return row;
@@ -16,8 +15,7 @@ ConstraintViolation MeasureBounds(const MeasureContext& ctx,
       const double* p = ctx.q().at(a, j);
       double sum = 0.0;
       for (int i = 0; i < m; ++i) {
-        const double out =
-            std::max({0.0, c.min()[i] - p[i], p[i] - c.max()[i]});
+        const double out = std::max({0.0, c.min[i] - p[i], p[i] - c.max[i]});
         sum += out * out;
       }
       const double outside = std::sqrt(sum);

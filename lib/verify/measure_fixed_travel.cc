@@ -39,10 +39,10 @@ ConstraintViolation MeasureGoal(const MeasureContext& ctx, int agent) {
                       *ctx.problem().agent(agent).goal, "goal");
 }
 
-ConstraintViolation MeasureTravel(const MeasureContext& ctx,
-                                  const TravelBoundConstraint& c) {
+ConstraintViolation Measure(const MeasureContext& ctx,
+                            const TravelBoundSpec& c) {
   ConstraintViolation row;
-  const int a = c.agent();
+  const int a = c.agent;
   if (const int bad = ctx.FirstNonFinite(a, 0, ctx.horizon()); bad >= 0) {
     ctx.SetNonFinite(a, bad, &row);
     return row;
@@ -57,11 +57,11 @@ ConstraintViolation MeasureTravel(const MeasureContext& ctx,
     }
   }
   row.agent = a;
-  row.violation = std::max(0.0, longest - c.max_step());
+  row.violation = std::max(0.0, longest - c.max_step);
   row.detail = "longest step of '" + ctx.agent_name(a) + "' " +
                FormatNumber(longest) + " (into step " +
                std::to_string(row.step) + ", bound " +
-               FormatNumber(c.max_step()) + ")";
+               FormatNumber(c.max_step) + ")";
   return row;
 }
 

@@ -6,15 +6,15 @@
 
 namespace vigil::internal {
 
-ConstraintViolation MeasureSeparation(const MeasureContext& ctx,
-                                      const SeparationConstraint& c) {
+ConstraintViolation Measure(const MeasureContext& ctx,
+                            const SeparationSpec& c) {
   ConstraintViolation row;
   if (ctx.SetFirstNonFinite(&row)) return row;
   SeparationSweep sweep;
-  const PairApproach closest = sweep.Closest(ctx.q(), c.distance());
-  row.violation = std::max(0.0, c.distance() - closest.distance);
+  const PairApproach closest = sweep.Closest(ctx.q(), c.distance);
+  row.violation = std::max(0.0, c.distance - closest.distance);
   if (closest.agent_a < 0 || row.violation == 0.0) {
-    row.detail = "every pair at least " + FormatNumber(c.distance()) + " apart";
+    row.detail = "every pair at least " + FormatNumber(c.distance) + " apart";
     return row;
   }
   row.agent = closest.agent_a;
@@ -24,7 +24,7 @@ ConstraintViolation MeasureSeparation(const MeasureContext& ctx,
       ctx.agent_name(closest.agent_b) + "' " + FormatNumber(closest.distance) +
       " apart on segment " + std::to_string(closest.step) + "->" +
       std::to_string(closest.step + 1) + " at s=" + FormatNumber(closest.s) +
-      " (distance " + FormatNumber(c.distance()) + ")";
+      " (distance " + FormatNumber(c.distance) + ")";
   return row;
 }
 

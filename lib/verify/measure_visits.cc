@@ -7,25 +7,24 @@
 
 namespace vigil::internal {
 
-ConstraintViolation MeasureWaypoint(const MeasureContext& ctx,
-                                    const WaypointConstraint& c) {
+ConstraintViolation Measure(const MeasureContext& ctx, const WaypointSpec& c) {
   ConstraintViolation row;
-  const StepWindow w = c.window();
-  for (int a : c.agents()) {
+  const StepWindow w = c.window;
+  for (int a : c.agents) {
     if (const int bad = ctx.FirstNonFinite(a, w.first, w.last); bad >= 0) {
       ctx.SetNonFinite(a, bad, &row);
       return row;
     }
   }
-  if (c.agents().empty()) {
+  if (c.agents.empty()) {
     row.violation = std::numeric_limits<double>::infinity();
     row.detail = "no agent may visit";
     return row;
   }
-  const double* point = c.point().data();
+  const double* point = c.point.data();
   const int m = ctx.dimension();
   double closest = std::numeric_limits<double>::infinity();
-  for (int a : c.agents()) {
+  for (int a : c.agents) {
     const int last = std::max(w.first, w.last - 1);
     for (int j = w.first; j <= last; ++j) {
       const double d =
@@ -40,22 +39,21 @@ ConstraintViolation MeasureWaypoint(const MeasureContext& ctx,
       }
     }
   }
-  row.violation = std::max(0.0, closest - c.radius());
+  row.violation = std::max(0.0, closest - c.radius);
   const std::string where = w.first == w.last
                                 ? "at step " + std::to_string(row.step)
                                 : "on segment " + std::to_string(row.step) +
                                       "->" + std::to_string(row.step + 1);
   row.detail = "closest: '" + ctx.agent_name(row.agent) + "' " +
                FormatNumber(closest) + " from the point " + where +
-               " (radius " + FormatNumber(c.radius()) + ")";
+               " (radius " + FormatNumber(c.radius) + ")";
   return row;
 }
 
-ConstraintViolation MeasureMeeting(const MeasureContext& ctx,
-                                   const MeetingConstraint& c) {
+ConstraintViolation Measure(const MeasureContext& ctx, const MeetingSpec& c) {
   ConstraintViolation row;
-  const StepWindow w = c.window();
-  for (int a : {c.agent_a(), c.agent_b()}) {
+  const StepWindow w = c.window;
+  for (int a : {c.agents[0], c.agents[1]}) {
     if (const int bad = ctx.FirstNonFinite(a, w.first, w.last); bad >= 0) {
       ctx.SetNonFinite(a, bad, &row);
       return row;
@@ -63,19 +61,19 @@ ConstraintViolation MeasureMeeting(const MeasureContext& ctx,
   }
   double closest = std::numeric_limits<double>::infinity();
   for (int j = w.first; j <= w.last; ++j) {
-    const double d = Distance(ctx.q().at(c.agent_a(), j),
-                              ctx.q().at(c.agent_b(), j), ctx.dimension());
+    const double d = Distance(ctx.q().at(c.agents[0], j),
+                              ctx.q().at(c.agents[1], j), ctx.dimension());
     if (d < closest) {
       closest = d;
       row.step = j;
     }
   }
-  row.agent = c.agent_a();
-  row.violation = std::max(0.0, closest - c.distance());
-  row.detail = "closest: '" + ctx.agent_name(c.agent_a()) + "' and '" +
-               ctx.agent_name(c.agent_b()) + "' " + FormatNumber(closest) +
+  row.agent = c.agents[0];
+  row.violation = std::max(0.0, closest - c.distance);
+  row.detail = "closest: '" + ctx.agent_name(c.agents[0]) + "' and '" +
+               ctx.agent_name(c.agents[1]) + "' " + FormatNumber(closest) +
                " apart at step " + std::to_string(row.step) + " (distance " +
-               FormatNumber(c.distance()) + ")";
+               FormatNumber(c.distance) + ")";
   return row;
 }
 

@@ -7,13 +7,11 @@
 
 namespace vigil::internal {
 
-ConstraintViolation MeasureZone(const MeasureContext& ctx,
-                                const ZoneConstraint& c) {
+ConstraintViolation Measure(const MeasureContext& ctx, const ZoneSpec& c) {
   ConstraintViolation row;
   if (ctx.SetFirstNonFinite(&row)) return row;
-  const bool segments = c.options().segments && ctx.horizon() > 0;
-  ZonePenetration zone(c.zone().normals(), c.zone().offsets(),
-                       c.options().margin);
+  const bool segments = c.options.segments && ctx.horizon() > 0;
+  ZonePenetration zone(c.zone.normals(), c.zone.offsets(), c.options.margin);
   // Only segments (positions) listed in grid cells that can meet the zone
   // can penetrate it; they are measured in the order of the plain loop
   // over agents and steps, so the same one is reported.
@@ -36,8 +34,7 @@ ConstraintViolation MeasureZone(const MeasureContext& ctx,
       s_at_worst = depth.s;
     }
   }
-  const std::string margin =
-      " (margin " + FormatNumber(c.options().margin) + ")";
+  const std::string margin = " (margin " + FormatNumber(c.options.margin) + ")";
   if (row.agent < 0) {
     row.detail = std::string(segments ? "no segment" : "no position") +
                  " enters the zone" + margin;

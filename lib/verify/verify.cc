@@ -1,9 +1,9 @@
 // Verify(): one row per fixed position and per constraint, dispatched on the
-// built-in constraint kinds.
+// built-in constraint kinds' specs.
 #include <cmath>
 #include <limits>
+#include <variant>
 
-#include "constraints/builtin_kind.h"
 #include "verify/measure_context.h"
 #include "verify/measures.h"
 #include "verify/verify_unless_stopped.h"
@@ -14,33 +14,15 @@ namespace {
 
 using internal::MeasureContext;
 
-// The verifier's measure of each built-in kind (exhaustive: a kind without
-// one does not compile), or the constraint's own projection for a user's.
+// The verifier's measure of each built-in kind, chosen by overload on its
+// spec (a kind without one does not compile), or the constraint's own
+// projection for a user's.
 ConstraintViolation MeasureConstraint(const MeasureContext& ctx,
                                       const Constraint& c) {
   if (c.spec() == nullptr) return internal::MeasureByOwnProjection(ctx, c);
-  return internal::VisitBuiltin(
-      c, internal::Overloaded{[&](const TravelBoundConstraint& k) {
-                                return internal::MeasureTravel(ctx, k);
-                              },
-                              [&](const ZoneConstraint& k) {
-                                return internal::MeasureZone(ctx, k);
-                              },
-                              [&](const WaypointConstraint& k) {
-                                return internal::MeasureWaypoint(ctx, k);
-                              },
-                              [&](const MeetingConstraint& k) {
-                                return internal::MeasureMeeting(ctx, k);
-                              },
-                              [&](const BoundsConstraint& k) {
-                                return internal::MeasureBounds(ctx, k);
-                              },
-                              [&](const SeparationConstraint& k) {
-                                return internal::MeasureSeparation(ctx, k);
-                              },
-                              [&](const ReachSetConstraint& k) {
-                                return internal::MeasureReach(ctx, k);
-                              }});
+  return std::visit(
+      [&](const auto& spec) { return internal::Measure(ctx, spec); },
+      *c.spec());
 }
 
 // The worst row; a NaN violation (overflow in extreme but finite data)
