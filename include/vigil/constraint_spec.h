@@ -9,9 +9,10 @@
 // problem (an agent index in range, a window inside the horizon, the
 // dimension) belong to Problem.
 //
-// A built-in constraint returns its spec from Constraint::spec(); tools
-// (verifier, renderer, initial repair) std::visit it, so a new alternative
-// makes the compiler name every place that must handle it.
+// A built-in constraint returns its spec from Constraint::spec().  The
+// verifier and the renderer std::visit it with one overload per spec type,
+// so a new alternative makes the compiler name every place that must
+// handle it.
 #ifndef VIGIL_CONSTRAINT_SPEC_H_
 #define VIGIL_CONSTRAINT_SPEC_H_
 
