@@ -15,6 +15,8 @@ function(vigil_add_benchmark name)
 endfunction()
 
 vigil_add_benchmark(objective_bench objective_bench.cc)
+target_compile_definitions(objective_bench
+                           PRIVATE VIGIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vigil_add_benchmark(solver_bench solver_bench.cc)
 vigil_add_benchmark(setup_bench setup_bench.cc)
 vigil_add_benchmark(ordering_bench ordering_bench.cc)

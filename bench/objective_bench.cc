@@ -3,10 +3,12 @@
 // grown at a fixed team.  The counter s_per_agent_step must stay flat.
 #include <benchmark/benchmark.h>
 
+#include <string>
 #include <vector>
 
 #include "bench_problems.h"
 #include "vigil/information_objective.h"
+#include "vigil/scenario.h"
 
 namespace vigil::bench {
 namespace {
@@ -61,6 +63,65 @@ BENCHMARK(BM_ObjectiveMapGrowth)
     ->Arg(1)
     ->Arg(2)
     ->Arg(4)
+    ->Unit(benchmark::kMillisecond);
+
+// What one solver step asks of the objective: value + gradient, then the
+// curvature blocks at the same point.  Two trajectories alternate (the
+// generated reference and the straight line), so that every iteration
+// collects the events and runs the forward pass anew, as a new trial point
+// does.
+void EvaluateStep(benchmark::State& state, const ObjectiveTerm& objective,
+                  const Trajectory& a, const Trajectory& b) {
+  const size_t n = a.data().size();
+  std::vector<double> gradient(n), blocks(n * a.dimension());
+  EvaluateOptions options;
+  options.num_threads = 1;
+  bool first = true;
+  for (auto _ : state) {
+    const Trajectory& q = first ? a : b;
+    first = !first;
+    std::fill(gradient.begin(), gradient.end(), 0.0);
+    std::fill(blocks.begin(), blocks.end(), 0.0);
+    benchmark::DoNotOptimize(objective.Evaluate(q, gradient.data(), options));
+    objective.AddCurvature(q, blocks.data(), options);
+    benchmark::ClobberMemory();
+  }
+  state.counters["agent_steps"] =
+      static_cast<double>(a.num_agents()) * a.horizon();
+}
+
+// The paper's map (scenarios/paper/test1.yaml: 3 agents x 40 steps, 11 x 11
+// grid, no sensor range, per-agent fusion) at its straight-line start and at
+// that start bent towards the map's centre.
+void BM_PaperObjectiveStep(benchmark::State& state) {
+  static const Scenario scenario = LoadScenario(std::string(VIGIL_SOURCE_DIR) +
+                                                "/scenarios/paper/test1.yaml");
+  const Problem& problem = scenario.problem;
+  const Trajectory straight = problem.StraightLine();
+  Trajectory bent = straight;
+  for (int a = 0; a < bent.num_agents(); ++a) {
+    for (int j = 0; j <= bent.horizon(); ++j) {
+      const double w = 0.3 * j * (bent.horizon() - j) /
+                       (0.25 * bent.horizon() * bent.horizon());
+      for (int d = 0; d < bent.dimension(); ++d) {
+        bent.at(a, j)[d] += w * (5.0 - bent.at(a, j)[d]);
+      }
+    }
+  }
+  EvaluateStep(state, *problem.information(), straight, bent);
+}
+BENCHMARK(BM_PaperObjectiveStep)->Unit(benchmark::kMicrosecond);
+
+// The same step on the generated family (sensor range 3 m, joint fusion).
+void BM_ObjectiveStep(benchmark::State& state) {
+  BenchProblem& p = GetProblem(state.range(0), state.range(1), 1.0, false);
+  EvaluateStep(state, *p.scenario.problem.information(), p.reference,
+               p.straight);
+}
+BENCHMARK(BM_ObjectiveStep)
+    ->ArgNames({"agents", "steps"})
+    ->Args({3, 40})
+    ->Args({30, 300})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

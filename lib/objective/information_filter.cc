@@ -45,8 +45,10 @@ void PositionTerms::Add(const double* c, double p, double a, double b,
   if (!curvature_) return;
   double u = 0.0;
   for (int d = 0; d < dim; ++d) u += diff[d] * diff[d];
-  double dg, ddg;
-  model_.footprint.Value(u, &dg, &ddg);
+  // dinfo = 2 dg exactly; the second derivative follows from the slope
+  // without a second exponential.
+  const double dg = 0.5 * dinfo;
+  const double ddg = model_.footprint.SecondFromSlope(u, dg);
   const double w = model_.weight;
   // F_l A_l hess g + (F_l B_l + w beta p_l A_l^2) v v^T, v = dinfo diff.
   const double along = -w * pa * 4.0 * ddg;

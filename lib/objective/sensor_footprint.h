@@ -54,6 +54,18 @@ class SensorFootprint {
     return e * s;
   }
 
+  // d2(K G)/du2 at u < range2() from the slope dg = d(K G)/du, without an
+  // exponential: dg = e (s' - s a) and d2 = e (s a^2 - 2 a s' + s''), with
+  // s' - s a < 0 wherever s > 0 (a = 1 / (2 sigma^2)).
+  double SecondFromSlope(double u, double dg) const {
+    const double a = inv_two_sigma2_;
+    if (u <= band_start_) return -a * dg;
+    double s, ds, dds;
+    Taper(u, &s, &ds, &dds);
+    const double slope = ds - s * a;
+    return slope < 0.0 ? dg * (s * a * a - 2.0 * a * ds + dds) / slope : 0.0;
+  }
+
  private:
   // Smootherstep s(t) = t^3 (10 - 15 t + 6 t^2), t = (r^2 - u) / band width,
   // and its derivatives with respect to u.

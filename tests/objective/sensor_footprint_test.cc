@@ -54,5 +54,21 @@ TEST(SensorFootprint, DerivativesMatchFiniteDifferences) {
   }
 }
 
+// The curvature pass derives G'' from the stored slope instead of a second
+// exponential: it must agree with the direct formula to rounding, inside
+// the band, across it and without a range.
+TEST(SensorFootprint, SecondDerivativeFromSlopeMatchesDirect) {
+  const double r = 2.0;
+  for (const SensorFootprint& fp : {SensorFootprint(0.8, 1.2, r),
+                                    SensorFootprint(1.3, 2.0, std::nullopt)}) {
+    for (double u : {0.0, 0.3, 1.0, 0.64 * r * r, 2.7, 3.1, 3.5, 3.9, 3.999}) {
+      SCOPED_TRACE(u);
+      double dg, ddg;
+      fp.Value(u, &dg, &ddg);
+      EXPECT_NEAR(fp.SecondFromSlope(u, dg), ddg, 1e-13 * std::abs(ddg));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace vigil::internal
