@@ -19,6 +19,7 @@ target_compile_definitions(objective_bench
                            PRIVATE VIGIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vigil_add_benchmark(solver_bench solver_bench.cc)
 vigil_add_benchmark(setup_bench setup_bench.cc)
+vigil_add_benchmark(plan_write_bench plan_write_bench.cc)
 vigil_add_benchmark(ordering_bench ordering_bench.cc)
 
 # CI smoke runs: the smallest size of each benchmark, so that they keep
@@ -31,6 +32,8 @@ if(VIGIL_BUILD_TESTS)
   add_test(NAME bench.setup_smoke COMMAND setup_bench
            --benchmark_filter=meetings:1250|agents:1000/
            --benchmark_min_time=0.01)
+  add_test(NAME bench.plan_write_smoke COMMAND plan_write_bench
+           --benchmark_filter=agents:3/ --benchmark_min_time=0.01)
   add_test(NAME bench.ordering_smoke COMMAND ordering_bench
            --benchmark_filter=agents:3/ --benchmark_min_time=0.01)
 endif()

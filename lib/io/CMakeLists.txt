@@ -2,6 +2,7 @@
 target_sources(vigil PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/atomic_file.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/input_file.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/json_text.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/plan.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/plan_csv.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/plan_json.cc

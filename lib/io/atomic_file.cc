@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "io/text_sink.h"
 #include "vigil/plan.h"
 
 namespace vigil {
@@ -83,6 +84,13 @@ void CheckOutputTarget(const std::filesystem::path& path) {
 
 void WriteFileAtomically(const std::filesystem::path& path,
                          std::string_view contents) {
+  internal::WriteFileAtomicallyFrom(
+      path, [contents](const internal::TextSink& sink) { sink(contents); });
+}
+
+void internal::WriteFileAtomicallyFrom(
+    const std::filesystem::path& path,
+    const std::function<void(const TextSink&)>& produce) {
   CheckOutputTarget(path);
   const std::filesystem::path folder =
       path.has_parent_path() ? path.parent_path() : ".";
@@ -100,8 +108,25 @@ void WriteFileAtomically(const std::filesystem::path& path,
   const std::string temporary(name.data());
   // Plain data files: rw-r--r-- like an ordinary file (mkstemp makes 0600).
   ::fchmod(fd, 0644);
-  const bool ok = WriteAll(fd, contents) && ::fsync(fd) == 0;
-  const int write_error = errno;
+  bool ok = true;
+  int write_error = 0;
+  try {
+    // After a failed write the rest is produced but not written.
+    produce([&](std::string_view piece) {
+      if (ok && !WriteAll(fd, piece)) {
+        ok = false;
+        write_error = errno;
+      }
+    });
+  } catch (...) {
+    ::close(fd);
+    ::unlink(temporary.c_str());
+    throw;
+  }
+  if (ok && ::fsync(fd) != 0) {
+    ok = false;
+    write_error = errno;
+  }
   if (::close(fd) != 0 || !ok) {
     const int error = ok ? errno : write_error;
     ::unlink(temporary.c_str());

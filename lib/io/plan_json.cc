@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "io/input_file.h"
+#include "io/json_text.h"
 #include "io/printable_text.h"
 #include "vigil/plan.h"
 
@@ -42,43 +43,77 @@ Json ViolationsJson(const VerificationReport& report) {
 }
 
 // A carried value: a number, or "inf", "-inf", "nan" (JSON has none).
-Json CarryNumber(double value) {
-  if (std::isfinite(value)) return Json(value);
-  if (std::isnan(value)) return Json("nan");
-  return Json(value > 0.0 ? "inf" : "-inf");
+void WriteCarryNumber(double value, internal::JsonText* out) {
+  if (std::isfinite(value)) {
+    out->Number(value);
+  } else {
+    out->String(std::isnan(value) ? "nan" : (value > 0.0 ? "inf" : "-inf"));
+  }
 }
 
-// Numbers are written shortest-round-trip: they read back bit for bit.
-Json StateJson(const SolverState& state) {
-  Json layout = Json::array();
-  for (const StateBlock& block : state.layout) {
-    Json block_json = {
-        {"name", block.name}, {"rows", block.rows}, {"terms", block.terms}};
-    if (!block.appended_terms.empty()) {
-      Json appended = Json::array();
-      for (const std::vector<PositionRef>& stencil : block.appended_terms) {
-        Json refs = Json::array();
-        for (const PositionRef& ref : stencil) {
-          refs.push_back(ref.agent);
-          refs.push_back(ref.step);
-        }
-        appended.push_back(std::move(refs));
+Json LayoutBlockJson(const StateBlock& block) {
+  Json block_json = {
+      {"name", block.name}, {"rows", block.rows}, {"terms", block.terms}};
+  if (!block.appended_terms.empty()) {
+    Json appended = Json::array();
+    for (const std::vector<PositionRef>& stencil : block.appended_terms) {
+      Json refs = Json::array();
+      for (const PositionRef& ref : stencil) {
+        refs.push_back(ref.agent);
+        refs.push_back(ref.step);
       }
-      block_json["appended_terms"] = std::move(appended);
+      appended.push_back(std::move(refs));
     }
-    layout.push_back(std::move(block_json));
+    block_json["appended_terms"] = std::move(appended);
   }
-  Json carry = Json::object();
+  return block_json;
+}
+
+// The solver state, streamed: its arrays hold a few numbers per constraint
+// row, most of the plan's bytes at scale.
+void WriteState(const SolverState& state, internal::JsonText* out) {
+  out->BeginObject();
+  out->Key("layout");
+  out->BeginArray();
+  for (const StateBlock& block : state.layout) {
+    out->Value(LayoutBlockJson(block));
+  }
+  out->EndArray();
+  out->Key("z");
+  out->Numbers(state.z);
+  out->Key("u");
+  out->Numbers(state.u);
+  out->Key("rho");
+  out->Numbers(state.rho);
+  out->Key("carry");
+  out->BeginObject();
   for (const auto& [name, values] : state.carry) {
-    Json numbers = Json::array();
-    for (const double v : values) numbers.push_back(CarryNumber(v));
-    carry[name] = std::move(numbers);
+    out->Key(name);
+    out->BeginArray();
+    for (const double v : values) WriteCarryNumber(v, out);
+    out->EndArray();
   }
-  return {{"layout", std::move(layout)},
-          {"z", state.z},
-          {"u", state.u},
-          {"rho", state.rho},
-          {"carry", std::move(carry)}};
+  out->EndObject();
+  out->EndObject();
+}
+
+// The agents and their positions, streamed.
+void WriteAgents(const Plan& plan, internal::JsonText* out) {
+  const Trajectory& q = plan.trajectory;
+  out->BeginArray();
+  for (int a = 0; a < q.num_agents(); ++a) {
+    out->BeginObject();
+    out->Key("name");
+    out->String(plan.agent_names[a]);
+    out->Key("positions");
+    out->BeginArray();
+    for (int j = 0; j <= q.horizon(); ++j) {
+      out->Tuple(q.at(a, j), q.dimension());
+    }
+    out->EndArray();
+    out->EndObject();
+  }
+  out->EndArray();
 }
 
 // A gap end: the step, or null for an open end (-1).
@@ -466,50 +501,94 @@ void ReadDetails(const Field& root, Plan* plan) {
 
 }  // namespace
 
-std::string PlanToJson(const Plan& plan) {
-  Json root = {{"format", kPlanFormat},
-               {"scenario", plan.scenario},
-               {"horizon", plan.horizon},
-               {"dimension", plan.dimension},
-               {"dt", plan.dt}};
-  if (!plan.status.empty()) root["status"] = plan.status;
-  if (!plan.message.empty()) root["message"] = plan.message;
-  root["iterations"] = plan.iterations;
-  root["objective"] = Number(plan.objective);
+namespace {
+
+// Streamed, member by member in the order below: a plan at fleet scale
+// (10^6 positions, millions of state numbers) is written without a
+// document tree of it, nor (to a file) the whole text at once.
+void WritePlanText(const Plan& plan, internal::TextSink sink) {
+  internal::JsonText out(std::move(sink));
+  out.BeginObject();
+  out.Key("format");
+  out.String(kPlanFormat);
+  out.Key("scenario");
+  out.String(plan.scenario);
+  out.Key("horizon");
+  out.Integer(plan.horizon);
+  out.Key("dimension");
+  out.Integer(plan.dimension);
+  out.Key("dt");
+  out.Number(plan.dt);
+  if (!plan.status.empty()) {
+    out.Key("status");
+    out.String(plan.status);
+  }
+  if (!plan.message.empty()) {
+    out.Key("message");
+    out.String(plan.message);
+  }
+  out.Key("iterations");
+  out.Integer(plan.iterations);
+  out.Key("objective");
+  out.Number(plan.objective);
   if (plan.information) {
-    root["information"] = {{"min", Number(plan.information->min)},
-                           {"max", Number(plan.information->max)},
-                           {"mean", Number(plan.information->mean)},
-                           {"softmin", Number(plan.information->softmin)}};
+    out.Key("information");
+    out.BeginObject();
+    out.Key("min");
+    out.Number(plan.information->min);
+    out.Key("max");
+    out.Number(plan.information->max);
+    out.Key("mean");
+    out.Number(plan.information->mean);
+    out.Key("softmin");
+    out.Number(plan.information->softmin);
+    out.EndObject();
   }
-  root["violations"] = ViolationsJson(plan.violations);
-  if (!plan.infeasible.empty()) root["infeasible"] = plan.infeasible;
-  Json timing = Json::object();
-  for (const auto& [phase, seconds] : plan.timing) timing[phase] = seconds;
-  root["timing"] = std::move(timing);
-  Json agents = Json::array();
-  for (int a = 0; a < plan.trajectory.num_agents(); ++a) {
-    Json positions = Json::array();
-    for (int j = 0; j <= plan.trajectory.horizon(); ++j) {
-      const double* p = plan.trajectory.at(a, j);
-      positions.push_back(
-          std::vector<double>(p, p + plan.trajectory.dimension()));
-    }
-    agents.push_back(
-        {{"name", plan.agent_names[a]}, {"positions", std::move(positions)}});
+  out.Key("violations");
+  out.Value(ViolationsJson(plan.violations));
+  if (!plan.infeasible.empty()) {
+    out.Key("infeasible");
+    out.Value(Json(plan.infeasible));
   }
-  root["agents"] = std::move(agents);
-  if (plan.audit) root["audit"] = AuditJson(*plan.audit, plan.agent_names);
+  out.Key("timing");
+  out.BeginObject();
+  for (const auto& [phase, seconds] : plan.timing) {
+    out.Key(phase);
+    out.Number(seconds);
+  }
+  out.EndObject();
+  out.Key("agents");
+  WriteAgents(plan, &out);
+  if (plan.audit) {
+    out.Key("audit");
+    out.Value(AuditJson(*plan.audit, plan.agent_names));
+  }
   if (!plan.secure_meetings.empty()) {
-    root["secure_meetings"] =
-        SecureMeetingsJson(plan.secure_meetings, plan.agent_names);
+    out.Key("secure_meetings");
+    out.Value(SecureMeetingsJson(plan.secure_meetings, plan.agent_names));
   }
   // A state with non-finite duals cannot resume a solve: leave it out.
   if (!plan.state.empty() && AllFinite(plan.state.z) &&
       AllFinite(plan.state.u) && AllFinite(plan.state.rho)) {
-    root["solver_state"] = StateJson(plan.state);
+    out.Key("solver_state");
+    WriteState(plan.state, &out);
   }
-  return root.dump(1) + "\n";
+  out.EndObject();
+  out.Raw("\n");
+  out.Flush();
+}
+
+}  // namespace
+
+std::string PlanToJson(const Plan& plan) {
+  // About 25 bytes per number: one allocation for the whole text.
+  size_t numbers = plan.trajectory.data().size() + plan.state.z.size() +
+                   plan.state.u.size() + plan.state.rho.size();
+  for (const auto& [name, values] : plan.state.carry) numbers += values.size();
+  std::string text;
+  text.reserve(65536 + 26 * numbers);
+  WritePlanText(plan, [&text](std::string_view piece) { text.append(piece); });
+  return text;
 }
 
 std::string AuditToJson(const AuditReport& audit,
@@ -601,7 +680,9 @@ Plan ReadPlan(const std::filesystem::path& path) {
 }
 
 void WritePlan(const Plan& plan, const std::filesystem::path& path) {
-  WriteFileAtomically(path, PlanToJson(plan));
+  internal::WriteFileAtomicallyFrom(
+      path,
+      [&plan](const internal::TextSink& sink) { WritePlanText(plan, sink); });
 }
 
 }  // namespace vigil

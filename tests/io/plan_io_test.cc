@@ -2,11 +2,14 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 
+#include "io/json_text.h"
 #include "io_test_util.h"
 #include "vigil/plan.h"
 #include "vigil/scenario.h"
@@ -145,6 +148,151 @@ TEST(PlanIo, FileRoundTrip) {
   const Plan back = ReadPlan(dir.path() / "plan.json");
   EXPECT_EQ(back.trajectory.data(), plan.trajectory.data());
   EXPECT_EQ(dir.CountEntries(), 1);  // no temporary file left
+}
+
+// Doubles that are hard to print: extremes, subnormals, signed zero,
+// integral values and long decimals.
+std::vector<double> AwkwardDoubles(size_t n) {
+  const std::vector<double> special = {0.0,
+                                       -0.0,
+                                       1.0,
+                                       -3.0,
+                                       123456789.0,
+                                       1e22,
+                                       0.1,
+                                       1.0 / 3.0,
+                                       5e-324,
+                                       2.2250738585072014e-308,
+                                       1.7976931348623157e308,
+                                       -1e-300};
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> exponent(-300.0, 300.0);
+  std::vector<double> out;
+  for (size_t i = 0; i < n; ++i) {
+    out.push_back(i < special.size()
+                      ? special[i]
+                      : std::pow(10.0, exponent(rng)) * (i % 2 ? -1.0 : 1.0));
+  }
+  return out;
+}
+
+void ExpectSameBits(const std::vector<double>& back,
+                    const std::vector<double>& written) {
+  ASSERT_EQ(back.size(), written.size());
+  for (size_t i = 0; i < back.size(); ++i) {
+    if (std::isnan(written[i])) {
+      EXPECT_TRUE(std::isnan(back[i])) << i;
+    } else {
+      EXPECT_EQ(std::memcmp(&back[i], &written[i], sizeof(double)), 0)
+          << i << ": " << back[i] << " != " << written[i];
+    }
+  }
+}
+
+// Big enough (a few MB) that the streamed writer hands its text over in
+// many pieces; the file is exactly PlanToJson's text.
+TEST(PlanIo, EveryDoubleOfAStreamedFileReadsBackBitForBit) {
+  TempDir dir;
+  const Scenario s = MapScenario();
+  Plan plan = SamplePlan(s);
+  const std::vector<double> awkward =
+      AwkwardDoubles(plan.trajectory.data().size());
+  plan.trajectory.data() = awkward;
+  plan.state.z = AwkwardDoubles(150000);
+  plan.state.u.assign(plan.state.z.rbegin(), plan.state.z.rend());
+  plan.state.layout = {{"all", 150000, -1, {}}};
+  plan.state.carry["admm/iterate"] = AwkwardDoubles(50000);
+  plan.state.carry["admm/iterate"].push_back(
+      std::numeric_limits<double>::quiet_NaN());
+  const std::filesystem::path path = dir.path() / "plan.json";
+  WritePlan(plan, path);
+  std::ifstream file(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(file)),
+                         std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, PlanToJson(plan));
+  const Plan back = ReadPlan(path);
+  ExpectSameBits(back.trajectory.data(), plan.trajectory.data());
+  ExpectSameBits(back.state.z, plan.state.z);
+  ExpectSameBits(back.state.u, plan.state.u);
+  ExpectSameBits(back.state.rho, plan.state.rho);
+  ASSERT_EQ(back.state.carry.size(), plan.state.carry.size());
+  for (const auto& [name, values] : plan.state.carry) {
+    SCOPED_TRACE(name);
+    ExpectSameBits(back.state.carry.at(name), values);
+  }
+  EXPECT_EQ(back.state.layout, plan.state.layout);
+}
+
+// Integral doubles keep a ".0": every reader sees them as floating point.
+TEST(PlanIo, IntegralDoublesStayFloatingPoint) {
+  const Scenario s = MapScenario();
+  const auto json = nlohmann::json::parse(PlanToJson(SamplePlan(s)));
+  EXPECT_TRUE(json["agents"][0]["positions"][0][0].is_number_float());
+  EXPECT_TRUE(json["solver_state"]["rho"][0].is_number_float());
+  EXPECT_TRUE(json["iterations"].is_number_integer());
+}
+
+// A plan that cannot be written whole (an agent name that is not UTF-8
+// fails half-way) leaves the previous file as it was and no temporary file.
+TEST(PlanIo, FailedStreamedWriteLeavesTheOldFile) {
+  TempDir dir;
+  const Scenario s = MapScenario();
+  Plan plan = SamplePlan(s);
+  const std::filesystem::path path = dir.Write("plan.json", "old");
+  plan.agent_names.back() = "\xff\xfe";
+  EXPECT_ANY_THROW(WritePlan(plan, path));
+  std::ifstream file(path);
+  std::string text;
+  std::getline(file, text);
+  EXPECT_EQ(text, "old");
+  EXPECT_EQ(dir.CountEntries(), 1);
+}
+
+// The streamed layout is nlohmann's dump(1): a tree written whole, and the
+// same tree written member by member, give dump(1)'s text.
+TEST(JsonText, StreamedMembersAndTreesHaveTheDumpLayout) {
+  const nlohmann::ordered_json tree = {
+      {"a", 1},
+      {"b",
+       {{"c", nlohmann::ordered_json::array({0.5, -2.25, 1.0})},
+        {"d", nlohmann::ordered_json::array()},
+        {"e", nlohmann::ordered_json::object()},
+        {"f", "text \"quoted\"\n"}}}};
+  std::string whole, streamed;
+  {
+    internal::JsonText out([&whole](std::string_view p) { whole.append(p); });
+    out.BeginArray();
+    out.Value(tree);
+    out.EndArray();
+    out.Flush();
+  }
+  {
+    internal::JsonText out(
+        [&streamed](std::string_view p) { streamed.append(p); });
+    out.BeginArray();
+    out.BeginObject();
+    out.Key("a");
+    out.Integer(1);
+    out.Key("b");
+    out.BeginObject();
+    out.Key("c");
+    out.Numbers({0.5, -2.25, 1.0});
+    out.Key("d");
+    out.BeginArray();
+    out.EndArray();
+    out.Key("e");
+    out.BeginObject();
+    out.EndObject();
+    out.Key("f");
+    out.String("text \"quoted\"\n");
+    out.EndObject();
+    out.EndObject();
+    out.EndArray();
+    out.Flush();
+  }
+  const std::string expected = nlohmann::ordered_json::array({tree}).dump(1);
+  EXPECT_EQ(whole, expected);
+  EXPECT_EQ(streamed, expected);
 }
 
 void ExpectPlanError(const std::string& text, const std::string& expected) {
