@@ -36,19 +36,25 @@ PositionTerms::PositionTerms(const InformationModel& model, const double* x,
     : model_(model), x_(x), curvature_(curvature) {}
 
 void PositionTerms::Add(const double* c, double p, double a, double b,
-                        double dinfo) {
+                        double e) {
   const int dim = model_.dimension;
   double diff[3];
-  for (int d = 0; d < dim; ++d) diff[d] = x_[d] - c[d];
+  double u = 0.0;
+  for (int d = 0; d < dim; ++d) {
+    diff[d] = x_[d] - c[d];
+    u += diff[d] * diff[d];
+  }
+  // dinfo = 2 d(K G)/du, so grad (K G) = dinfo (x - c).
+  double dg, ddg = 0.0;
+  if (curvature_) {
+    model_.footprint.FromGaussian(u, e, &dg, &ddg);
+  } else {
+    model_.footprint.FromGaussian(u, e, &dg);
+  }
+  const double dinfo = 2.0 * dg;
   const double pa = p * a;
   for (int d = 0; d < dim; ++d) grad_[d] += pa * dinfo * diff[d];
   if (!curvature_) return;
-  double u = 0.0;
-  for (int d = 0; d < dim; ++d) u += diff[d] * diff[d];
-  // dinfo = 2 dg exactly; the second derivative follows from the slope
-  // without a second exponential.
-  const double dg = 0.5 * dinfo;
-  const double ddg = model_.footprint.SecondFromSlope(u, dg);
   const double w = model_.weight;
   // F_l A_l hess g + (F_l B_l + w beta p_l A_l^2) v v^T, v = dinfo diff.
   const double along = -w * pa * 4.0 * ddg;
@@ -134,7 +140,7 @@ InformationFilter::InformationFilter(const InformationModel& model,
       workspace_(*workspace),
       begin_(workspace->begin),
       loc_(workspace->loc),
-      dinfo_(workspace->dinfo),
+      gaussian_(workspace->gaussian),
       aux_(workspace->aux),
       second_(workspace->second),
       final_map_(workspace->final_map),
@@ -202,10 +208,10 @@ double InformationFilter::EventInfo(int64_t ev, const double* x) {
     const double diff = c[d] - x[d];
     u += diff * diff;
   }
+  const double e = model_.footprint.Gaussian(u);
+  gaussian_[ev] = e;
   double dg;
-  const double g = model_.footprint.Value(u, &dg);
-  dinfo_[ev] = 2.0 * dg;
-  return g;
+  return model_.footprint.FromGaussian(u, e, &dg);
 }
 
 // Two passes over the positions: count the locations in range, then (after
@@ -231,7 +237,7 @@ void InformationFilter::CollectEvents() {
   }
   const int64_t num_events = begin_[num_positions_];
   Fit(&loc_, num_events);
-  Fit(&dinfo_, num_events);
+  Fit(&gaussian_, num_events);
   Fit(&aux_, num_events);
   ParallelFor(num_threads_, num_positions_, [&](int64_t b, int64_t e, int) {
     for (int64_t p = b; p < e; ++p) {
@@ -442,7 +448,7 @@ void InformationFilter::ReverseAgent(int agent, FilterState* state,
       }
       PullBack(aux_[ev], last[l] - j, q, &a[l], &b[l], second_order);
       last[l] = j;
-      terms.Add(Location(l), weights_[l], a[l], b[l], dinfo_[ev]);
+      terms.Add(Location(l), weights_[l], a[l], b[l], gaussian_[ev]);
     }
     const int64_t offset = PositionOffset(p0 + s);
     terms.Finish(gradient ? gradient + offset : nullptr,
@@ -489,7 +495,7 @@ void InformationFilter::GatherJoint(double* gradient, double* blocks) {
       for (int64_t ev = begin_[p]; ev < begin_[p + 1]; ++ev) {
         const int l = loc_[ev];
         terms.Add(Location(l), weights_[l], aux_[ev],
-                  blocks ? second_[ev] : 0.0, dinfo_[ev]);
+                  blocks ? second_[ev] : 0.0, gaussian_[ev]);
       }
       const int64_t offset = PositionOffset(p);
       terms.Finish(gradient ? gradient + offset : nullptr,

@@ -48,8 +48,8 @@ class PositionTerms {
  public:
   PositionTerms(const InformationModel& model, const double* x, bool curvature);
   // One event at location c: softmax weight p of c, A = dY_T/dY_j and
-  // B = d2Y_T/dY_j^2 of its update, dinfo = 2 d(K G)/du.
-  void Add(const double* c, double p, double a, double b, double dinfo);
+  // B = d2Y_T/dY_j^2 of its update, e = SensorFootprint::Gaussian(u).
+  void Add(const double* c, double p, double a, double b, double e);
   // Adds dCost/dx to g (dimension entries) when g is not null, and the
   // projected block to block (row-major) when block is not null.
   void Finish(double* g, double* block);
@@ -83,7 +83,9 @@ struct InformationWorkspace {
   // range).  About 20 bytes per event.
   std::vector<int64_t> begin;  // num_positions + 1
   std::vector<int> loc;        // location of each event
-  std::vector<double> dinfo;   // 2 d(K G)/du: grad (K G) = dinfo (x - c)
+  // K exp(-u / 2 sigma^2): the reverse pass derives K G and its
+  // derivatives from it without an exponential.
+  std::vector<double> gaussian;
   // Forward: Y just after the event's update.  Joint reverse: A.
   std::vector<double> aux;
   std::vector<double> second;            // joint reverse with curvature: B
@@ -100,7 +102,7 @@ struct InformationWorkspace {
     std::vector<double> q;  // positions, bit for bit
     int num_agents = -1, horizon = -1;
     bool events = false;           // begin / loc hold the events of q
-    bool forward_current = false;  // aux / dinfo / final_map: forward of q
+    bool forward_current = false;  // aux / gaussian / final_map: forward of q
     double min = 0, max = 0, mean = 0, softmin = 0;  // of final_map
   } memo;
 
@@ -147,7 +149,7 @@ class InformationFilter {
   double Decay(double y, int m) const {
     return y / (1.0 + m * model_.process_noise * y);
   }
-  // K G at event ev of position x; sets dinfo_[ev].
+  // K G at event ev of position x; sets gaussian_[ev].
   double EventInfo(int64_t ev, const double* x);
   void CollectEvents();
   // Forward() and ComputeStatistics(), recorded in the workspace's memo.
@@ -175,7 +177,7 @@ class InformationFilter {
   InformationWorkspace& workspace_;
   std::vector<int64_t>& begin_;
   std::vector<int>& loc_;
-  std::vector<double>& dinfo_;
+  std::vector<double>& gaussian_;
   std::vector<double>& aux_;
   std::vector<double>& second_;
   std::vector<double>& final_map_;

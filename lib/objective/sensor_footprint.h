@@ -30,9 +30,24 @@ class SensorFootprint {
   // Squared range (infinity without a range).  Events need u < range2().
   double range2() const { return range2_; }
 
+  // K exp(-u / (2 sigma^2)): the footprint before the taper.
+  double Gaussian(double u) const {
+    return gain_ * std::exp(-u * inv_two_sigma2_);
+  }
+
   // Returns K G(u) and sets *dg = d(K G)/du.
   double Value(double u, double* dg) const {
-    const double e = gain_ * std::exp(-u * inv_two_sigma2_);
+    return FromGaussian(u, Gaussian(u), dg);
+  }
+
+  // K G(u) with its first and second derivatives in u.
+  double Value(double u, double* dg, double* ddg) const {
+    return FromGaussian(u, Gaussian(u), dg, ddg);
+  }
+
+  // The same from e = Gaussian(u), bit for bit, without an exponential:
+  // a pass that stored e recomputes the derivatives from it.
+  double FromGaussian(double u, double e, double* dg) const {
     if (u <= band_start_) {
       *dg = -e * inv_two_sigma2_;
       return e;
@@ -42,28 +57,13 @@ class SensorFootprint {
     *dg = e * (ds - s * inv_two_sigma2_);
     return e * s;
   }
-
-  // K G(u) with its first and second derivatives in u.
-  double Value(double u, double* dg, double* ddg) const {
-    const double e = gain_ * std::exp(-u * inv_two_sigma2_);
+  double FromGaussian(double u, double e, double* dg, double* ddg) const {
     const double a = inv_two_sigma2_;
     double s = 1.0, ds = 0.0, dds = 0.0;
     if (u > band_start_) Taper(u, &s, &ds, &dds);
     *dg = e * (ds - s * a);
     *ddg = e * (s * a * a - 2.0 * a * ds + dds);
     return e * s;
-  }
-
-  // d2(K G)/du2 at u < range2() from the slope dg = d(K G)/du, without an
-  // exponential: dg = e (s' - s a) and d2 = e (s a^2 - 2 a s' + s''), with
-  // s' - s a < 0 wherever s > 0 (a = 1 / (2 sigma^2)).
-  double SecondFromSlope(double u, double dg) const {
-    const double a = inv_two_sigma2_;
-    if (u <= band_start_) return -a * dg;
-    double s, ds, dds;
-    Taper(u, &s, &ds, &dds);
-    const double slope = ds - s * a;
-    return slope < 0.0 ? dg * (s * a * a - 2.0 * a * ds + dds) / slope : 0.0;
   }
 
  private:

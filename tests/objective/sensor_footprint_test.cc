@@ -54,18 +54,23 @@ TEST(SensorFootprint, DerivativesMatchFiniteDifferences) {
   }
 }
 
-// The curvature pass derives G'' from the stored slope instead of a second
-// exponential: it must agree with the direct formula to rounding, inside
-// the band, across it and without a range.
-TEST(SensorFootprint, SecondDerivativeFromSlopeMatchesDirect) {
+// The reverse passes derive K G and its derivatives from the Gaussian the
+// forward pass stored: bit for bit the direct values, inside the band,
+// across it and without a range.
+TEST(SensorFootprint, FromGaussianIsTheDirectValueBitForBit) {
   const double r = 2.0;
   for (const SensorFootprint& fp : {SensorFootprint(0.8, 1.2, r),
                                     SensorFootprint(1.3, 2.0, std::nullopt)}) {
     for (double u : {0.0, 0.3, 1.0, 0.64 * r * r, 2.7, 3.1, 3.5, 3.9, 3.999}) {
       SCOPED_TRACE(u);
-      double dg, ddg;
-      fp.Value(u, &dg, &ddg);
-      EXPECT_NEAR(fp.SecondFromSlope(u, dg), ddg, 1e-13 * std::abs(ddg));
+      const double e = fp.Gaussian(u);
+      double dg, ddg, dg_from, ddg_from, dg_first;
+      const double g = fp.Value(u, &dg, &ddg);
+      EXPECT_EQ(fp.FromGaussian(u, e, &dg_from, &ddg_from), g);
+      EXPECT_EQ(dg_from, dg);
+      EXPECT_EQ(ddg_from, ddg);
+      EXPECT_EQ(fp.FromGaussian(u, e, &dg_first), g);
+      EXPECT_EQ(dg_first, dg);
     }
   }
 }
