@@ -37,6 +37,19 @@ class JsonText {
   void Number(double value);
   void Integer(long long value);
   void String(std::string_view text);
+  // Key(key) and the value.
+  void Number(std::string_view key, double value) {
+    Key(key);
+    Number(value);
+  }
+  void Integer(std::string_view key, long long value) {
+    Key(key);
+    Integer(value);
+  }
+  void String(std::string_view key, std::string_view text) {
+    Key(key);
+    String(text);
+  }
   // A document tree, laid out as dump(1) would at this depth.
   void Value(const nlohmann::ordered_json& value);
   // An array of doubles, one per line.

@@ -103,8 +103,7 @@ void WriteAgents(const Plan& plan, internal::JsonText* out) {
   out->BeginArray();
   for (int a = 0; a < q.num_agents(); ++a) {
     out->BeginObject();
-    out->Key("name");
-    out->String(plan.agent_names[a]);
+    out->String("name", plan.agent_names[a]);
     out->Key("positions");
     out->BeginArray();
     for (int j = 0; j <= q.horizon(); ++j) {
@@ -509,39 +508,26 @@ namespace {
 void WritePlanText(const Plan& plan, internal::TextSink sink) {
   internal::JsonText out(std::move(sink));
   out.BeginObject();
-  out.Key("format");
-  out.String(kPlanFormat);
-  out.Key("scenario");
-  out.String(plan.scenario);
-  out.Key("horizon");
-  out.Integer(plan.horizon);
-  out.Key("dimension");
-  out.Integer(plan.dimension);
-  out.Key("dt");
-  out.Number(plan.dt);
+  out.String("format", kPlanFormat);
+  out.String("scenario", plan.scenario);
+  out.Integer("horizon", plan.horizon);
+  out.Integer("dimension", plan.dimension);
+  out.Number("dt", plan.dt);
   if (!plan.status.empty()) {
-    out.Key("status");
-    out.String(plan.status);
+    out.String("status", plan.status);
   }
   if (!plan.message.empty()) {
-    out.Key("message");
-    out.String(plan.message);
+    out.String("message", plan.message);
   }
-  out.Key("iterations");
-  out.Integer(plan.iterations);
-  out.Key("objective");
-  out.Number(plan.objective);
+  out.Integer("iterations", plan.iterations);
+  out.Number("objective", plan.objective);
   if (plan.information) {
     out.Key("information");
     out.BeginObject();
-    out.Key("min");
-    out.Number(plan.information->min);
-    out.Key("max");
-    out.Number(plan.information->max);
-    out.Key("mean");
-    out.Number(plan.information->mean);
-    out.Key("softmin");
-    out.Number(plan.information->softmin);
+    out.Number("min", plan.information->min);
+    out.Number("max", plan.information->max);
+    out.Number("mean", plan.information->mean);
+    out.Number("softmin", plan.information->softmin);
     out.EndObject();
   }
   out.Key("violations");
