@@ -35,9 +35,10 @@ PositionTerms::PositionTerms(const InformationModel& model, const double* x,
                              bool curvature)
     : model_(model), x_(x), curvature_(curvature) {}
 
-void PositionTerms::Add(const double* c, double p, double a, double b,
-                        double e) {
-  const int dim = model_.dimension;
+template <int Dim>
+inline void PositionTerms::Add(const double* c, double p, double a, double b,
+                               double e) {
+  constexpr int dim = Dim;
   double diff[3];
   double u = 0.0;
   for (int d = 0; d < dim; ++d) {
@@ -201,10 +202,11 @@ const double* InformationFilter::Position(int64_t p) const {
   return q_.data().data() + PositionOffset(p);
 }
 
+template <int Dim>
 double InformationFilter::EventInfo(int64_t ev, const double* x) {
   const double* c = Location(loc_[ev]);
   double u = 0.0;
-  for (int d = 0; d < model_.dimension; ++d) {
+  for (int d = 0; d < Dim; ++d) {
     const double diff = c[d] - x[d];
     u += diff * diff;
   }
@@ -261,7 +263,11 @@ void InformationFilter::Forward() {
     FilterState* states = workspace_.Scratch(NumChunks(num_threads_, n), n_loc);
     ParallelFor(num_threads_, n, [&](int64_t b, int64_t e, int chunk) {
       for (int64_t a = b; a < e && !Cancelled(); ++a) {
-        ForwardAgent(static_cast<int>(a), &states[chunk]);
+        if (model_.dimension == 2) {
+          ForwardAgent<2>(static_cast<int>(a), &states[chunk]);
+        } else {
+          ForwardAgent<3>(static_cast<int>(a), &states[chunk]);
+        }
       }
     });
     SumAgentMaps();
@@ -270,10 +276,15 @@ void InformationFilter::Forward() {
   // Chunks own disjoint location ranges of one state.
   FilterState* state = workspace_.Scratch(1, n_loc);
   ParallelFor(num_threads_, n_loc, [&](int64_t lo, int64_t hi, int) {
-    ForwardJoint(static_cast<int>(lo), static_cast<int>(hi), state);
+    if (model_.dimension == 2) {
+      ForwardJoint<2>(static_cast<int>(lo), static_cast<int>(hi), state);
+    } else {
+      ForwardJoint<3>(static_cast<int>(lo), static_cast<int>(hi), state);
+    }
   });
 }
 
+template <int Dim>
 void InformationFilter::ForwardAgent(int agent, FilterState* state) {
   std::vector<double>& y = state->value;
   std::vector<int>& last = state->last;
@@ -289,7 +300,7 @@ void InformationFilter::ForwardAgent(int agent, FilterState* state) {
         y[l] = 0.0;
         last[l] = j;
       }
-      y[l] = Decay(y[l], j - last[l]) + EventInfo(ev, x);
+      y[l] = Decay(y[l], j - last[l]) + EventInfo<Dim>(ev, x);
       last[l] = j;
       aux_[ev] = y[l];
     }
@@ -319,6 +330,7 @@ void InformationFilter::SumAgentMaps() {
 
 // Joint fusion: one filter, visited step by step (all agents of a step
 // before the next step).  This chunk owns locations [lo, hi).
+template <int Dim>
 void InformationFilter::ForwardJoint(int lo, int hi, FilterState* state) {
   std::vector<double>& y = state->value;
   std::vector<int>& last = state->last;
@@ -339,7 +351,7 @@ void InformationFilter::ForwardJoint(int lo, int hi, FilterState* state) {
       for (int64_t ev = first; ev < end; ++ev) {
         const int l = loc_[ev];
         if (l < lo || l >= hi) continue;
-        y[l] = Decay(y[l], j - last[l]) + EventInfo(ev, x);
+        y[l] = Decay(y[l], j - last[l]) + EventInfo<Dim>(ev, x);
         last[l] = j;
         aux_[ev] = y[l];
       }
@@ -407,7 +419,13 @@ void InformationFilter::Reverse(double* gradient, double* blocks) {
     FilterState* states = workspace_.Scratch(NumChunks(num_threads_, n), n_loc);
     ParallelFor(num_threads_, n, [&](int64_t b, int64_t e, int chunk) {
       for (int64_t a = b; a < e && !Cancelled(); ++a) {
-        ReverseAgent(static_cast<int>(a), &states[chunk], gradient, blocks);
+        if (model_.dimension == 2) {
+          ReverseAgent<2>(static_cast<int>(a), &states[chunk], gradient,
+                          blocks);
+        } else {
+          ReverseAgent<3>(static_cast<int>(a), &states[chunk], gradient,
+                          blocks);
+        }
       }
     });
     return;
@@ -420,11 +438,16 @@ void InformationFilter::Reverse(double* gradient, double* blocks) {
     ReverseJoint(static_cast<int>(lo), static_cast<int>(hi), second_order,
                  state);
   });
-  GatherJoint(gradient, blocks);
+  if (model_.dimension == 2) {
+    GatherJoint<2>(gradient, blocks);
+  } else {
+    GatherJoint<3>(gradient, blocks);
+  }
 }
 
 // Per-agent fusion: the agent's positions are its own, so each position's
 // terms are summed right here, in reverse event order.
+template <int Dim>
 void InformationFilter::ReverseAgent(int agent, FilterState* state,
                                      double* gradient, double* blocks) {
   std::vector<double>& a = state->value;
@@ -433,7 +456,7 @@ void InformationFilter::ReverseAgent(int agent, FilterState* state,
   std::vector<int>& stamp = state->stamp;
   const bool second_order = blocks != nullptr;
   const double q = model_.process_noise;
-  const int dim = model_.dimension;
+  constexpr int dim = Dim;
   const int64_t p0 = static_cast<int64_t>(agent) * num_steps_;
   for (int s = num_steps_ - 1; s >= 0; --s) {
     const int j = first_step_ + s;
@@ -448,7 +471,7 @@ void InformationFilter::ReverseAgent(int agent, FilterState* state,
       }
       PullBack(aux_[ev], last[l] - j, q, &a[l], &b[l], second_order);
       last[l] = j;
-      terms.Add(Location(l), weights_[l], a[l], b[l], gaussian_[ev]);
+      terms.Add<Dim>(Location(l), weights_[l], a[l], b[l], gaussian_[ev]);
     }
     const int64_t offset = PositionOffset(p0 + s);
     terms.Finish(gradient ? gradient + offset : nullptr,
@@ -487,15 +510,16 @@ void InformationFilter::ReverseJoint(int lo, int hi, bool second_order,
   }
 }
 
+template <int Dim>
 void InformationFilter::GatherJoint(double* gradient, double* blocks) {
-  const int dim = model_.dimension;
+  constexpr int dim = Dim;
   ParallelFor(num_threads_, num_positions_, [&](int64_t b, int64_t e, int) {
     for (int64_t p = b; p < e && !Cancelled(); ++p) {
       PositionTerms terms(model_, Position(p), blocks != nullptr);
       for (int64_t ev = begin_[p]; ev < begin_[p + 1]; ++ev) {
         const int l = loc_[ev];
-        terms.Add(Location(l), weights_[l], aux_[ev],
-                  blocks ? second_[ev] : 0.0, gaussian_[ev]);
+        terms.Add<Dim>(Location(l), weights_[l], aux_[ev],
+                       blocks ? second_[ev] : 0.0, gaussian_[ev]);
       }
       const int64_t offset = PositionOffset(p);
       terms.Finish(gradient ? gradient + offset : nullptr,

@@ -49,7 +49,11 @@ class PositionTerms {
   PositionTerms(const InformationModel& model, const double* x, bool curvature);
   // One event at location c: softmax weight p of c, A = dY_T/dY_j and
   // B = d2Y_T/dY_j^2 of its update, e = SensorFootprint::Gaussian(u).
-  void Add(const double* c, double p, double a, double b, double e);
+  // Dim = the model's dimension (2 or 3): the loops unroll, and the call
+  // (one per event) is inlined into the passes' event loops.
+  template <int Dim>
+  [[gnu::always_inline]] inline void Add(const double* c, double p, double a,
+                                         double b, double e);
   // Adds dCost/dx to g (dimension entries) when g is not null, and the
   // projected block to block (row-major) when block is not null.
   void Finish(double* g, double* block);
@@ -150,20 +154,26 @@ class InformationFilter {
     return y / (1.0 + m * model_.process_noise * y);
   }
   // K G at event ev of position x; sets gaussian_[ev].
+  template <int Dim>
   double EventInfo(int64_t ev, const double* x);
   void CollectEvents();
   // Forward() and ComputeStatistics(), recorded in the workspace's memo.
   void ForwardAndStatistics();
   void Forward();
+  // Dim = model_.dimension, as in PositionTerms::Add.
+  template <int Dim>
   void ForwardAgent(int agent, FilterState* state);
   void SumAgentMaps();
+  template <int Dim>
   void ForwardJoint(int lo, int hi, FilterState* state);
   void ComputeStatistics();
   void ComputeWeights();
   void Reverse(double* gradient, double* blocks);
+  template <int Dim>
   void ReverseAgent(int agent, FilterState* state, double* gradient,
                     double* blocks);
   void ReverseJoint(int lo, int hi, bool second_order, FilterState* state);
+  template <int Dim>
   void GatherJoint(double* gradient, double* blocks);
 
   const InformationModel& model_;
