@@ -203,7 +203,7 @@ const double* InformationFilter::Position(int64_t p) const {
 }
 
 template <int Dim>
-double InformationFilter::EventInfo(int64_t ev, const double* x) {
+inline double InformationFilter::EventInfo(int64_t ev, const double* x) {
   const double* c = Location(loc_[ev]);
   double u = 0.0;
   for (int d = 0; d < Dim; ++d) {

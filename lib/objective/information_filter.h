@@ -155,7 +155,7 @@ class InformationFilter {
   }
   // K G at event ev of position x; sets gaussian_[ev].
   template <int Dim>
-  double EventInfo(int64_t ev, const double* x);
+  [[gnu::always_inline]] inline double EventInfo(int64_t ev, const double* x);
   void CollectEvents();
   // Forward() and ComputeStatistics(), recorded in the workspace's memo.
   void ForwardAndStatistics();
