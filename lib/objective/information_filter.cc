@@ -153,8 +153,16 @@ InformationFilter::InformationFilter(const InformationModel& model,
   num_positions_ = static_cast<int64_t>(q.num_agents()) * num_steps_;
   InformationWorkspace::Memo& memo = workspace->memo;
   if (!workspace->HoldsEventsOf(q)) {
-    memo.events = memo.forward_current = false;  // until both are rebuilt
-    CollectEvents();
+    memo.forward_current = false;  // until it is rebuilt
+    // Without a range the events are every (position, location) pair:
+    // they depend on the trajectory's shape only.
+    const bool same_pattern = !model.footprint.has_range() && memo.events &&
+                              memo.num_agents == q.num_agents() &&
+                              memo.horizon == horizon;
+    if (!same_pattern) {
+      memo.events = false;
+      CollectEvents();
+    }
     memo.q.assign(q.data().begin(), q.data().end());
     memo.num_agents = q.num_agents();
     memo.horizon = horizon;
@@ -261,6 +269,7 @@ void InformationFilter::Forward() {
   if (model_.fusion == Fusion::kPerAgent) {
     const int n = q_.num_agents();
     FilterState* states = workspace_.Scratch(NumChunks(num_threads_, n), n_loc);
+    Fit(&workspace_.agent_locations, n);
     ParallelFor(num_threads_, n, [&](int64_t b, int64_t e, int chunk) {
       for (int64_t a = b; a < e && !Cancelled(); ++a) {
         if (model_.dimension == 2) {
@@ -290,6 +299,7 @@ void InformationFilter::ForwardAgent(int agent, FilterState* state) {
   std::vector<int>& last = state->last;
   std::vector<int>& stamp = state->stamp;
   const int64_t p0 = static_cast<int64_t>(agent) * num_steps_;
+  int met = 0;
   for (int s = 0; s < num_steps_; ++s) {
     const int j = first_step_ + s;
     const double* x = Position(p0 + s);
@@ -299,29 +309,35 @@ void InformationFilter::ForwardAgent(int agent, FilterState* state) {
         stamp[l] = agent;
         y[l] = 0.0;
         last[l] = j;
+        ++met;
       }
       y[l] = Decay(y[l], j - last[l]) + EventInfo<Dim>(ev, x);
       last[l] = j;
       aux_[ev] = y[l];
     }
   }
+  workspace_.agent_locations[agent] = met;
 }
 
 // Y_T = sum of the agents' final maps, added in agent order (fixed for any
 // thread count).  An agent's final value at a location is its Y after the
-// last event there (the first one seen backwards), decayed to step j1.
+// last event there (the first one seen backwards), decayed to step j1.  The
+// backward scan of an agent ends once it has met every location the agent
+// met (without a range: after the last step).
 void InformationFilter::SumAgentMaps() {
   std::vector<int>& stamp = workspace_.map_stamp;
   Fit(&stamp, model_.num_locations);
   std::fill(stamp.begin(), stamp.end(), -1);
   for (int a = 0; a < q_.num_agents(); ++a) {
     const int64_t p0 = static_cast<int64_t>(a) * num_steps_;
-    for (int s = num_steps_ - 1; s >= 0; --s) {
+    int remaining = workspace_.agent_locations[a];
+    for (int s = num_steps_ - 1; s >= 0 && remaining > 0; --s) {
       const int j = first_step_ + s;
       for (int64_t ev = begin_[p0 + s + 1] - 1; ev >= begin_[p0 + s]; --ev) {
         const int l = loc_[ev];
         if (stamp[l] == a) continue;
         stamp[l] = a;
+        --remaining;
         final_map_[l] += Decay(aux_[ev], last_step_ - j);
       }
     }

@@ -96,6 +96,7 @@ struct InformationWorkspace {
   std::vector<double> final_map;         // Y_T
   std::vector<double> weights;           // softmax weights p_l of -beta Y_T
   std::vector<int> map_stamp;            // per-agent fusion: summing the maps
+  std::vector<int> agent_locations;      // per-agent fusion: locations met
   std::vector<LocationScratch> scratch;  // one per chunk
 
   // The trajectory whose events the buffers hold, so that a filter at the
