@@ -35,18 +35,27 @@ PositionTerms::PositionTerms(const InformationModel& model, const double* x,
                              bool curvature)
     : model_(model), x_(x), curvature_(curvature) {}
 
-void PositionTerms::Add(const double* c, double p, double a, double b,
-                        double dinfo) {
-  const int dim = model_.dimension;
+template <int Dim>
+inline void PositionTerms::Add(const double* c, double p, double a, double b,
+                               double e) {
+  constexpr int dim = Dim;
   double diff[3];
-  for (int d = 0; d < dim; ++d) diff[d] = x_[d] - c[d];
+  double u = 0.0;
+  for (int d = 0; d < dim; ++d) {
+    diff[d] = x_[d] - c[d];
+    u += diff[d] * diff[d];
+  }
+  // dinfo = 2 d(K G)/du, so grad (K G) = dinfo (x - c).
+  double dg, ddg = 0.0;
+  if (curvature_) {
+    model_.footprint.FromGaussian(u, e, &dg, &ddg);
+  } else {
+    model_.footprint.FromGaussian(u, e, &dg);
+  }
+  const double dinfo = 2.0 * dg;
   const double pa = p * a;
   for (int d = 0; d < dim; ++d) grad_[d] += pa * dinfo * diff[d];
   if (!curvature_) return;
-  double u = 0.0;
-  for (int d = 0; d < dim; ++d) u += diff[d] * diff[d];
-  double dg, ddg;
-  model_.footprint.Value(u, &dg, &ddg);
   const double w = model_.weight;
   // F_l A_l hess g + (F_l B_l + w beta p_l A_l^2) v v^T, v = dinfo diff.
   const double along = -w * pa * 4.0 * ddg;
@@ -132,7 +141,7 @@ InformationFilter::InformationFilter(const InformationModel& model,
       workspace_(*workspace),
       begin_(workspace->begin),
       loc_(workspace->loc),
-      dinfo_(workspace->dinfo),
+      gaussian_(workspace->gaussian),
       aux_(workspace->aux),
       second_(workspace->second),
       final_map_(workspace->final_map),
@@ -144,8 +153,16 @@ InformationFilter::InformationFilter(const InformationModel& model,
   num_positions_ = static_cast<int64_t>(q.num_agents()) * num_steps_;
   InformationWorkspace::Memo& memo = workspace->memo;
   if (!workspace->HoldsEventsOf(q)) {
-    memo.events = memo.forward_current = false;  // until both are rebuilt
-    CollectEvents();
+    memo.forward_current = false;  // until it is rebuilt
+    // Without a range the events are every (position, location) pair:
+    // they depend on the trajectory's shape only.
+    const bool same_pattern = !model.footprint.has_range() && memo.events &&
+                              memo.num_agents == q.num_agents() &&
+                              memo.horizon == horizon;
+    if (!same_pattern) {
+      memo.events = false;
+      CollectEvents();
+    }
     memo.q.assign(q.data().begin(), q.data().end());
     memo.num_agents = q.num_agents();
     memo.horizon = horizon;
@@ -193,17 +210,18 @@ const double* InformationFilter::Position(int64_t p) const {
   return q_.data().data() + PositionOffset(p);
 }
 
-double InformationFilter::EventInfo(int64_t ev, const double* x) {
+template <int Dim>
+inline double InformationFilter::EventInfo(int64_t ev, const double* x) {
   const double* c = Location(loc_[ev]);
   double u = 0.0;
-  for (int d = 0; d < model_.dimension; ++d) {
+  for (int d = 0; d < Dim; ++d) {
     const double diff = c[d] - x[d];
     u += diff * diff;
   }
+  const double e = model_.footprint.Gaussian(u);
+  gaussian_[ev] = e;
   double dg;
-  const double g = model_.footprint.Value(u, &dg);
-  dinfo_[ev] = 2.0 * dg;
-  return g;
+  return model_.footprint.FromGaussian(u, e, &dg);
 }
 
 // Two passes over the positions: count the locations in range, then (after
@@ -229,7 +247,7 @@ void InformationFilter::CollectEvents() {
   }
   const int64_t num_events = begin_[num_positions_];
   Fit(&loc_, num_events);
-  Fit(&dinfo_, num_events);
+  Fit(&gaussian_, num_events);
   Fit(&aux_, num_events);
   ParallelFor(num_threads_, num_positions_, [&](int64_t b, int64_t e, int) {
     for (int64_t p = b; p < e; ++p) {
@@ -251,9 +269,14 @@ void InformationFilter::Forward() {
   if (model_.fusion == Fusion::kPerAgent) {
     const int n = q_.num_agents();
     FilterState* states = workspace_.Scratch(NumChunks(num_threads_, n), n_loc);
+    Fit(&workspace_.agent_locations, n);
     ParallelFor(num_threads_, n, [&](int64_t b, int64_t e, int chunk) {
       for (int64_t a = b; a < e && !Cancelled(); ++a) {
-        ForwardAgent(static_cast<int>(a), &states[chunk]);
+        if (model_.dimension == 2) {
+          ForwardAgent<2>(static_cast<int>(a), &states[chunk]);
+        } else {
+          ForwardAgent<3>(static_cast<int>(a), &states[chunk]);
+        }
       }
     });
     SumAgentMaps();
@@ -262,15 +285,21 @@ void InformationFilter::Forward() {
   // Chunks own disjoint location ranges of one state.
   FilterState* state = workspace_.Scratch(1, n_loc);
   ParallelFor(num_threads_, n_loc, [&](int64_t lo, int64_t hi, int) {
-    ForwardJoint(static_cast<int>(lo), static_cast<int>(hi), state);
+    if (model_.dimension == 2) {
+      ForwardJoint<2>(static_cast<int>(lo), static_cast<int>(hi), state);
+    } else {
+      ForwardJoint<3>(static_cast<int>(lo), static_cast<int>(hi), state);
+    }
   });
 }
 
+template <int Dim>
 void InformationFilter::ForwardAgent(int agent, FilterState* state) {
   std::vector<double>& y = state->value;
   std::vector<int>& last = state->last;
   std::vector<int>& stamp = state->stamp;
   const int64_t p0 = static_cast<int64_t>(agent) * num_steps_;
+  int met = 0;
   for (int s = 0; s < num_steps_; ++s) {
     const int j = first_step_ + s;
     const double* x = Position(p0 + s);
@@ -280,29 +309,35 @@ void InformationFilter::ForwardAgent(int agent, FilterState* state) {
         stamp[l] = agent;
         y[l] = 0.0;
         last[l] = j;
+        ++met;
       }
-      y[l] = Decay(y[l], j - last[l]) + EventInfo(ev, x);
+      y[l] = Decay(y[l], j - last[l]) + EventInfo<Dim>(ev, x);
       last[l] = j;
       aux_[ev] = y[l];
     }
   }
+  workspace_.agent_locations[agent] = met;
 }
 
 // Y_T = sum of the agents' final maps, added in agent order (fixed for any
 // thread count).  An agent's final value at a location is its Y after the
-// last event there (the first one seen backwards), decayed to step j1.
+// last event there (the first one seen backwards), decayed to step j1.  The
+// backward scan of an agent ends once it has met every location the agent
+// met (without a range: after the last step).
 void InformationFilter::SumAgentMaps() {
   std::vector<int>& stamp = workspace_.map_stamp;
   Fit(&stamp, model_.num_locations);
   std::fill(stamp.begin(), stamp.end(), -1);
   for (int a = 0; a < q_.num_agents(); ++a) {
     const int64_t p0 = static_cast<int64_t>(a) * num_steps_;
-    for (int s = num_steps_ - 1; s >= 0; --s) {
+    int remaining = workspace_.agent_locations[a];
+    for (int s = num_steps_ - 1; s >= 0 && remaining > 0; --s) {
       const int j = first_step_ + s;
       for (int64_t ev = begin_[p0 + s + 1] - 1; ev >= begin_[p0 + s]; --ev) {
         const int l = loc_[ev];
         if (stamp[l] == a) continue;
         stamp[l] = a;
+        --remaining;
         final_map_[l] += Decay(aux_[ev], last_step_ - j);
       }
     }
@@ -311,6 +346,7 @@ void InformationFilter::SumAgentMaps() {
 
 // Joint fusion: one filter, visited step by step (all agents of a step
 // before the next step).  This chunk owns locations [lo, hi).
+template <int Dim>
 void InformationFilter::ForwardJoint(int lo, int hi, FilterState* state) {
   std::vector<double>& y = state->value;
   std::vector<int>& last = state->last;
@@ -331,7 +367,7 @@ void InformationFilter::ForwardJoint(int lo, int hi, FilterState* state) {
       for (int64_t ev = first; ev < end; ++ev) {
         const int l = loc_[ev];
         if (l < lo || l >= hi) continue;
-        y[l] = Decay(y[l], j - last[l]) + EventInfo(ev, x);
+        y[l] = Decay(y[l], j - last[l]) + EventInfo<Dim>(ev, x);
         last[l] = j;
         aux_[ev] = y[l];
       }
@@ -399,7 +435,13 @@ void InformationFilter::Reverse(double* gradient, double* blocks) {
     FilterState* states = workspace_.Scratch(NumChunks(num_threads_, n), n_loc);
     ParallelFor(num_threads_, n, [&](int64_t b, int64_t e, int chunk) {
       for (int64_t a = b; a < e && !Cancelled(); ++a) {
-        ReverseAgent(static_cast<int>(a), &states[chunk], gradient, blocks);
+        if (model_.dimension == 2) {
+          ReverseAgent<2>(static_cast<int>(a), &states[chunk], gradient,
+                          blocks);
+        } else {
+          ReverseAgent<3>(static_cast<int>(a), &states[chunk], gradient,
+                          blocks);
+        }
       }
     });
     return;
@@ -412,11 +454,16 @@ void InformationFilter::Reverse(double* gradient, double* blocks) {
     ReverseJoint(static_cast<int>(lo), static_cast<int>(hi), second_order,
                  state);
   });
-  GatherJoint(gradient, blocks);
+  if (model_.dimension == 2) {
+    GatherJoint<2>(gradient, blocks);
+  } else {
+    GatherJoint<3>(gradient, blocks);
+  }
 }
 
 // Per-agent fusion: the agent's positions are its own, so each position's
 // terms are summed right here, in reverse event order.
+template <int Dim>
 void InformationFilter::ReverseAgent(int agent, FilterState* state,
                                      double* gradient, double* blocks) {
   std::vector<double>& a = state->value;
@@ -425,7 +472,7 @@ void InformationFilter::ReverseAgent(int agent, FilterState* state,
   std::vector<int>& stamp = state->stamp;
   const bool second_order = blocks != nullptr;
   const double q = model_.process_noise;
-  const int dim = model_.dimension;
+  constexpr int dim = Dim;
   const int64_t p0 = static_cast<int64_t>(agent) * num_steps_;
   for (int s = num_steps_ - 1; s >= 0; --s) {
     const int j = first_step_ + s;
@@ -440,7 +487,7 @@ void InformationFilter::ReverseAgent(int agent, FilterState* state,
       }
       PullBack(aux_[ev], last[l] - j, q, &a[l], &b[l], second_order);
       last[l] = j;
-      terms.Add(Location(l), weights_[l], a[l], b[l], dinfo_[ev]);
+      terms.Add<Dim>(Location(l), weights_[l], a[l], b[l], gaussian_[ev]);
     }
     const int64_t offset = PositionOffset(p0 + s);
     terms.Finish(gradient ? gradient + offset : nullptr,
@@ -479,15 +526,16 @@ void InformationFilter::ReverseJoint(int lo, int hi, bool second_order,
   }
 }
 
+template <int Dim>
 void InformationFilter::GatherJoint(double* gradient, double* blocks) {
-  const int dim = model_.dimension;
+  constexpr int dim = Dim;
   ParallelFor(num_threads_, num_positions_, [&](int64_t b, int64_t e, int) {
     for (int64_t p = b; p < e && !Cancelled(); ++p) {
       PositionTerms terms(model_, Position(p), blocks != nullptr);
       for (int64_t ev = begin_[p]; ev < begin_[p + 1]; ++ev) {
         const int l = loc_[ev];
-        terms.Add(Location(l), weights_[l], aux_[ev],
-                  blocks ? second_[ev] : 0.0, dinfo_[ev]);
+        terms.Add<Dim>(Location(l), weights_[l], aux_[ev],
+                       blocks ? second_[ev] : 0.0, gaussian_[ev]);
       }
       const int64_t offset = PositionOffset(p);
       terms.Finish(gradient ? gradient + offset : nullptr,

@@ -30,9 +30,24 @@ class SensorFootprint {
   // Squared range (infinity without a range).  Events need u < range2().
   double range2() const { return range2_; }
 
+  // K exp(-u / (2 sigma^2)): the footprint before the taper.
+  double Gaussian(double u) const {
+    return gain_ * std::exp(-u * inv_two_sigma2_);
+  }
+
   // Returns K G(u) and sets *dg = d(K G)/du.
   double Value(double u, double* dg) const {
-    const double e = gain_ * std::exp(-u * inv_two_sigma2_);
+    return FromGaussian(u, Gaussian(u), dg);
+  }
+
+  // K G(u) with its first and second derivatives in u.
+  double Value(double u, double* dg, double* ddg) const {
+    return FromGaussian(u, Gaussian(u), dg, ddg);
+  }
+
+  // The same from e = Gaussian(u), bit for bit, without an exponential:
+  // a pass that stored e recomputes the derivatives from it.
+  double FromGaussian(double u, double e, double* dg) const {
     if (u <= band_start_) {
       *dg = -e * inv_two_sigma2_;
       return e;
@@ -42,10 +57,7 @@ class SensorFootprint {
     *dg = e * (ds - s * inv_two_sigma2_);
     return e * s;
   }
-
-  // K G(u) with its first and second derivatives in u.
-  double Value(double u, double* dg, double* ddg) const {
-    const double e = gain_ * std::exp(-u * inv_two_sigma2_);
+  double FromGaussian(double u, double e, double* dg, double* ddg) const {
     const double a = inv_two_sigma2_;
     double s = 1.0, ds = 0.0, dds = 0.0;
     if (u > band_start_) Taper(u, &s, &ds, &dds);
