@@ -16,12 +16,15 @@
 #include <vector>
 
 #include "support/small_problems.h"
+#include "support/solver_methods.h"
 
 namespace vigil {
 namespace {
 
 using testing::AddPathEnergy;
 using testing::DetourProblem;
+using testing::EveryMethod;
+using testing::InformationDetourProblem;
 using testing::MakeAgent;
 
 // One parsed line of the per-iteration progress log.
@@ -50,14 +53,16 @@ bool Near(double printed, double exact, double relative) {
   return std::abs(printed - exact) <= relative * std::abs(exact) + 1e-300;
 }
 
-// The log has one line per ADMM iteration whose columns are the
+// The log has one line per outer iteration whose columns are the
 // iteration, objective, primal and dual residual, rho, worst violation and
-// time that the summary's histories record.
-TEST(SolveLog, EveryIterationLineCarriesTheDocumentedFields) {
-  Problem problem = DetourProblem();
+// time that the summary's histories record, under either method.
+class SolveLogByMethod : public EveryMethod {};
+
+TEST_P(SolveLogByMethod, EveryIterationLineCarriesTheDocumentedFields) {
+  Problem problem = InformationDetourProblem();
   Trajectory q = problem.StraightLine();
   std::ostringstream log;
-  SolverOptions options;
+  SolverOptions options = Options();
   options.log = &log;
   SolverSummary summary;
   Solve(options, &problem, &q, &summary);
@@ -79,6 +84,9 @@ TEST(SolveLog, EveryIterationLineCarriesTheDocumentedFields) {
   }
   EXPECT_EQ(lines.back().inner, summary.inner_iterations);
 }
+
+INSTANTIATE_TEST_SUITE_P(Methods, SolveLogByMethod, testing::kEveryMethod,
+                         testing::MethodName);
 
 // The library prints nothing unless the caller gives a sink.
 TEST(SolveLog, OffByDefault) {
@@ -132,6 +140,9 @@ TEST(SolveQStep, InnerIterationOptionBoundsEachQStep) {
     Problem problem = DetourProblem();
     Trajectory q = problem.StraightLine();
     SolverOptions options;
+    // ADMM's inexact q-step; the augmented Lagrangian's inner solve runs to
+    // its own tolerance (max_outer_inner_iterations).
+    options.method = SolverMethod::kAdmm;
     options.max_inner_iterations = inner;
     options.max_iterations = 40;
     int previous = 0;
@@ -153,11 +164,13 @@ TEST(SolveQStep, InnerIterationOptionBoundsEachQStep) {
 
 // The callback sees the current iterate: what it reports is the verifier's
 // measure of that trajectory and the histories' entry, and the trajectory
-// returned after a stop is the one it saw.
-TEST(SolveCallback, SeesTheIterateAndItsVerifiedViolation) {
-  Problem problem = DetourProblem();
+// returned after a stop is the one it saw, under either method.
+class SolveCallbackByMethod : public EveryMethod {};
+
+TEST_P(SolveCallbackByMethod, SeesTheIterateAndItsVerifiedViolation) {
+  Problem problem = InformationDetourProblem();
   Trajectory q = problem.StraightLine();
-  SolverOptions options;
+  SolverOptions options = Options();
   Trajectory seen;
   std::vector<double> reported, verified, objectives;
   options.callbacks.push_back([&](const IterationSummary& it) {
@@ -181,6 +194,9 @@ TEST(SolveCallback, SeesTheIterateAndItsVerifiedViolation) {
   }
   EXPECT_EQ(summary.worst_violation, Verify(problem, q).worst);
 }
+
+INSTANTIATE_TEST_SUITE_P(Methods, SolveCallbackByMethod, testing::kEveryMethod,
+                         testing::MethodName);
 
 // Pulls every free position toward y = 1 (a least-squares term): the
 // straight line along y = 0 satisfies every constraint but is not optimal.
@@ -223,11 +239,13 @@ TEST(SolveStopping, FeasibleStartIsNotTakenForASolution) {
 
 // A warm start takes z, u and rho from the state: the first iteration runs
 // with the saved penalties (not rho_0), and the resumed solve differs from
-// one restarted from the same trajectory alone.
-TEST(SolveWarmStart, StateSuppliesZUAndRho) {
-  Problem problem = DetourProblem();
+// one restarted from the same trajectory alone, under either method.
+class SolveWarmStartByMethod : public EveryMethod {};
+
+TEST_P(SolveWarmStartByMethod, StateSuppliesZUAndRho) {
+  Problem problem = InformationDetourProblem();
   Trajectory q = problem.StraightLine();
-  SolverOptions first;
+  SolverOptions first = Options();
   first.max_iterations = 10;
   SolverState state;
   SolverSummary part;
@@ -245,8 +263,8 @@ TEST(SolveWarmStart, StateSuppliesZUAndRho) {
   Trajectory resumed = q, restarted = q;
   SolverSummary with_state, without_state;
   SolverState copy = state;
-  Solve(SolverOptions(), &problem, &resumed, &with_state, &copy);
-  Solve(SolverOptions(), &problem, &restarted, &without_state);
+  Solve(Options(), &problem, &resumed, &with_state, &copy);
+  Solve(Options(), &problem, &restarted, &without_state);
   EXPECT_EQ(with_state.warm_start, "used");
   EXPECT_EQ(without_state.warm_start, "");
   // The histories continue the first solve's.
@@ -259,6 +277,9 @@ TEST(SolveWarmStart, StateSuppliesZUAndRho) {
       << with_state.FullReport();
   EXPECT_LE(Verify(problem, resumed).worst, 1e-6);
 }
+
+INSTANTIATE_TEST_SUITE_P(Methods, SolveWarmStartByMethod, testing::kEveryMethod,
+                         testing::MethodName);
 
 // Options that make ADMM's own tests pass while the verifier still sees
 // a violation, so that polishing must run.

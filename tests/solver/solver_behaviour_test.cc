@@ -7,15 +7,20 @@
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "paper_scenarios.h"
-#include "solver_test_problems.h"
+#include "support/small_problems.h"
+#include "support/solver_methods.h"
 
 namespace vigil {
 namespace {
 
 using testing::AddPathEnergy;
 using testing::DetourProblem;
+using testing::EveryMethod;
+using testing::InformationDetourProblem;
 using testing::MakeAgent;
 
 TEST(SolverOptions, DefaultsAreValid) {
@@ -96,10 +101,13 @@ TEST(Solve, ConvergesFeasiblyAndReports) {
             static_cast<size_t>(problem.num_constraints()));
 }
 
-TEST(Solve, CallbackCanStop) {
-  Problem problem = DetourProblem();
+// The contracts that end a solve part-way, under either method.
+class SolveByMethod : public EveryMethod {};
+
+TEST_P(SolveByMethod, CallbackCanStop) {
+  Problem problem = InformationDetourProblem();
   Trajectory q = problem.StraightLine();
-  SolverOptions options;
+  SolverOptions options = Options();
   int calls = 0;
   options.callbacks.push_back([&](const IterationSummary& it) {
     ++calls;
@@ -130,16 +138,19 @@ TEST(Solve, TimeLimitStops) {
   EXPECT_TRUE(summary.IsSolutionUsable());
 }
 
-TEST(Solve, MaxIterationsStops) {
-  Problem problem = DetourProblem();
+TEST_P(SolveByMethod, MaxIterationsStops) {
+  Problem problem = InformationDetourProblem();
   Trajectory q = problem.StraightLine();
-  SolverOptions options;
+  SolverOptions options = Options();
   options.max_iterations = 4;
   SolverSummary summary;
   Solve(options, &problem, &q, &summary);
   EXPECT_EQ(summary.status, SolverStatus::kMaxIterations);
   EXPECT_EQ(summary.iterations, 4);
 }
+
+INSTANTIATE_TEST_SUITE_P(Methods, SolveByMethod, testing::kEveryMethod,
+                         testing::MethodName);
 
 Trajectory SolveWithThreads(int threads, int iterations) {
   Problem problem = testing::PaperBaseline();
@@ -322,9 +333,9 @@ TEST(Solve, SkipsReanalysisWhenAppendedTermsKeepThePattern) {
   EXPECT_EQ(summary.status, SolverStatus::kConverged) << summary.FullReport();
   // The terms went to the solver's copy of the zone.
   const std::vector<StateBlock> layout = solver.layout();
-  const auto solved = std::find_if(
-      layout.begin(), layout.end(),
-      [](const StateBlock& block) { return block.name == "box"; });
+  const auto solved =
+      std::find_if(layout.begin(), layout.end(),
+                   [](const StateBlock& block) { return block.name == "box"; });
   ASSERT_NE(solved, layout.end());
   EXPECT_GT(solved->terms, 0);
   EXPECT_EQ(summary.num_analyses, 1);

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <string>
 
 #include "support/patrol_problem.h"
+#include "support/solver_methods.h"
 #include "vigil/reach_set_constraint.h"
 #include "vigil/scenario.h"
 #include "vigil/solver.h"
@@ -47,10 +49,22 @@ TEST(SolverLifecycle, SolvingTwiceWithoutWarmStartEqualsTwoFreshSolves) {
   EXPECT_EQ(second.data(), alone.data());
 }
 
-TEST(SolverLifecycle, SetupAnalysesOnceForSolvesOfTheSamePattern) {
-  Scenario s = Zones();
+// Every term of its constraints from the start (a box zone, no separation,
+// whose terms come as agents near each other): every solve has the
+// set-up's normal-matrix pattern, however far it moves.
+Scenario FixedPattern() {
+  return LoadScenario(std::string(VIGIL_SOURCE_DIR) +
+                      "/bench/suite/problems/kinds/zone-box-2d.yaml");
+}
+
+class SolverLifecycleByMethod : public testing::EveryMethod {};
+
+TEST_P(SolverLifecycleByMethod, SetupAnalysesOnceForSolvesOfTheSamePattern) {
+  Scenario s = FixedPattern();
+  SolverOptions options = Short(s, 3);
+  options.method = GetParam();
   Solver solver;
-  ASSERT_EQ(solver.Setup(Short(s, 3), &s.problem), "");
+  ASSERT_EQ(solver.Setup(options, &s.problem), "");
   Trajectory q = s.problem.StraightLine();
   SolverSummary first, second;
   solver.Solve(&q, &first);
@@ -59,6 +73,9 @@ TEST(SolverLifecycle, SetupAnalysesOnceForSolvesOfTheSamePattern) {
   EXPECT_GE(first.num_analyses, 1);  // Setup's analysis is charged here
   EXPECT_EQ(second.num_analyses, 0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Methods, SolverLifecycleByMethod,
+                         testing::kEveryMethod, testing::MethodName);
 
 TEST(SolverLifecycle, SetupRejectsInvalidOptions) {
   Scenario s = Zones();

@@ -14,6 +14,7 @@
 #include "solver/sparse_cholesky.h"
 #include "solver_test_problems.h"
 #include "stop_plan_checks.h"
+#include "support/solver_methods.h"
 
 namespace vigil {
 namespace {
@@ -145,14 +146,20 @@ TEST(StopFlag, SetBeforeTheSolveEndsBeforeAnyTrial) {
 // A flag raised inside the q-step (here by the objective, as a signal
 // would): no further trial point is evaluated, only the final summary's
 // objective.  Without the check the q-step would go on to its inner limit
-// and the solve to max_iterations.
-TEST(StopFlag, RaisedDuringAQStepEndsItAtTheNextCheck) {
-  for (const int flag_at : {2, 3, 5, 8}) {
+// and the solve to max_iterations.  Under either method; the set-up
+// evaluates the start first (and, for the augmented Lagrangian, the
+// gradient scale there), so the first q-step's evaluations come after.
+class StopFlagByMethod : public testing::EveryMethod {};
+
+TEST_P(StopFlagByMethod, RaisedDuringAQStepEndsItAtTheNextCheck) {
+  const int first_q_step_evaluation = GetParam() == SolverMethod::kAdmm ? 2 : 3;
+  for (const int offset : {0, 1, 3, 6}) {
+    const int flag_at = first_q_step_evaluation + offset;
     std::atomic<bool> flag{false};
     const FlaggingEnergy* energy = nullptr;
     Problem problem = DetourProblem(&flag, flag_at, &energy);
     Trajectory q = problem.StraightLine();
-    SolverOptions options;
+    SolverOptions options = Options();
     options.route_around_zones = false;  // the start is then the guess
     options.stop_flag = &flag;
     options.max_inner_iterations = 50;
@@ -169,6 +176,9 @@ TEST(StopFlag, RaisedDuringAQStepEndsItAtTheNextCheck) {
     ExpectCompletePlan(problem, q, summary);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Methods, StopFlagByMethod, testing::kEveryMethod,
+                         testing::MethodName);
 
 TEST(StopFlag, UnsetFlagChangesNothing) {
   std::atomic<bool> flag{false};

@@ -56,6 +56,15 @@ inline void AddInformation(Problem* problem, Eigen::Vector2d lo,
   problem->AddObjectiveTerm(std::make_unique<InformationObjective>(info));
 }
 
+// The detour with the information objective too: its solve needs more
+// than ten outer iterations under either method, so the contracts that end
+// a solve part-way (callbacks, limits, warm starts) run on it.
+inline Problem InformationDetourProblem() {
+  Problem problem = DetourProblem();
+  AddInformation(&problem, {0, -1}, {8, 3});
+  return problem;
+}
+
 }  // namespace vigil::testing
 
 #endif  // VIGIL_TESTS_SUPPORT_SMALL_PROBLEMS_H_
