@@ -281,6 +281,8 @@ struct ConstraintReport {
 struct SolverSummary {
   SolverStatus status = SolverStatus::kInvalidInput;
   std::string message;
+  // The outer method that ran (the options' method); the reports name it.
+  SolverMethod method = SolverMethod::kAdmm;
   // The iteration count at the end; a resumed solve (kResumed) continues
   // the count of the solve that wrote its state, and so do the histories.
   int iterations = 0;

@@ -57,6 +57,7 @@ bool OverMemoryLimit(const SolverOptions& options, const Problem& problem,
   }
   *summary = SolverSummary();
   summary->status = SolverStatus::kMemoryLimit;
+  summary->method = options.method;
   std::string& message = summary->message;
   message.append("the solve needs ").append(need.Describe());
   message.append(", more than max_memory_bytes = ");
@@ -311,6 +312,7 @@ void Solver::Solve(Trajectory* trajectory, SolverSummary* summary) {
                                        impl.AppendedFrom(), &impl.cache, &start,
                                        summary, &state);
   }
+  summary->method = impl.options.method;
   summary->num_analyses += impl.prepare_analyses;
   summary->analysis_seconds += impl.prepare_seconds;
   summary->total_seconds += impl.prepare_seconds;
@@ -335,6 +337,7 @@ void Solve(const SolverOptions& options, const Problem* problem,
   if (std::string error = solver.Adopt(options, problem); !error.empty()) {
     *summary = SolverSummary();
     summary->status = SolverStatus::kInvalidInput;
+    summary->method = options.method;
     summary->message = error;
     return;
   }

@@ -14,6 +14,11 @@ std::string Format(const char* format, auto... args) {
   return buffer;
 }
 
+// The method's name in the reports' titles.
+const char* Label(SolverMethod method) {
+  return method == SolverMethod::kAdmm ? "ADMM" : "augmented Lagrangian";
+}
+
 }  // namespace
 
 double SolverSummary::TimedSeconds() const {
@@ -32,14 +37,14 @@ bool SolverSummary::IsSolutionUsable() const {
 
 std::string SolverSummary::BriefReport() const {
   return Format(
-      "Vigil ADMM: %s, %d iterations, objective %.6g -> %.6g, worst "
+      "Vigil %s: %s, %d iterations, objective %.6g -> %.6g, worst "
       "violation %.3g m, %.3f s",
-      ToString(status), iterations, initial_objective, final_objective,
-      worst_violation, total_seconds);
+      Label(method), ToString(status), iterations, initial_objective,
+      final_objective, worst_violation, total_seconds);
 }
 
 std::string SolverSummary::FullReport() const {
-  std::string out = "\nSolver Summary (Vigil ADMM)\n\n";
+  std::string out = Format("\nSolver Summary (Vigil %s)\n\n", Label(method));
   out += Format("%-28s%16s\n", "", "value");
   out += Format("%-28s%16d\n", "Free variables", num_variables);
   out += Format("%-28s%16d\n", "Constraints", num_constraints);
@@ -48,11 +53,13 @@ std::string SolverSummary::FullReport() const {
   out += Format("%-28s%16d\n", "Jacobian non-zeros", jacobian_nonzeros);
   out += Format("%-28s%16d\n", "Normal matrix non-zeros", normal_nonzeros);
   out += "\n";
-  out += Format("%-28s%16d\n", "ADMM iterations", iterations);
+  out += Format(
+      "%-28s%16d\n",
+      method == SolverMethod::kAdmm ? "ADMM iterations" : "Outer iterations",
+      iterations);
   out += Format("%-28s%16d\n", "Inner (LM) steps", inner_iterations);
   out += Format("%-28s%16d\n", "Factorizations", num_factorizations);
-  out += Format("%-28s%16d\n", "Objective evaluations",
-                objective_evaluations);
+  out += Format("%-28s%16d\n", "Objective evaluations", objective_evaluations);
   out += Format("%-28s%16d\n", "  most in one iteration",
                 max_iteration_objective_evaluations);
   out += Format("%-28s%16d\n", "Symbolic analyses", num_analyses);

@@ -41,6 +41,11 @@ void BindStatus(py::module_& m) {
       .value("NUMERICAL_FAILURE", SolverStatus::kNumericalFailure)
       .value("INVALID_INPUT", SolverStatus::kInvalidInput)
       .value("MEMORY_LIMIT", SolverStatus::kMemoryLimit);
+  py::enum_<SolverMethod>(m, "SolverMethod", "The outer method.")
+      .value("ADMM", SolverMethod::kAdmm,
+             "the paper's generalised ADMM: one inexact q-step per iteration")
+      .value("AUGMENTED_LAGRANGIAN", SolverMethod::kAugmentedLagrangian,
+             "the safeguarded augmented Lagrangian");
 }
 
 void BindOptions(py::module_& m) {
@@ -50,8 +55,10 @@ void BindOptions(py::module_& m) {
       "field). Keyword arguments set fields; invalid values raise ValueError "
       "with the library's message ('field = value: rule').")
       .def(py::init(&FromKeywords<SolverOptions>))
+      .def_readwrite("method", &SolverOptions::method,
+                     "SolverMethod: the outer method (default ADMM).")
       .def_readwrite("max_iterations", &SolverOptions::max_iterations,
-                     "Outer (ADMM) iterations at most.")
+                     "Outer iterations at most.")
       .def_readwrite("time_limit_seconds", &SolverOptions::time_limit_seconds,
                      "Stop with TIME_LIMIT after this long (inf: none).")
       .def_readwrite("max_inner_iterations",
@@ -156,8 +163,9 @@ void BindSummary(py::module_& m) {
                     "SolverStatus: how the solve ended.")
       .def_readonly("message", &SolverSummary::message,
                     "Why it ended, in words.")
+      .def_readonly("method", &SolverSummary::method, "SolverMethod that ran.")
       .def_readonly("iterations", &SolverSummary::iterations,
-                    "ADMM iterations done.")
+                    "Outer iterations done.")
       .def_readonly("initial_objective", &SolverSummary::initial_objective,
                     "Objective at the initial guess.")
       .def_readonly("final_objective", &SolverSummary::final_objective,

@@ -147,11 +147,16 @@ class SolverStatus(enum.Enum):
     INVALID_INPUT = ...
     MEMORY_LIMIT = ...
 
+class SolverMethod(enum.Enum):
+    ADMM = ...
+    AUGMENTED_LAGRANGIAN = ...
+
 class CallbackResult(enum.Enum):
     CONTINUE = ...
     STOP = ...
 
 class SolverOptions:
+    method: SolverMethod
     max_iterations: int
     time_limit_seconds: float
     max_inner_iterations: int
@@ -199,6 +204,7 @@ class ConstraintReport:
 class SolverSummary:
     status: SolverStatus
     message: str
+    method: SolverMethod
     iterations: int
     initial_objective: float
     final_objective: float

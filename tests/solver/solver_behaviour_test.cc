@@ -152,6 +152,30 @@ TEST_P(SolveByMethod, MaxIterationsStops) {
 INSTANTIATE_TEST_SUITE_P(Methods, SolveByMethod, testing::kEveryMethod,
                          testing::MethodName);
 
+// The summary records the method that ran, valid options or not, and the
+// brief reports of the two methods differ in their label (before the
+// status).
+TEST(SolveReport, NamesTheMethodThatRan) {
+  Problem problem = DetourProblem();
+  std::vector<std::string> labels;
+  for (const SolverMethod method :
+       {SolverMethod::kAdmm, SolverMethod::kAugmentedLagrangian}) {
+    SolverOptions options;
+    options.method = method;
+    Trajectory q = problem.StraightLine();
+    SolverSummary summary;
+    Solve(options, &problem, &q, &summary);
+    EXPECT_EQ(summary.method, method);
+    const std::string brief = summary.BriefReport();
+    labels.push_back(brief.substr(0, brief.find(':')));
+    options.max_iterations = 0;
+    Solve(options, &problem, &q, &summary);
+    EXPECT_EQ(summary.status, SolverStatus::kInvalidInput);
+    EXPECT_EQ(summary.method, method);
+  }
+  EXPECT_NE(labels[0], labels[1]);
+}
+
 Trajectory SolveWithThreads(int threads, int iterations) {
   Problem problem = testing::PaperBaseline();
   testing::AddPaperTest2(&problem);
