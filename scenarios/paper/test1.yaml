@@ -21,3 +21,6 @@ map:
   fusion: per_agent          # the authors' toolbox: one filter per agent
   softmin_temperature: 1.0
 bounds: {min: [0, 0], max: [10, 10]}
+# The paper's experiments with the paper's method; the default method (the
+# augmented Lagrangian) gives the chain docs/algorithm.md quotes.
+solver: {method: admm}

@@ -29,3 +29,6 @@ meetings:
   - {name: m12, agents: [r1, r2], window: [22, 28], distance: 0.1}
 # Written by solving test1.yaml; `vigil solve --initial PLAN` overrides it.
 initial: {plan: test1.plan.json}
+# The paper's experiments with the paper's method; the default method (the
+# augmented Lagrangian) gives the chain docs/algorithm.md quotes.
+solver: {method: admm}

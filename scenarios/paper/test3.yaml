@@ -33,3 +33,6 @@ meetings:
   - {name: m13, agents: [r1, r3], window: [33, 37], distance: 0.1}
 # Written by solving test2.yaml; `vigil solve --initial PLAN` overrides it.
 initial: {plan: test2.plan.json}
+# The paper's experiments with the paper's method; the default method (the
+# augmented Lagrangian) gives the chain docs/algorithm.md quotes.
+solver: {method: admm}

@@ -18,6 +18,9 @@ struct Outcome {
 
 Outcome SolvePaper(Problem* problem, Trajectory q) {
   SolverOptions options;
+  // The paper's experiments with the paper's method (the chain under the
+  // default method is measured in docs/algorithm.md).
+  options.method = SolverMethod::kAdmm;
   if (std::getenv("VIGIL_SOLVER_LOG")) options.log = &std::cout;
   Outcome out;
   Solve(options, problem, &q, &out.summary);
