@@ -434,23 +434,12 @@ TEST(SolveInfeasibility, MeetingThatCannotBeMadeInTimeIsNamed) {
   }
 }
 
-// The "tunnel" pitfall: a zone centred on the straight initial
-// path.  One agent from (0, 0) to (10, 0) with room to go round a 2 m box
-// centred on its path (a detour of about 0.5 m within 10 m of travel).
-Problem TunnelProblem(bool segments) {
-  Problem problem(2, 40, 0.5);
-  problem.AddAgent(MakeAgent("a", {0, 0}, {10, 0}));
+// The tunnel pitfall: a zone centred on the straight initial path, passed
+// round with a detour of about 0.5 m within 10 m of travel.
+void ExpectPassedRound(bool segments) {
   ZoneOptions zone;
   zone.segments = segments;
-  problem.AddZone(
-      "box", ConvexZone::Box(Eigen::Vector2d(4, -1), Eigen::Vector2d(6, 1)),
-      zone);
-  AddPathEnergy(&problem);
-  return problem;
-}
-
-void ExpectPassedRound(bool segments) {
-  Problem problem = TunnelProblem(segments);
+  Problem problem = testing::TunnelProblem(40, 0.5, zone);
   Trajectory q = problem.StraightLine();
   SolverOptions options;
   options.max_iterations = 1000;

@@ -366,18 +366,11 @@ TEST(Solve, SkipsReanalysisWhenAppendedTermsKeepThePattern) {
   EXPECT_LE(Verify(problem, q).worst, 1e-6);
 }
 
-// A box centred on the straight line (the tunnel of docs/algorithm.md,
-// "Known limitations"): the initial repair reroutes the guess round it
-// before ADMM starts; without a proximal drag nothing else keeps the two
-// halves of the path from being pushed out through opposite faces.
-Problem TunnelProblem() {
-  Problem problem(2, 20, 0.8);
-  problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(10, 0)));
-  problem.AddZone(
-      "box", ConvexZone::Box(Eigen::Vector2d(4, -1), Eigen::Vector2d(6, 1)));
-  testing::AddPathEnergy(&problem);
-  return problem;
-}
+// A box centred on the straight line (the tunnel): the initial repair
+// reroutes the guess round it before the solver starts; without a proximal
+// drag nothing else keeps the two halves of the path from being pushed out
+// through opposite faces.
+Problem TunnelProblem() { return testing::TunnelProblem(20, 0.8); }
 
 TEST(Solve, RoutesAGuessThroughAZoneRoundItFirst) {
   Problem problem = TunnelProblem();

@@ -56,6 +56,20 @@ inline void AddInformation(Problem* problem, Eigen::Vector2d lo,
   problem->AddObjectiveTerm(std::make_unique<InformationObjective>(info));
 }
 
+// The "tunnel" of docs/algorithm.md ("Known limitations"): one agent from
+// (0, 0) to (10, 0) past a 2 m box centred on its straight line, with room
+// to go round it.
+inline Problem TunnelProblem(int horizon, double max_step,
+                             ZoneOptions zone = {}) {
+  Problem problem(2, horizon, max_step);
+  problem.AddAgent(MakeAgent("a", {0, 0}, {10, 0}));
+  problem.AddZone(
+      "box", ConvexZone::Box(Eigen::Vector2d(4, -1), Eigen::Vector2d(6, 1)),
+      zone);
+  AddPathEnergy(&problem);
+  return problem;
+}
+
 // The detour with the information objective too: its solve needs more
 // than ten outer iterations under either method, so the contracts that end
 // a solve part-way (callbacks, limits, warm starts) run on it.
