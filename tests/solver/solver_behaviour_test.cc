@@ -7,15 +7,20 @@
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "paper_scenarios.h"
-#include "solver_test_problems.h"
+#include "support/small_problems.h"
+#include "support/solver_methods.h"
 
 namespace vigil {
 namespace {
 
 using testing::AddPathEnergy;
 using testing::DetourProblem;
+using testing::EveryMethod;
+using testing::InformationDetourProblem;
 using testing::MakeAgent;
 
 TEST(SolverOptions, DefaultsAreValid) {
@@ -96,10 +101,13 @@ TEST(Solve, ConvergesFeasiblyAndReports) {
             static_cast<size_t>(problem.num_constraints()));
 }
 
-TEST(Solve, CallbackCanStop) {
-  Problem problem = DetourProblem();
+// The contracts that end a solve part-way, under either method.
+class SolveByMethod : public EveryMethod {};
+
+TEST_P(SolveByMethod, CallbackCanStop) {
+  Problem problem = InformationDetourProblem();
   Trajectory q = problem.StraightLine();
-  SolverOptions options;
+  SolverOptions options = Options();
   int calls = 0;
   options.callbacks.push_back([&](const IterationSummary& it) {
     ++calls;
@@ -130,15 +138,42 @@ TEST(Solve, TimeLimitStops) {
   EXPECT_TRUE(summary.IsSolutionUsable());
 }
 
-TEST(Solve, MaxIterationsStops) {
-  Problem problem = DetourProblem();
+TEST_P(SolveByMethod, MaxIterationsStops) {
+  Problem problem = InformationDetourProblem();
   Trajectory q = problem.StraightLine();
-  SolverOptions options;
+  SolverOptions options = Options();
   options.max_iterations = 4;
   SolverSummary summary;
   Solve(options, &problem, &q, &summary);
   EXPECT_EQ(summary.status, SolverStatus::kMaxIterations);
   EXPECT_EQ(summary.iterations, 4);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, SolveByMethod, testing::kEveryMethod,
+                         testing::MethodName);
+
+// The summary records the method that ran, valid options or not, and the
+// brief reports of the two methods differ in their label (before the
+// status).
+TEST(SolveReport, NamesTheMethodThatRan) {
+  Problem problem = DetourProblem();
+  std::vector<std::string> labels;
+  for (const SolverMethod method :
+       {SolverMethod::kAdmm, SolverMethod::kAugmentedLagrangian}) {
+    SolverOptions options;
+    options.method = method;
+    Trajectory q = problem.StraightLine();
+    SolverSummary summary;
+    Solve(options, &problem, &q, &summary);
+    EXPECT_EQ(summary.method, method);
+    const std::string brief = summary.BriefReport();
+    labels.push_back(brief.substr(0, brief.find(':')));
+    options.max_iterations = 0;
+    Solve(options, &problem, &q, &summary);
+    EXPECT_EQ(summary.status, SolverStatus::kInvalidInput);
+    EXPECT_EQ(summary.method, method);
+  }
+  EXPECT_NE(labels[0], labels[1]);
 }
 
 Trajectory SolveWithThreads(int threads, int iterations) {
@@ -322,27 +357,20 @@ TEST(Solve, SkipsReanalysisWhenAppendedTermsKeepThePattern) {
   EXPECT_EQ(summary.status, SolverStatus::kConverged) << summary.FullReport();
   // The terms went to the solver's copy of the zone.
   const std::vector<StateBlock> layout = solver.layout();
-  const auto solved = std::find_if(
-      layout.begin(), layout.end(),
-      [](const StateBlock& block) { return block.name == "box"; });
+  const auto solved =
+      std::find_if(layout.begin(), layout.end(),
+                   [](const StateBlock& block) { return block.name == "box"; });
   ASSERT_NE(solved, layout.end());
   EXPECT_GT(solved->terms, 0);
   EXPECT_EQ(summary.num_analyses, 1);
   EXPECT_LE(Verify(problem, q).worst, 1e-6);
 }
 
-// A box centred on the straight line (the tunnel of docs/algorithm.md,
-// "Known limitations"): the initial repair reroutes the guess round it
-// before ADMM starts; without a proximal drag nothing else keeps the two
-// halves of the path from being pushed out through opposite faces.
-Problem TunnelProblem() {
-  Problem problem(2, 20, 0.8);
-  problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(10, 0)));
-  problem.AddZone(
-      "box", ConvexZone::Box(Eigen::Vector2d(4, -1), Eigen::Vector2d(6, 1)));
-  testing::AddPathEnergy(&problem);
-  return problem;
-}
+// A box centred on the straight line (the tunnel): the initial repair
+// reroutes the guess round it before the solver starts; without a proximal
+// drag nothing else keeps the two halves of the path from being pushed out
+// through opposite faces.
+Problem TunnelProblem() { return testing::TunnelProblem(20, 0.8); }
 
 TEST(Solve, RoutesAGuessThroughAZoneRoundItFirst) {
   Problem problem = TunnelProblem();
