@@ -258,7 +258,7 @@ int Main(int argc, char** argv) {
   if (generator_reference)
     starts.push_back({"generator", *generator_reference});
   const double start_objective = Cost(problem, starts.front().q);
-  internal::RouteAroundZones(problem, &starts.front().q);
+  internal::RepairInitialGuess(problem, &starts.front().q);
   if (!args.witness.empty()) {
     starts.push_back(
         {"witness", PlanTrajectoryFor(ReadPlan(args.witness), problem, false,

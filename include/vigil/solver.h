@@ -17,6 +17,7 @@
 #include <iosfwd>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -90,7 +91,9 @@ struct SolverOptions {
   // round it (docs/algorithm.md, "Initial repair"), so that the solve does
   // not start with a path whose halves are pushed out through opposite
   // faces.  Not applied when a warm SolverState is passed.
-  bool route_around_zones = true;
+  bool initial_repair = true;
+  // Deprecated name of initial_repair: when set, it overrides it.
+  std::optional<bool> route_around_zones;
 
   // Penalty of the augmented Lagrangian.  rho_c starts at
   // rho_0 = clamp(max(initial_rho / L^2, c_bar), min_rho, max_rho) for

@@ -13,6 +13,9 @@ namespace {
 using Member = std::variant<double SolverOptions::*, int SolverOptions::*,
                             bool SolverOptions::*>;
 
+// The initial repair's former key, still read as initial_repair.
+constexpr char kDeprecatedInitialRepair[] = "route_around_zones";
+
 struct Field {
   const char* name;
   Member member;
@@ -25,7 +28,8 @@ const std::vector<Field>& Fields() {
       {"time_limit_seconds", &SolverOptions::time_limit_seconds},
       {"max_inner_iterations", &SolverOptions::max_inner_iterations},
       {"proximal_weight", &SolverOptions::proximal_weight},
-      {"route_around_zones", &SolverOptions::route_around_zones},
+      {"initial_repair", &SolverOptions::initial_repair},
+      {kDeprecatedInitialRepair, &SolverOptions::initial_repair},
       {"initial_rho", &SolverOptions::initial_rho},
       {"adaptive_rho", &SolverOptions::adaptive_rho},
       {"residual_balancing", &SolverOptions::residual_balancing},
@@ -88,6 +92,11 @@ void ReadSolverOptions(const YamlField& solver, SolverOptions* options) {
     } else {
       method.Fail("expected admm or augmented_lagrangian, got '" + name + "'");
     }
+  }
+  if (solver[kDeprecatedInitialRepair].exists() &&
+      solver["initial_repair"].exists()) {
+    solver[kDeprecatedInitialRepair].Fail(
+        "a deprecated name of initial_repair, which is given too: give one");
   }
   for (const Field& f : Fields()) {
     const YamlField value = solver[f.name];

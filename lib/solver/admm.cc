@@ -320,7 +320,7 @@ void Admm::Run() {
   }
   EvaluateStart();
   if (StoppedDuringSetUp()) return;
-  if (options_.route_around_zones && (state_ == nullptr || state_->empty())) {
+  if (InitialRepairOn(options_) && (state_ == nullptr || state_->empty())) {
     RepairStart();
   }
   if (StoppedDuringSetUp()) return;
@@ -539,7 +539,7 @@ void Admm::EvaluateStart() {
 void Admm::RepairStart() {
   stop_.set_phase(SolvePhase::kInitialRepair);
   const Trajectory start = q_;
-  const int detours = RouteAroundZones(problem_, &q_, &stop_);
+  const int detours = RepairInitialGuess(problem_, &q_, &stop_);
   stop_.set_phase(SolvePhase::kSetUp);
   if (stop_.reason() != StopReason::kNone) {
     q_ = start;

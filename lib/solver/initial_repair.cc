@@ -196,8 +196,8 @@ bool Stopped(StopCondition* stop) {
 
 }  // namespace
 
-int RouteAroundZones(const Problem& problem, Trajectory* q,
-                     StopCondition* stop) {
+int RepairInitialGuess(const Problem& problem, Trajectory* q,
+                       StopCondition* stop) {
   if (problem.dimension() != 2) return 0;
   const std::vector<Box> bounds = KeepInBoxes(problem);
   std::vector<ConvexZone> zones;
@@ -221,6 +221,10 @@ int RouteAroundZones(const Problem& problem, Trajectory* q,
     if (rerouted == 0) break;
   }
   return total;
+}
+
+bool InitialRepairOn(const SolverOptions& options) {
+  return options.route_around_zones.value_or(options.initial_repair);
 }
 
 }  // namespace vigil::internal

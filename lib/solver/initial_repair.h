@@ -9,6 +9,7 @@
 #define VIGIL_SOLVER_INITIAL_REPAIR_H_
 
 #include "vigil/problem.h"
+#include "vigil/solver.h"
 #include "vigil/trajectory.h"
 
 namespace vigil::internal {
@@ -29,8 +30,12 @@ class StopCondition;
 // `stop` (may be null) is checked before each zone and agent: once it
 // stops, the repair returns with the runs rerouted so far (each rerouted
 // whole, so q stays a complete plan).
-int RouteAroundZones(const Problem& problem, Trajectory* q,
-                     StopCondition* stop = nullptr);
+int RepairInitialGuess(const Problem& problem, Trajectory* q,
+                       StopCondition* stop = nullptr);
+
+// Whether a cold solve repairs its guess: options.initial_repair, unless
+// its deprecated name route_around_zones is set.
+bool InitialRepairOn(const SolverOptions& options);
 
 }  // namespace vigil::internal
 

@@ -20,7 +20,7 @@ enum class StopReason { kNone, kTimeLimit, kUserStop };
 // The part of a solve a check happens in; a stop's message names it.
 enum class SolvePhase {
   kSetUp,          // options, start, presolve
-  kInitialRepair,  // RouteAroundZones
+  kInitialRepair,  // RepairInitialGuess
   kTerms,          // the constraints' new terms for the start
   kStructure,      // the Jacobian's and normal matrix's structure, analysis
   kStart,          // penalties, duals, the start's objective and verification

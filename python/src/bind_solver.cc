@@ -59,8 +59,13 @@ void BindOptions(py::module_& m) {
                      "Levenberg-Marquardt iterations per q-step.")
       .def_readwrite("proximal_weight", &SolverOptions::proximal_weight,
                      "sigma of the proximal term sigma/2 |x - x_k|^2 (0: off).")
-      .def_readwrite("route_around_zones", &SolverOptions::route_around_zones,
+      .def_readwrite("initial_repair", &SolverOptions::initial_repair,
                      "2-D: reroute an initial guess that crosses a zone.")
+      .def_property(
+          "route_around_zones",
+          [](const SolverOptions& o) { return o.initial_repair; },
+          [](SolverOptions& o, bool on) { o.initial_repair = on; },
+          "Deprecated name of initial_repair.")
       .def_readwrite(
           "initial_rho", &SolverOptions::initial_rho,
           "Initial penalty, scaled by the mean travel bound squared.")

@@ -156,7 +156,8 @@ class SolverOptions:
     time_limit_seconds: float
     max_inner_iterations: int
     proximal_weight: float
-    route_around_zones: bool
+    initial_repair: bool
+    route_around_zones: bool  # deprecated name of initial_repair
     initial_rho: float
     adaptive_rho: bool
     rho_tau: float

@@ -205,7 +205,7 @@ TEST_P(StopInBroadPhase, EndsTheSolveWithAFinitePlan) {
   AddPathEnergy(&problem);
 
   SolverOptions options = OneThread();
-  options.route_around_zones = false;
+  options.initial_repair = false;
   options.max_memory_bytes = GetParam();
   options.stop_flag = &stop;
   Solver solver;

@@ -361,20 +361,41 @@ solver: {presolve: false, polish_margin: 2.0e-5, max_polish_iterations: 7,
   EXPECT_EQ(s.solver.rho_update_interval, 3);
 }
 
-TEST(SolverOptionsFields, ReadsRouteAroundZones) {
-  const std::string text = R"(format: vigil-scenario/1
+constexpr char kSmallScenario[] = R"(format: vigil-scenario/1
 dimension: 2
 horizon: 4
 max_step: 1
 agents: [{name: a, start: [0, 0], goal: [1, 0]}]
 )";
-  EXPECT_TRUE(ParseScenario(text, "default.yaml").solver.route_around_zones);
+
+TEST(SolverOptionsFields, ReadsInitialRepair) {
+  const std::string text = kSmallScenario;
+  EXPECT_TRUE(ParseScenario(text, "default.yaml").solver.initial_repair);
   EXPECT_FALSE(
-      ParseScenario(text + "solver: {route_around_zones: false}\n", "off.yaml")
-          .solver.route_around_zones);
+      ParseScenario(text + "solver: {initial_repair: false}\n", "off.yaml")
+          .solver.initial_repair);
+  EXPECT_THROW(
+      ParseScenario(text + "solver: {initial_repair: 2}\n", "bad.yaml"),
+      ScenarioError);
+}
+
+// The former key still loads, as initial_repair; both at once are refused.
+TEST(SolverOptionsFields, ReadsTheDeprecatedRouteAroundZones) {
+  const std::string text = kSmallScenario;
+  for (const bool on : {false, true}) {
+    const std::string value = on ? "true" : "false";
+    const Scenario s = ParseScenario(
+        text + "solver: {route_around_zones: " + value + "}\n", "old.yaml");
+    EXPECT_EQ(s.solver.initial_repair, on);
+    EXPECT_FALSE(s.solver.route_around_zones.has_value());
+  }
   EXPECT_THROW(
       ParseScenario(text + "solver: {route_around_zones: 2}\n", "bad.yaml"),
       ScenarioError);
+  EXPECT_THROW(ParseScenario(text + "solver: {route_around_zones: false, "
+                                    "initial_repair: true}\n",
+                             "both.yaml"),
+               ScenarioError);
 }
 
 }  // namespace

@@ -42,7 +42,7 @@ TEST(InitialRepair, RoutesAStraightLineRoundACentredBox) {
   const ConvexZone& zone =
       dynamic_cast<const ZoneConstraint&>(problem.constraint(1)).zone();
   ASSERT_GT(DeepestCrossing(zone, q, 0), 0.5);  // the guess tunnels
-  EXPECT_EQ(RouteAroundZones(problem, &q), 1);
+  EXPECT_EQ(RepairInitialGuess(problem, &q), 1);
   EXPECT_LE(DeepestCrossing(zone, q, 0), 0.0);
   // The fixed ends stay; the whole path keeps to one side of the box
   // (y >= 0 or y <= 0 throughout, not split).
@@ -65,7 +65,7 @@ TEST(InitialRepair, KeepsADetourInsideTheKeepInBounds) {
   // Only the lower side is inside the bounds: the detour must take it.
   problem.AddBounds("map", Eigen::Vector2d(-1, -3), Eigen::Vector2d(11, 0.5));
   Trajectory q = problem.StraightLine();
-  EXPECT_EQ(RouteAroundZones(problem, &q), 1);
+  EXPECT_EQ(RepairInitialGuess(problem, &q), 1);
   for (int j = 0; j <= 20; ++j) EXPECT_LE(q.position(0, j).y(), 0.0);
   EXPECT_LE(Verify(problem, q).worst, 1e-9);
 }
@@ -79,7 +79,7 @@ TEST(InitialRepair, LeavesAPathThatMissesTheZones) {
   Trajectory q = problem.StraightLine();
   const Trajectory before = q;
   // Agent a crosses (rerouted), agent b passes above (untouched).
-  EXPECT_EQ(RouteAroundZones(problem, &q), 1);
+  EXPECT_EQ(RepairInitialGuess(problem, &q), 1);
   for (int j = 0; j <= 20; ++j) {
     EXPECT_EQ(q.position(1, j), before.position(1, j));
   }
@@ -92,7 +92,7 @@ TEST(InitialRepair, LeavesARunWhoseFixedEndIsInsideTheZone) {
       "box", ConvexZone::Box(Eigen::Vector2d(4, -1), Eigen::Vector2d(6, 1)));
   Trajectory q = problem.StraightLine();
   const Trajectory before = q;
-  EXPECT_EQ(RouteAroundZones(problem, &q), 0);
+  EXPECT_EQ(RepairInitialGuess(problem, &q), 0);
   EXPECT_EQ(q.data(), before.data());
 }
 
@@ -105,7 +105,7 @@ TEST(InitialRepair, WidensARunTooShortForTheDetour) {
   problem.AddZone("wall", ConvexZone::Box(Eigen::Vector2d(4.9, -2),
                                           Eigen::Vector2d(5.1, 2)));
   Trajectory q = problem.StraightLine();
-  EXPECT_EQ(RouteAroundZones(problem, &q), 1);
+  EXPECT_EQ(RepairInitialGuess(problem, &q), 1);
   const ConvexZone& zone =
       dynamic_cast<const ZoneConstraint&>(problem.constraint(1)).zone();
   EXPECT_LE(DeepestCrossing(zone, q, 0), 0.0);
@@ -123,9 +123,22 @@ TEST(InitialRepair, LeavesThreeDimensionalProblems) {
                                          Eigen::Vector3d(6, 1, 1)));
   Trajectory q = problem.StraightLine();
   const Trajectory before = q;
-  EXPECT_EQ(RouteAroundZones(problem, &q), 0);
+  EXPECT_EQ(RepairInitialGuess(problem, &q), 0);
   EXPECT_EQ(q.data(), before.data());
 }
 
 }  // namespace
+// route_around_zones, the option's deprecated name, overrides it when set.
+TEST(InitialRepair, TheDeprecatedNameOverridesWhenSet) {
+  SolverOptions options;
+  EXPECT_TRUE(InitialRepairOn(options));
+  options.initial_repair = false;
+  EXPECT_FALSE(InitialRepairOn(options));
+  options.route_around_zones = true;
+  EXPECT_TRUE(InitialRepairOn(options));
+  options.initial_repair = true;
+  options.route_around_zones = false;
+  EXPECT_FALSE(InitialRepairOn(options));
+}
+
 }  // namespace vigil::internal

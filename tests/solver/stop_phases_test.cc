@@ -128,14 +128,14 @@ TEST(StopDuringRepair, KeepsTheDetoursMadeSoFar) {
   const Problem problem = testing::DetourProblem();
   const Trajectory start = problem.StraightLine();
   Trajectory repaired = start;
-  ASSERT_EQ(internal::RouteAroundZones(problem, &repaired), 1);
+  ASSERT_EQ(internal::RepairInitialGuess(problem, &repaired), 1);
   for (int stop_at = 1; stop_at <= 3; ++stop_at) {
     SCOPED_TRACE(stop_at);
     StopCondition stop(StopCondition::Clock::now(),
                        std::numeric_limits<double>::infinity(), nullptr);
     CountedStop counted(stop_at);
     Trajectory q = start;
-    const int detours = internal::RouteAroundZones(problem, &q, &stop);
+    const int detours = internal::RepairInitialGuess(problem, &q, &stop);
     EXPECT_EQ(static_cast<int>(counted.phases().size()), stop_at);
     if (stop_at == 1) {
       EXPECT_EQ(detours, 0);
