@@ -4,13 +4,15 @@
 //   if (m.total > limit) refuse(m.Describe());
 //
 // The estimate walks the problem's structure once (every constraint term's
-// stencil, the map's size), allocating nothing proportional to the problem,
-// and predicts the bytes that vigil::Solve() allocates for each part of its
-// work.  It is meant for a limit such as SolverOptions::max_memory_bytes
-// or `vigil solve --max-memory`: compare `total` with the limit and refuse
-// with Describe() in the message.  Accuracy, measured against the peak
-// resident memory of real solves: docs/robustness.md (tests/robustness/
-// memory_estimate_test.cc keeps it within a factor of 3 either way).
+// stencil, the map's size), allocating nothing proportional to the problem
+// but one constraint's copy at a time (Constraint::Clone, to learn whether
+// the solver copies it), and predicts the bytes that vigil::Solve() allocates
+// for each part of its work.  It is meant for a limit such as
+// SolverOptions::max_memory_bytes or `vigil solve --max-memory`: compare
+// `total` with the limit and refuse with Describe() in the message.  Accuracy,
+// measured against the peak resident memory of real solves: docs/robustness.md
+// (tests/robustness/ memory_estimate_test.cc keeps it within a factor of 3
+// either way).
 #ifndef VIGIL_MEMORY_ESTIMATE_H_
 #define VIGIL_MEMORY_ESTIMATE_H_
 
@@ -43,6 +45,10 @@ struct MemoryEstimate {
   // measured position and map location within the sensor range) and the
   // curvature blocks.
   std::int64_t objective = 0;
+  // The solver's own copies of the constraints whose terms change
+  // (Problem::CopyForSolving clones them; the others are shared): their
+  // term lists (stencils, term and row offsets).
+  std::int64_t solver_copy = 0;
   std::int64_t total = 0;
 
   // Counts behind the figures.

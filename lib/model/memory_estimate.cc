@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 #include <vector>
 
@@ -69,6 +70,20 @@ void CountTerms(const Problem& problem, const StencilFunction& f,
     counts->columns += k;
     counts->pairs += k * (k + 1) / 2;
   }
+}
+
+// The bytes of c's term lists in the solver's copy of the problem: 0 when
+// the copy shares c (Clone() is null: its terms never change).
+std::int64_t SolverCopyBytes(const Constraint& c) {
+  const std::unique_ptr<Constraint> copy = c.Clone();
+  if (copy == nullptr) return 0;
+  std::int64_t stencil = 0;
+  for (int t = 0; t < copy->num_terms(); ++t) {
+    stencil += static_cast<std::int64_t>(copy->term_stencil(t).size());
+  }
+  const std::int64_t offsets = 2 * (copy->num_terms() + 1);  // stencil, rows
+  return stencil * static_cast<std::int64_t>(sizeof(PositionRef)) +
+         offsets * kInt;
 }
 
 // Map locations within the sensor range of a position, on average: all of
@@ -153,6 +168,7 @@ MemoryEstimate EstimateMemory(const Problem& problem,
     const Constraint& constraint = problem.constraint(c);
     CountTerms(problem, constraint, &scratch, &counts);
     e.admm_rows += constraint.separable() ? constraint.num_rows() : 1;
+    e.solver_copy += SolverCopyBytes(constraint);
   }
   for (int i = 0; i < problem.num_objective_terms(); ++i) {
     if (const StencilFunction* r = problem.objective_term(i).residuals()) {
@@ -194,7 +210,7 @@ MemoryEstimate EstimateMemory(const Problem& problem,
                       n * (6 * kDouble + 8 * kInt);
   e.objective = ObjectiveBytes(problem, options, &e.objective_events);
   e.total = e.trajectory + e.admm_vectors + e.jacobian + e.normal_matrix +
-            e.cholesky_factor + e.objective;
+            e.cholesky_factor + e.objective + e.solver_copy;
   return e;
 }
 
@@ -246,7 +262,8 @@ std::string MemoryEstimate::Describe() const {
          DescribeBytes(admm_vectors) + ", Jacobian " + DescribeBytes(jacobian) +
          ", normal matrix " + DescribeBytes(normal_matrix) +
          ", Cholesky factor " + DescribeBytes(cholesky_factor) +
-         ", objective " + DescribeBytes(objective) + ")";
+         ", objective " + DescribeBytes(objective) + ", solver's copy " +
+         DescribeBytes(solver_copy) + ")";
 }
 
 }  // namespace vigil

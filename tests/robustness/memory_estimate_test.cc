@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include "vigil/generator.h"
@@ -81,7 +82,8 @@ TEST(MemoryEstimate, PartsAddUpAndDescribeNamesThem) {
   Scenario s = Generated(5, 40);
   const MemoryEstimate e = EstimateMemory(s.problem, s.solver);
   EXPECT_EQ(e.total, e.trajectory + e.admm_vectors + e.jacobian +
-                         e.normal_matrix + e.cholesky_factor + e.objective);
+                         e.normal_matrix + e.cholesky_factor + e.objective +
+                         e.solver_copy);
   for (std::int64_t part : {e.trajectory, e.admm_vectors, e.jacobian,
                             e.normal_matrix, e.cholesky_factor, e.objective}) {
     EXPECT_GT(part, 0);
@@ -92,6 +94,55 @@ TEST(MemoryEstimate, PartsAddUpAndDescribeNamesThem) {
        {"about", "Jacobian", "normal matrix", "Cholesky", "objective", "KiB"}) {
     EXPECT_NE(text.find(part), std::string::npos) << text;
   }
+}
+
+// One row per step of agent 0 ("kept" at its value); Cloned says that its
+// terms change, so that the solver works on a copy of it.
+class StepRows : public SeparableConstraint {
+ public:
+  explicit StepRows(int steps) : SeparableConstraint("steps", 2) {
+    for (int j = 0; j <= steps; ++j) {
+      const PositionRef stencil[1] = {{0, j}};
+      AddTerm(stencil, 1);
+    }
+  }
+  std::string type() const override { return "steps"; }
+  void EvaluateTerm(int /*t*/, const double* x, double* d,
+                    double* jacobian) const override {
+    d[0] = x[0];
+    if (jacobian != nullptr) jacobian[0] = 1.0, jacobian[1] = 0.0;
+  }
+  void ProjectTerm(int /*t*/, const double* v, double* z) const override {
+    z[0] = v[0];
+  }
+};
+
+class ClonedStepRows : public StepRows {
+ public:
+  using StepRows::StepRows;
+  std::unique_ptr<Constraint> Clone() const override {
+    return std::make_unique<ClonedStepRows>(*this);
+  }
+};
+
+template <class Rows>
+MemoryEstimate EstimateWith(int steps) {
+  Problem problem(2, steps, 1.0);
+  problem.AddAgent({"a", Eigen::Vector2d(0, 0), Eigen::Vector2d(5, 0), {}});
+  problem.AddConstraint(std::make_unique<Rows>(steps));
+  return EstimateMemory(problem, SolverOptions{});
+}
+
+// The solver's copy of a constraint that clones its terms is counted: the
+// estimate exceeds the shared constraint's by the copy's term lists.
+TEST(MemoryEstimate, CountsTheSolversCopyOfClonedConstraints) {
+  constexpr int kSteps = 200;
+  const MemoryEstimate shared = EstimateWith<StepRows>(kSteps);
+  const MemoryEstimate cloned = EstimateWith<ClonedStepRows>(kSteps);
+  EXPECT_EQ(shared.solver_copy, 0);
+  EXPECT_GE(cloned.solver_copy,
+            static_cast<std::int64_t>((kSteps + 1) * sizeof(PositionRef)));
+  EXPECT_EQ(cloned.total - shared.total, cloned.solver_copy);
 }
 
 // The structure counts agree with what the solver builds.  Zones add
