@@ -145,14 +145,19 @@ bool OverrulesVerdict(const SolverSummary& second,
          second.worst_violation <= options.feasibility_tolerance;
 }
 
-void CheckVerdictFromSchedule(const SolverOptions& options, Problem* problem,
-                              const Trajectory& guess,
+void CheckVerdictFromSchedule(const SolverOptions& options,
+                              std::chrono::steady_clock::time_point began,
+                              Problem* problem, const Trajectory& guess,
                               const std::vector<int>& appended_from,
                               SymbolicCache* cache, Trajectory* trajectory,
                               SolverSummary* summary, SolverState* state) {
   Trajectory start = ScheduleStart(*problem, guess);
   SolverOptions second_options = options;
-  second_options.time_limit_seconds -= summary->total_seconds;
+  // What is left of the limit now: the first solve's own clock misses the
+  // caller's work before it (the memory estimate, the set-up's analyses).
+  const std::chrono::duration<double> spent =
+      std::chrono::steady_clock::now() - began;
+  second_options.time_limit_seconds -= spent.count();
   if (start.data() == guess.data() ||
       !(second_options.time_limit_seconds > 0.0)) {
     return;  // no second start, or no time left for it

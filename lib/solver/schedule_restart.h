@@ -12,6 +12,7 @@
 #ifndef VIGIL_SOLVER_SCHEDULE_RESTART_H_
 #define VIGIL_SOLVER_SCHEDULE_RESTART_H_
 
+#include <chrono>
 #include <vector>
 
 #include "solver/symbolic_cache.h"
@@ -45,14 +46,16 @@ bool ChecksVerdictFromSchedule(const SolverSummary& summary, bool warm);
 bool OverrulesVerdict(const SolverSummary& second,
                       const SolverOptions& options);
 
-// Runs the second solve from ScheduleStart(problem, guess) when
-// ChecksVerdictFromSchedule holds and the schedule start differs from the
-// guess, within what is left of the time limit.  When it overrules the
-// verdict, *trajectory, *summary and *state become its own (its message
+// Runs the second solve from ScheduleStart(problem, guess) when the
+// schedule start differs from the guess (the caller checks
+// ChecksVerdictFromSchedule), within what is left of the time limit
+// counted from `began`, the start of the whole solve.  When it overrules
+// the verdict, *trajectory, *summary and *state become its own (its message
 // says so); otherwise the verdict stands and the message says it was
 // confirmed.  total_seconds covers both solves.
-void CheckVerdictFromSchedule(const SolverOptions& options, Problem* problem,
-                              const Trajectory& guess,
+void CheckVerdictFromSchedule(const SolverOptions& options,
+                              std::chrono::steady_clock::time_point began,
+                              Problem* problem, const Trajectory& guess,
                               const std::vector<int>& appended_from,
                               SymbolicCache* cache, Trajectory* trajectory,
                               SolverSummary* summary, SolverState* state);

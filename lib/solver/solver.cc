@@ -307,7 +307,7 @@ void Solver::Solve(Trajectory* trajectory, SolverSummary* summary) {
     admm.RecordPhaseTimes();
   }
   if (internal::ChecksVerdictFromSchedule(*summary, warm)) {
-    internal::CheckVerdictFromSchedule(impl.options, &copy, guess,
+    internal::CheckVerdictFromSchedule(impl.options, began, &copy, guess,
                                        impl.AppendedFrom(), &impl.cache, &start,
                                        summary, &state);
   }

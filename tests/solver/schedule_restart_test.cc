@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 
+#include "solver/stop_condition.h"
 #include "solver_test_problems.h"
 #include "vigil/vigil.h"
 
@@ -144,6 +146,61 @@ TEST(ScheduleRestart, OnlyAVerifiedFeasiblePlanOverrulesTheVerdict) {
   second.status = SolverStatus::kConverged;
   second.worst_violation = 0.0;
   EXPECT_TRUE(OverrulesVerdict(second, options));
+}
+
+// The second solve's time limit counts from the start of the whole solve,
+// not from the first solve's own clock.  A poll hook sees whether the
+// second solve ran: a solve checks its stop condition during its set-up.
+class SecondSolveClock : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    StopCondition::SetPollHook([this](SolvePhase) {
+      ++checks_;
+      return false;
+    });
+  }
+  void TearDown() override { StopCondition::SetPollHook({}); }
+
+  // A verdict whose first solve took 10 ms of a 50 s limit that began
+  // `ago` seconds before the check.
+  void Check(double ago) {
+    Problem problem = TwoLanes();
+    problem.AddWaypoint("w", Eigen::Vector2d(3, 3), 0.0, StepWindow{2, 18}, 0);
+    const Trajectory guess = problem.StraightLine();
+    ASSERT_NE(ScheduleStart(problem, guess).data(), guess.data());
+    SolverOptions options;
+    options.time_limit_seconds = 50.0;
+    options.max_iterations = 2;
+    summary_.status = SolverStatus::kInfeasible;
+    summary_.iterations = 40;
+    summary_.total_seconds = 0.01;
+    summary_.message = "verdict";
+    trajectory_ = guess;
+    SymbolicCache cache;
+    SolverState state;
+    const auto began = std::chrono::steady_clock::now() -
+                       std::chrono::duration_cast<std::chrono::nanoseconds>(
+                           std::chrono::duration<double>(ago));
+    CheckVerdictFromSchedule(options, began, &problem, guess, {}, &cache,
+                             &trajectory_, &summary_, &state);
+  }
+
+  int checks_ = 0;
+  SolverSummary summary_;
+  Trajectory trajectory_;
+};
+
+TEST_F(SecondSolveClock, NoSecondSolveOnceTheLimitIsSpent) {
+  Check(/*ago=*/100.0);
+  EXPECT_EQ(checks_, 0);
+  EXPECT_EQ(summary_.status, SolverStatus::kInfeasible);
+  EXPECT_EQ(summary_.message, "verdict");  // neither confirmed nor overruled
+}
+
+TEST_F(SecondSolveClock, ASecondSolveWithinTheLimit) {
+  Check(/*ago=*/0.0);
+  EXPECT_GT(checks_, 0);
+  EXPECT_NE(summary_.message, "verdict");
 }
 
 }  // namespace
