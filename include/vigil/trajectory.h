@@ -53,6 +53,8 @@ class Trajectory {
     return num_agents_ == other.num_agents_ && horizon_ == other.horizon_ &&
            dimension_ == other.dimension_;
   }
+  // Same shape and positions.
+  bool operator==(const Trajectory&) const = default;
 
  private:
   int num_agents_ = 0;

@@ -3,6 +3,7 @@
 target_sources(vigil PRIVATE
   admm.cc
   admm_safeguarded.cc
+  admm_carry.cc
   admm_constraints.cc
   admm_state.cc
   infeasibility_detector.cc

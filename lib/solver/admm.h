@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/admm_carry.h"
 #include "solver/admm_constraints.h"
 #include "solver/infeasibility_detector.h"
 #include "solver/iterate_guard.h"
@@ -71,6 +72,8 @@ class Admm {
   void RestoreDuals();
   void UseDualsOnly();
   bool RestoreCarry(const Carry& carry);
+  AdmmCarry Carried() const;
+  void Resume(AdmmCarry carried);
   void SaveState(SolverState* state) const;
   void RefreshTerms();
   void UpdateDuals();

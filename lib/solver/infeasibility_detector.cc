@@ -124,34 +124,35 @@ double InfeasibilityDetector::Stationarity(const AdmmConstraints& admm,
                                            std::span<const double> u,
                                            std::span<const double> rho) {
   const int rows = admm.num_rows();
-  row_growth_.resize(rows);
+  scratch_.row_growth.resize(rows);
   for (int c = 0; c < admm.num_constraints(); ++c) {
     for (int r = admm.row_begin(c); r < admm.row_end(c); ++r) {
-      row_growth_[r] = rho[c] * u[r] - y_start_[r];
+      scratch_.row_growth[r] = rho[c] * u[r] - y_start_[r];
     }
   }
-  if (!(Norm(row_growth_) > 0.0)) return 1.0;  // no growth
+  if (!(Norm(scratch_.row_growth) > 0.0)) return 1.0;  // no growth
   auto pull = [&](const std::vector<double>& weighted) {
-    pull_.assign(num_variables, 0.0);
+    scratch_.pull.assign(num_variables, 0.0);
     for (int c = 0; c < admm.num_constraints(); ++c) {
-      admm.TransposeMultiplyAdd(values, c, 1.0, weighted.data(), pull_.data());
+      admm.TransposeMultiplyAdd(values, c, 1.0, weighted.data(),
+                                scratch_.pull.data());
     }
-    return Norm(pull_);
+    return Norm(scratch_.pull);
   };
-  const double net = pull(row_growth_);
+  const double net = pull(scratch_.row_growth);
   // The Jacobian's RMS row norm |J~|_F / sqrt(m), estimated with random
   // signs (E |J~^T s|^2 = |J~|_F^2): the pull one unit of dual growth
   // exerts on a typical row.
   double frobenius_sq = 0.0;
-  scratch_.resize(rows);
+  scratch_.signs.resize(rows);
   for (int s = 0; s < kSignPatterns; ++s) {
-    for (int r = 0; r < rows; ++r) scratch_[r] = Sign(r, s);
-    const double p = pull(scratch_);
+    for (int r = 0; r < rows; ++r) scratch_.signs[r] = Sign(r, s);
+    const double p = pull(scratch_.signs);
     frobenius_sq += p * p / kSignPatterns;
   }
   const double typical = std::sqrt(frobenius_sq / rows);
   if (!(typical > 0.0)) return 0.0;  // nothing can move any row
-  return net / (Norm(row_growth_) * typical);
+  return net / (Norm(scratch_.row_growth) * typical);
 }
 
 std::vector<int> InfeasibilityDetector::Conflict(
@@ -230,41 +231,32 @@ bool InfeasibilityDetector::Record(const AdmmConstraints& admm,
   return Verdict(suspicious, false, admm, u, rho, std::move(persistent));
 }
 
+template <class Self, class Visitor>
+void InfeasibilityDetector::VisitFields(Self& self, Visitor& v) {
+  v.Field("max_rho", self.max_rho_);
+  v.Field("count", self.count_);
+  v.Field("windows_closed", self.windows_closed_);
+  v.Field("previous_suspicious", self.previous_suspicious_);
+  v.Field("kappa", self.kappa_);
+  v.Field("y_start", self.y_start_);
+  v.Field("y_half", self.y_half_);
+  v.Field("rho_sum", self.rho_sum_);
+  v.Field("rho_half_sum", self.rho_half_sum_);
+  v.Field("rho_start", self.rho_start_);
+  v.Field("growth", self.growth_);
+  v.Field("dual_growth", self.dual_growth_);
+  v.Field("at_max", self.at_max_);
+  v.Field("unchanged", self.unchanged_);
+  v.Field("at_fault", self.at_fault_);
+}
+
 void InfeasibilityDetector::Save(CarryWriter out) const {
-  out.Put("max_rho", max_rho_);
-  out.Put("count", count_);
-  out.Put("windows_closed", windows_closed_);
-  out.Put("previous_suspicious", previous_suspicious_);
-  out.Put("kappa", kappa_);
-  out.PutVector("y_start", y_start_);
-  out.PutVector("y_half", y_half_);
-  out.PutVector("rho_sum", rho_sum_);
-  out.PutVector("rho_half_sum", rho_half_sum_);
-  out.PutVector("rho_start", rho_start_);
-  out.PutVector("growth", growth_);
-  out.PutVector("dual_growth", dual_growth_);
-  out.PutVector("at_max", at_max_);
-  out.PutVector("unchanged", unchanged_);
-  out.PutVector("at_fault", at_fault_);
+  VisitFields(*this, out);
 }
 
 bool InfeasibilityDetector::Restore(CarryReader in) {
   InfeasibilityDetector d = *this;
-  in.Get("max_rho", &d.max_rho_);
-  in.Get("count", &d.count_);
-  in.Get("windows_closed", &d.windows_closed_);
-  in.Get("previous_suspicious", &d.previous_suspicious_);
-  in.Get("kappa", &d.kappa_);
-  in.GetVector("y_start", &d.y_start_);
-  in.GetVector("y_half", &d.y_half_);
-  in.GetVector("rho_sum", &d.rho_sum_);
-  in.GetVector("rho_half_sum", &d.rho_half_sum_);
-  in.GetVector("rho_start", &d.rho_start_);
-  in.GetVector("growth", &d.growth_);
-  in.GetVector("dual_growth", &d.dual_growth_);
-  in.GetVector("at_max", &d.at_max_);
-  in.GetVector("unchanged", &d.unchanged_);
-  in.GetVector("at_fault", &d.at_fault_);
+  VisitFields(d, in);
   if (!in.ok()) return false;
   *this = std::move(d);
   return true;

@@ -104,7 +104,21 @@ class InfeasibilityDetector {
   void Save(CarryWriter out) const;
   bool Restore(CarryReader in);
 
+  // Equal settings and carried quantities (the scratch vectors aside): a
+  // restored detector equals the one saved.
+  bool operator==(const InfeasibilityDetector&) const = default;
+
  private:
+  // Work vectors, rewritten before every use: never part of the state.
+  struct Scratch {
+    std::vector<double> row_growth, pull, signs;  // dy per row, J~^T dy
+    bool operator==(const Scratch&) const { return true; }
+  };
+
+  // The carried fields, listed once for Save and Restore (state_carry.h).
+  template <class Self, class Visitor>
+  static void VisitFields(Self& self, Visitor& v);
+
   // Closes the window: g_c, the persistent constraints; returns them.
   std::vector<int> CloseWindow(const AdmmConstraints& admm,
                                std::span<const double> u,
@@ -136,8 +150,8 @@ class InfeasibilityDetector {
       growth_, dual_growth_;
   std::vector<unsigned char> at_max_;     // rho_c at max_rho all window long
   std::vector<unsigned char> unchanged_;  // g_c within kUnchanged
-  std::vector<double> row_growth_, pull_, scratch_;  // dy per row, J~^T dy
   std::vector<int> at_fault_;
+  Scratch scratch_;
 };
 
 }  // namespace vigil::internal

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace vigil::internal {
 
@@ -16,6 +17,8 @@ void IterateGuard::Start(const Trajectory& q, double objective,
     best_feasible_iteration_ = 0;
     best_objective_ = objective;
     best_feasible_ = q;
+  } else {
+    best_feasible_ = Trajectory();
   }
 }
 
@@ -37,31 +40,27 @@ bool IterateGuard::Record(int k, const Trajectory& q, double objective,
   return above_ >= iterations_;
 }
 
-void IterateGuard::Save(CarryWriter out) const {
-  out.Put("bound", bound_);
-  out.Put("above", above_);
-  out.Put("best_feasible_iteration", best_feasible_iteration_);
-  out.Put("best_objective", best_objective_);
-  out.Put("least_violation", least_violation_);
-  if (has_feasible()) out.PutVector("best_feasible", best_feasible_.data());
-  out.PutVector("least_violated", least_violated_.data());
+template <class Self, class Visitor>
+void IterateGuard::VisitFields(Self& self, Visitor& v) {
+  v.Field("bound", self.bound_);
+  v.Field("above", self.above_);
+  v.Field("best_feasible_iteration", self.best_feasible_iteration_);
+  v.Field("best_objective", self.best_objective_);
+  v.Field("least_violation", self.least_violation_);
+  if (self.has_feasible()) v.Field("best_feasible", self.best_feasible_);
+  v.Field("least_violated", self.least_violated_);
 }
 
+void IterateGuard::Save(CarryWriter out) const { VisitFields(*this, out); }
+
+// The trajectories take `shape` first, so that the reader requires
+// positions of its size.
 bool IterateGuard::Restore(CarryReader in, const Trajectory& shape) {
   IterateGuard g = *this;
-  in.Get("bound", &g.bound_);
-  in.Get("above", &g.above_);
-  in.Get("best_feasible_iteration", &g.best_feasible_iteration_);
-  in.Get("best_objective", &g.best_objective_);
-  in.Get("least_violation", &g.least_violation_);
-  const long long size = static_cast<long long>(shape.data().size());
-  std::vector<double> best, least;
-  if (g.has_feasible()) in.GetVector("best_feasible", &best, size);
-  in.GetVector("least_violated", &least, size);
-  if (!in.ok()) return false;
   g.best_feasible_ = g.least_violated_ = shape;
-  if (g.has_feasible()) g.best_feasible_.data() = std::move(best);
-  g.least_violated_.data() = std::move(least);
+  VisitFields(g, in);
+  if (!in.ok()) return false;
+  if (!g.has_feasible()) g.best_feasible_ = Trajectory();
   *this = std::move(g);
   return true;
 }

@@ -46,7 +46,15 @@ class IterateGuard {
   void Save(CarryWriter out) const;
   bool Restore(CarryReader in, const Trajectory& shape);
 
+  // Equal settings and kept quantities: a restored guard equals the one
+  // saved.
+  bool operator==(const IterateGuard&) const = default;
+
  private:
+  // The carried fields, listed once for Save and Restore (state_carry.h).
+  template <class Self, class Visitor>
+  static void VisitFields(Self& self, Visitor& v);
+
   double factor_;
   int iterations_;
   double tolerance_;

@@ -67,9 +67,9 @@ bool OverMemoryLimit(const SolverOptions& options, const Problem& problem,
 
 // The state's iterate, when it has one of q's shape.
 void TakeIterate(const SolverState& state, Trajectory* q) {
-  const auto found = state.carry.find("admm/iterate");
-  if (found != state.carry.end() && found->second.size() == q->data().size()) {
-    q->data() = found->second;
+  const std::vector<double>* iterate = internal::CarriedIterate(state.carry);
+  if (iterate != nullptr && iterate->size() == q->data().size()) {
+    q->data() = *iterate;
   }
 }
 

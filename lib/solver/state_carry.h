@@ -2,19 +2,38 @@
 // the solver that carries quantities across iterations saves them under its
 // own prefix and reads them back.  Integers and flags are stored as doubles
 // (exact below 2^53).
+//
+// A part lists its carried fields once, in a visit template called with a
+// CarryWriter by Save and with a CarryReader by Restore:
+//
+//   template <class Self, class Visitor>
+//   void Part::VisitFields(Self& self, Visitor& v) {
+//     v.Field("count", self.count_);
+//     v.Field("history", self.history_, self.count_);  // exactly count_
+//   }
+//
+// so that a field is saved exactly when it is restored.
 #ifndef VIGIL_SOLVER_STATE_CARRY_H_
 #define VIGIL_SOLVER_STATE_CARRY_H_
 
 #include <map>
 #include <span>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "vigil/solver_state.h"
+#include "vigil/trajectory.h"
 
 namespace vigil::internal {
 
 using Carry = std::map<std::string, std::vector<double>>;
+
+template <class T>
+inline constexpr bool kIsVector = false;
+template <class T>
+inline constexpr bool kIsVector<std::vector<T>> = true;
 
 class CarryWriter {
  public:
@@ -32,6 +51,19 @@ class CarryWriter {
   template <class T>
   void PutVector(const std::string& name, const std::vector<T>& values) {
     PutVector(name, std::span<const T>(values));
+  }
+
+  // The visit's entry: a number, a flag, a vector or a trajectory's
+  // positions.  `size` is the reader's (see CarryReader::Field).
+  template <class T>
+  void Field(const std::string& name, const T& value, long long /*size*/ = -1) {
+    if constexpr (std::is_same_v<T, Trajectory>) {
+      PutVector(name, value.data());
+    } else if constexpr (kIsVector<T>) {
+      PutVector(name, value);
+    } else {
+      Put(name, value);
+    }
   }
 
  private:
@@ -67,6 +99,21 @@ class CarryReader {
       return Fail();
     }
     values->assign(found->begin(), found->end());
+  }
+
+  // The visit's entry (CarryWriter::Field): a vector of any length, or of
+  // exactly `size` values when size >= 0; a trajectory keeps its shape and
+  // takes positions of exactly that size.
+  template <class T>
+  void Field(const std::string& name, T& value, long long size = -1) {
+    if constexpr (std::is_same_v<T, Trajectory>) {
+      GetVector(name, &value.data(),
+                static_cast<long long>(value.data().size()));
+    } else if constexpr (kIsVector<T>) {
+      GetVector(name, &value, size);
+    } else {
+      Get(name, &value);
+    }
   }
 
  private:

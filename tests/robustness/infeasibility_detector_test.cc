@@ -13,6 +13,7 @@
 #include "solver/admm_constraints.h"
 #include "solver/reachability.h"
 #include "solver/stacked_jacobian.h"
+#include "solver/state_carry.h"
 #include "solver/variable_layout.h"
 #include "vigil/vigil.h"
 
@@ -184,6 +185,50 @@ TEST(InfeasibilityDetector, WithoutTheEvaluationOnlyAFixedPointAtMaxRho) {
     }
     // At 1e3 the rho rule could still raise the penalty: no verdict.
     EXPECT_EQ(at, rho_value >= 1e8 ? 3 * kWindow : 0) << rho_value;
+  }
+}
+
+// Save and Restore visit one list of fields: a detector restored from a
+// state saved mid-window (after a verdict, so that every carried quantity
+// differs from a new detector's) equals the one saved, settings aside.
+TEST(InfeasibilityDetector, RestoredEqualsSaved) {
+  TwoBounds s(1.0, 0.0);
+  InfeasibilityDetector saved = MakeDetector(1e-2);
+  const AdmmConstraints& rows = *s.rows;
+  std::vector<double> u(rows.num_rows(), 0.0);
+  std::vector<double> rho(rows.num_constraints(), 10.0);
+  const std::vector<double> growth = Growth(s, 0.5, -0.5);
+  saved.Reset(rows, u, rho);
+  int verdicts = 0;
+  for (int k = 1; k <= 2 * kWindow + kWindow / 2 + 1; ++k) {
+    for (int c = 0; c < rows.num_constraints(); ++c) {
+      for (int r = rows.row_begin(c); r < rows.row_end(c); ++r) {
+        u[r] += growth[c];
+      }
+    }
+    verdicts += saved.Record(rows, s.values, s.layout->num_variables(), u, rho);
+  }
+  ASSERT_EQ(verdicts, 1);
+  ASSERT_FALSE(saved.at_fault().empty());
+
+  Carry carry;
+  saved.Save(CarryWriter(&carry, "detector/"));
+  // max_rho is carried: the restored one takes the saved detector's.
+  InfeasibilityDetector restored(kWindow, 1e-2, false, /*max_rho=*/1.0);
+  ASSERT_FALSE(restored == saved);
+  ASSERT_TRUE(restored.Restore(CarryReader(carry, "detector/")));
+  EXPECT_TRUE(restored == saved);
+  Carry again;
+  restored.Save(CarryWriter(&again, "detector/"));
+  EXPECT_EQ(again, carry);
+
+  // A missing field: nothing restored.
+  for (const auto& [name, values] : carry) {
+    Carry lacking = carry;
+    lacking.erase(name);
+    InfeasibilityDetector fresh = MakeDetector(1e-2);
+    EXPECT_FALSE(fresh.Restore(CarryReader(lacking, "detector/"))) << name;
+    EXPECT_TRUE(fresh == MakeDetector(1e-2)) << name;
   }
 }
 

@@ -3,7 +3,7 @@ vigil_add_test(solver_unit_test sparse_assembly_test.cc reachability_test.cc
                q_step_test.cc levenberg_marquardt_damping_test.cc
                quasi_newton_correction_test.cc safeguarded_penalty_test.cc
                penalty_rule_test.cc solver_rules_test.cc
-               schedule_restart_test.cc)
+               schedule_restart_test.cc state_carry_test.cc)
 # Replaces malloc and operator new to count allocations: a program of its own.
 vigil_add_test(solver_allocation_test allocation_test.cc ${VIGIL_HEAP_COUNTER})
 vigil_add_test(solver_behaviour_test solver_behaviour_test.cc
