@@ -46,6 +46,10 @@ class Admm {
   // Builds the structure of the problem's current terms and analyses it
   // (into the cache), without solving.
   void Prepare();
+  // rho_0, the penalty a solve of the problem from the trajectory (its
+  // fixed positions applied) starts its constraints from: what rows
+  // appended to a state without it start from.  Builds the structure.
+  double StartingPenalty();
   // Constraint c's terms from appended_from[c] on are listed as appended in
   // the state (StateLayoutOf); default: the terms it has at Run().
   void set_appended_from(std::vector<int> appended_from) {

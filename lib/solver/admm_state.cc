@@ -58,6 +58,17 @@ void Admm::UseDualsOnly() {
   for (double& r : rho_) r = std::clamp(r, options_.min_rho, options_.max_rho);
 }
 
+// As Run() reaches it: the method's own rule (the augmented Lagrangian's
+// on its scaled objective), at the start.
+double Admm::StartingPenalty() {
+  problem_.ApplyFixedPositions(&q_);
+  if (!jacobian_) BuildStructure(/*may_stop=*/false);
+  if (options_.method == SolverMethod::kAugmentedLagrangian) {
+    StartSafeguarded();
+  }
+  return StartingRho();
+}
+
 // Everything else; false (nothing changed) when the carry lacks some of it
 // or was written by the other method.
 bool Admm::RestoreCarry(const Carry& carry) {

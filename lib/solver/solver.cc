@@ -142,16 +142,16 @@ struct Solver::Impl {
   }
 
   // New rows for the constraints appended since `state` was taken, with
-  // the starting penalty of the solve that wrote it (or of a cold start).
-  bool ExtendState(const Trajectory& q, SolverState* extended) const {
-    double rho = 0.0;
-    const auto found = extended->carry.find("admm/starting_rho");
-    if (found != extended->carry.end() && found->second.size() == 1) {
-      rho = found->second[0];
-    } else {
-      const double length = internal::MeanTravelBound(*problem);
-      rho = std::clamp(options.initial_rho / (length * length), options.min_rho,
-                       options.max_rho);
+  // the starting penalty of the solve that wrote it, or, when the state
+  // lacks it, the one a solve from q would start from.
+  bool ExtendState(const Trajectory& q, SolverState* extended) {
+    double rho = internal::CarriedStartingRho(extended->carry);
+    if (!(rho > 0.0)) {
+      Trajectory start = q;
+      SolverSummary unused;
+      internal::Admm admm(options, &Working(), &start, &unused, nullptr,
+                          &cache);
+      rho = admm.StartingPenalty();
     }
     return internal::ExtendState(*working, q, rho, extended);
   }
@@ -237,6 +237,10 @@ void Solver::ColdStart() { impl_->warm.reset(); }
 std::string Solver::AppendConstraints(const Trajectory& q) {
   if (!is_setup()) return kNotSetUp;
   Impl& impl = *impl_;
+  if (!q.SameShape(impl.problem->NewTrajectory())) {
+    return "AppendConstraints: the trajectory's shape does not match the "
+           "problem";
+  }
   impl.AppendedFrom();
   // The states to extend describe the terms that the earlier constraints
   // have in the solver's copy, so the new copy keeps them (the next solve
