@@ -62,26 +62,38 @@ struct TwoBounds {
   }
 };
 
-// Feeds `windows` windows in which the unscaled dual of constraint c grows
-// by rho * growth[c] (metres, every row alike) per iteration at a fixed
-// rho; returns the iteration of the verdict (0: none).
-int FeedGrowth(TwoBounds& s, const std::vector<double>& growth,
-               double rho_value, int windows, InfeasibilityDetector* detector) {
+// Feeds `iterations` iterations in which the unscaled dual of constraint c
+// grows by rho * growth[c] (metres, every row alike) per iteration at a
+// fixed rho; returns the iterations that ended in a verdict (only the
+// first when stop_at_verdict).
+std::vector<int> Feed(TwoBounds& s, const std::vector<double>& growth,
+                      double rho_value, int iterations,
+                      InfeasibilityDetector* detector, bool stop_at_verdict) {
   const AdmmConstraints& rows = *s.rows;
   std::vector<double> u(rows.num_rows(), 0.0);
-  std::vector<double> rho(rows.num_constraints(), rho_value);
+  const std::vector<double> rho(rows.num_constraints(), rho_value);
   detector->Reset(rows, u, rho);
-  for (int k = 1; k <= windows * kWindow; ++k) {
+  std::vector<int> verdicts;
+  for (int k = 1; k <= iterations; ++k) {
     for (int c = 0; c < rows.num_constraints(); ++c) {
       for (int r = rows.row_begin(c); r < rows.row_end(c); ++r) {
         u[r] += growth[c];
       }
     }
     if (detector->Record(rows, s.values, s.layout->num_variables(), u, rho)) {
-      return k;
+      verdicts.push_back(k);
+      if (stop_at_verdict) break;
     }
   }
-  return 0;
+  return verdicts;
+}
+
+// `windows` windows of Feed; the iteration of the verdict (0: none).
+int FeedGrowth(TwoBounds& s, const std::vector<double>& growth,
+               double rho_value, int windows, InfeasibilityDetector* detector) {
+  const std::vector<int> verdicts =
+      Feed(s, growth, rho_value, windows * kWindow, detector, true);
+  return verdicts.empty() ? 0 : verdicts.front();
 }
 
 std::vector<double> Growth(const TwoBounds& s, double left, double right) {
@@ -194,21 +206,10 @@ TEST(InfeasibilityDetector, WithoutTheEvaluationOnlyAFixedPointAtMaxRho) {
 TEST(InfeasibilityDetector, RestoredEqualsSaved) {
   TwoBounds s(1.0, 0.0);
   InfeasibilityDetector saved = MakeDetector(1e-2);
-  const AdmmConstraints& rows = *s.rows;
-  std::vector<double> u(rows.num_rows(), 0.0);
-  std::vector<double> rho(rows.num_constraints(), 10.0);
-  const std::vector<double> growth = Growth(s, 0.5, -0.5);
-  saved.Reset(rows, u, rho);
-  int verdicts = 0;
-  for (int k = 1; k <= 2 * kWindow + kWindow / 2 + 1; ++k) {
-    for (int c = 0; c < rows.num_constraints(); ++c) {
-      for (int r = rows.row_begin(c); r < rows.row_end(c); ++r) {
-        u[r] += growth[c];
-      }
-    }
-    verdicts += saved.Record(rows, s.values, s.layout->num_variables(), u, rho);
-  }
-  ASSERT_EQ(verdicts, 1);
+  const std::vector<int> verdicts =
+      Feed(s, Growth(s, 0.5, -0.5), 10.0, 2 * kWindow + kWindow / 2 + 1, &saved,
+           /*stop_at_verdict=*/false);
+  ASSERT_EQ(verdicts.size(), 1u);
   ASSERT_FALSE(saved.at_fault().empty());
 
   Carry carry;
