@@ -10,6 +10,7 @@ namespace {
 
 // The fields that others read from a state (Solver).
 constexpr char kIterate[] = "iterate";
+constexpr char kIteration[] = "iteration";
 constexpr char kStartingRho[] = "starting_rho";
 
 const std::vector<double>* Find(const Carry& carry, const char* name) {
@@ -26,7 +27,7 @@ bool AdmmCarry::safeguarded() const {
 template <class Self, class Visitor>
 void AdmmCarry::VisitFields(Self& self, Visitor& v) {
   v.Field("method", self.method);
-  v.Field("iteration", self.iteration);
+  v.Field(kIteration, self.iteration);
   v.Field(kIterate, self.iterate);
   v.Field("acceptable_count", self.acceptable_count);
   v.Field("last_polish_iteration", self.last_polish_iteration);
@@ -62,6 +63,13 @@ bool AdmmCarry::Restore(CarryReader in) {
 
 const std::vector<double>* CarriedIterate(const Carry& carry) {
   return Find(carry, kIterate);
+}
+
+int CarriedIteration(const Carry& carry) {
+  const std::vector<double>* iteration = Find(carry, kIteration);
+  return iteration != nullptr && iteration->size() == 1
+             ? static_cast<int>((*iteration)[0])
+             : -1;
 }
 
 double CarriedStartingRho(const Carry& carry) {

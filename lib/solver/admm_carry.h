@@ -53,6 +53,8 @@ struct AdmmCarry {
 
 // The carry's iterate, or null when it has none.
 const std::vector<double>* CarriedIterate(const Carry& carry);
+// The carry's iteration count; -1 when it has none.
+int CarriedIteration(const Carry& carry);
 // The carry's starting penalty; 0 when it has none.
 double CarriedStartingRho(const Carry& carry);
 

@@ -7,6 +7,7 @@
 
 #include "constraints/builtin_kind.h"
 #include "solver/admm.h"
+#include "solver/admm_carry.h"
 
 namespace vigil::internal {
 namespace {
@@ -145,7 +146,31 @@ bool OverrulesVerdict(const SolverSummary& second,
          second.worst_violation <= options.feasibility_tolerance;
 }
 
-void CheckVerdictFromSchedule(const SolverOptions& options,
+namespace {
+
+constexpr char kChainGuess[] = "schedule/guess";
+
+}  // namespace
+
+bool ChainOf(const SolverState& state, const Trajectory& shape,
+             ScheduleChain* chain) {
+  const auto guess = state.carry.find(kChainGuess);
+  const int before = CarriedIteration(state.carry);
+  if (guess == state.carry.end() || before < 0 ||
+      guess->second.size() != shape.data().size()) {
+    return false;
+  }
+  chain->guess = shape;
+  chain->guess.data() = guess->second;
+  chain->iterations_before = before;
+  return true;
+}
+
+void KeepChain(const Trajectory& guess, SolverState* state) {
+  state->carry[kChainGuess] = guess.data();
+}
+
+bool CheckVerdictFromSchedule(const SolverOptions& options,
                               std::chrono::steady_clock::time_point began,
                               Problem* problem, const Trajectory& guess,
                               const std::vector<int>& appended_from,
@@ -160,7 +185,7 @@ void CheckVerdictFromSchedule(const SolverOptions& options,
   second_options.time_limit_seconds -= spent.count();
   if (start.data() == guess.data() ||
       !(second_options.time_limit_seconds > 0.0)) {
-    return;  // no second start, or no time left for it
+    return false;  // no second start, or no time left for it
   }
   SolverSummary second;
   SolverState second_state;
@@ -179,13 +204,14 @@ void CheckVerdictFromSchedule(const SolverOptions& options,
     *summary = std::move(second);
     *trajectory = std::move(start);
     *state = std::move(second_state);
-  } else {
-    summary->message += "; confirmed from the schedule start (" +
-                        std::to_string(second.iterations) +
-                        " iterations, worst violation " +
-                        std::to_string(second.worst_violation) + " m)";
-    summary->total_seconds += second.total_seconds;
+    return true;
   }
+  summary->message += "; confirmed from the schedule start (" +
+                      std::to_string(second.iterations) +
+                      " iterations, worst violation " +
+                      std::to_string(second.worst_violation) + " m)";
+  summary->total_seconds += second.total_seconds;
+  return false;
 }
 
 }  // namespace vigil::internal

@@ -41,6 +41,22 @@ Trajectory ScheduleStart(const Problem& problem, const Trajectory& guess);
 // cold start.
 bool ChecksVerdictFromSchedule(const SolverSummary& summary, bool warm);
 
+// A cold solve's guess and the iterations before the solve that resumes
+// it, so that a verdict reached after N iterations of one solve and M of a
+// solve resuming its state is checked as in one solve of N + M: from
+// ScheduleStart of the same guess, with the same iteration budget.  Kept
+// in the state's carry; a state that an overruling second solve wrote has
+// none (one solve checks its verdict once).
+struct ScheduleChain {
+  Trajectory guess;
+  int iterations_before = 0;
+};
+
+// The chain `state` continues; false when it has none of q's shape.
+bool ChainOf(const SolverState& state, const Trajectory& shape,
+             ScheduleChain* chain);
+void KeepChain(const Trajectory& guess, SolverState* state);
+
 // Whether the second solve overrules the first's verdict: its plan is
 // verified feasible (worst violation within the feasibility tolerance).
 bool OverrulesVerdict(const SolverSummary& second,
@@ -52,8 +68,9 @@ bool OverrulesVerdict(const SolverSummary& second,
 // counted from `began`, the start of the whole solve.  When it overrules
 // the verdict, *trajectory, *summary and *state become its own (its message
 // says so); otherwise the verdict stands and the message says it was
-// confirmed.  total_seconds covers both solves.
-void CheckVerdictFromSchedule(const SolverOptions& options,
+// confirmed.  total_seconds covers both solves.  Returns whether it
+// overruled.
+bool CheckVerdictFromSchedule(const SolverOptions& options,
                               std::chrono::steady_clock::time_point began,
                               Problem* problem, const Trajectory& guess,
                               const std::vector<int>& appended_from,

@@ -300,8 +300,11 @@ void Solver::Solve(Trajectory* trajectory, SolverSummary* summary) {
     AppendStartTerms(&copy, start, update);  // the solve would append them
     if (OverMemoryLimit(impl.options, copy, summary)) return;
   }
-  const Trajectory guess = start;
+  // The guess a verdict is checked from: this solve's, or that of the cold
+  // solve whose state it resumes (its chain).
+  internal::ScheduleChain chain{start, 0};
   const bool warm = !state.empty();
+  const bool continues = warm && internal::ChainOf(state, start, &chain);
   {
     internal::Admm admm(impl.options, &copy, &start, summary, &state,
                         &impl.cache);
@@ -310,10 +313,19 @@ void Solver::Solve(Trajectory* trajectory, SolverSummary* summary) {
     admm.Run();
     admm.RecordPhaseTimes();
   }
-  if (internal::ChecksVerdictFromSchedule(*summary, warm)) {
-    internal::CheckVerdictFromSchedule(impl.options, began, &copy, guess,
-                                       impl.AppendedFrom(), &impl.cache, &start,
-                                       summary, &state);
+  // A resumed chain is checked as one solve of all its iterations would be.
+  const bool chained = !warm || (continues && summary->warm_start_status ==
+                                                  WarmStartStatus::kResumed);
+  bool overruled = false;
+  if (internal::ChecksVerdictFromSchedule(*summary, !chained)) {
+    SolverOptions options = impl.options;
+    options.max_iterations += chain.iterations_before;
+    overruled = internal::CheckVerdictFromSchedule(
+        options, began, &copy, chain.guess, impl.AppendedFrom(), &impl.cache,
+        &start, summary, &state);
+  }
+  if (chained && !overruled && !state.empty()) {
+    internal::KeepChain(chain.guess, &state);
   }
   summary->num_analyses += impl.prepare_analyses;
   summary->analysis_seconds += impl.prepare_seconds;

@@ -9,6 +9,7 @@ vigil_add_test(solver_allocation_test allocation_test.cc ${VIGIL_HEAP_COUNTER})
 vigil_add_test(solver_behaviour_test solver_behaviour_test.cc
                infeasibility_test.cc)
 vigil_add_test(solver_lifecycle_test solver_lifecycle_test.cc state_extension_test.cc
+               state_chain_test.cc
                warm_start_test.cc)
 vigil_add_test(solver_outer_test outer_invariance_test.cc
                outer_cases_test.cc)
