@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/admm_carry.h"
 #include "solver/admm_constraints.h"
 #include "solver/infeasibility_detector.h"
 #include "solver/iterate_guard.h"
@@ -45,6 +46,10 @@ class Admm {
   // Builds the structure of the problem's current terms and analyses it
   // (into the cache), without solving.
   void Prepare();
+  // rho_0, the penalty a solve of the problem from the trajectory (its
+  // fixed positions applied) starts its constraints from: what rows
+  // appended to a state without it start from.  Builds the structure.
+  double StartingPenalty();
   // Constraint c's terms from appended_from[c] on are listed as appended in
   // the state (StateLayoutOf); default: the terms it has at Run().
   void set_appended_from(std::vector<int> appended_from) {
@@ -71,6 +76,8 @@ class Admm {
   void RestoreDuals();
   void UseDualsOnly();
   bool RestoreCarry(const Carry& carry);
+  AdmmCarry Carried() const;
+  void Resume(AdmmCarry carried);
   void SaveState(SolverState* state) const;
   void RefreshTerms();
   void UpdateDuals();

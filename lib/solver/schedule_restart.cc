@@ -7,6 +7,7 @@
 
 #include "constraints/builtin_kind.h"
 #include "solver/admm.h"
+#include "solver/admm_carry.h"
 
 namespace vigil::internal {
 namespace {
@@ -145,17 +146,46 @@ bool OverrulesVerdict(const SolverSummary& second,
          second.worst_violation <= options.feasibility_tolerance;
 }
 
-void CheckVerdictFromSchedule(const SolverOptions& options, Problem* problem,
-                              const Trajectory& guess,
+namespace {
+
+constexpr char kChainGuess[] = "schedule/guess";
+
+}  // namespace
+
+bool ChainOf(const SolverState& state, const Trajectory& shape,
+             ScheduleChain* chain) {
+  const auto guess = state.carry.find(kChainGuess);
+  const int before = CarriedIteration(state.carry);
+  if (guess == state.carry.end() || before < 0 ||
+      guess->second.size() != shape.data().size()) {
+    return false;
+  }
+  chain->guess = shape;
+  chain->guess.data() = guess->second;
+  chain->iterations_before = before;
+  return true;
+}
+
+void KeepChain(const Trajectory& guess, SolverState* state) {
+  state->carry[kChainGuess] = guess.data();
+}
+
+bool CheckVerdictFromSchedule(const SolverOptions& options,
+                              std::chrono::steady_clock::time_point began,
+                              Problem* problem, const Trajectory& guess,
                               const std::vector<int>& appended_from,
                               SymbolicCache* cache, Trajectory* trajectory,
                               SolverSummary* summary, SolverState* state) {
   Trajectory start = ScheduleStart(*problem, guess);
   SolverOptions second_options = options;
-  second_options.time_limit_seconds -= summary->total_seconds;
+  // What is left of the limit now: the first solve's own clock misses the
+  // caller's work before it (the memory estimate, the set-up's analyses).
+  const std::chrono::duration<double> spent =
+      std::chrono::steady_clock::now() - began;
+  second_options.time_limit_seconds -= spent.count();
   if (start.data() == guess.data() ||
       !(second_options.time_limit_seconds > 0.0)) {
-    return;  // no second start, or no time left for it
+    return false;  // no second start, or no time left for it
   }
   SolverSummary second;
   SolverState second_state;
@@ -174,13 +204,14 @@ void CheckVerdictFromSchedule(const SolverOptions& options, Problem* problem,
     *summary = std::move(second);
     *trajectory = std::move(start);
     *state = std::move(second_state);
-  } else {
-    summary->message += "; confirmed from the schedule start (" +
-                        std::to_string(second.iterations) +
-                        " iterations, worst violation " +
-                        std::to_string(second.worst_violation) + " m)";
-    summary->total_seconds += second.total_seconds;
+    return true;
   }
+  summary->message += "; confirmed from the schedule start (" +
+                      std::to_string(second.iterations) +
+                      " iterations, worst violation " +
+                      std::to_string(second.worst_violation) + " m)";
+  summary->total_seconds += second.total_seconds;
+  return false;
 }
 
 }  // namespace vigil::internal

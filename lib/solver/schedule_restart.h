@@ -12,6 +12,7 @@
 #ifndef VIGIL_SOLVER_SCHEDULE_RESTART_H_
 #define VIGIL_SOLVER_SCHEDULE_RESTART_H_
 
+#include <chrono>
 #include <vector>
 
 #include "solver/symbolic_cache.h"
@@ -40,19 +41,38 @@ Trajectory ScheduleStart(const Problem& problem, const Trajectory& guess);
 // cold start.
 bool ChecksVerdictFromSchedule(const SolverSummary& summary, bool warm);
 
+// A cold solve's guess and the iterations before the solve that resumes
+// it, so that a verdict reached after N iterations of one solve and M of a
+// solve resuming its state is checked as in one solve of N + M: from
+// ScheduleStart of the same guess, with the same iteration budget.  Kept
+// in the state's carry; a state that an overruling second solve wrote has
+// none (one solve checks its verdict once).
+struct ScheduleChain {
+  Trajectory guess;
+  int iterations_before = 0;
+};
+
+// The chain `state` continues; false when it has none of q's shape.
+bool ChainOf(const SolverState& state, const Trajectory& shape,
+             ScheduleChain* chain);
+void KeepChain(const Trajectory& guess, SolverState* state);
+
 // Whether the second solve overrules the first's verdict: its plan is
 // verified feasible (worst violation within the feasibility tolerance).
 bool OverrulesVerdict(const SolverSummary& second,
                       const SolverOptions& options);
 
-// Runs the second solve from ScheduleStart(problem, guess) when
-// ChecksVerdictFromSchedule holds and the schedule start differs from the
-// guess, within what is left of the time limit.  When it overrules the
-// verdict, *trajectory, *summary and *state become its own (its message
+// Runs the second solve from ScheduleStart(problem, guess) when the
+// schedule start differs from the guess (the caller checks
+// ChecksVerdictFromSchedule), within what is left of the time limit
+// counted from `began`, the start of the whole solve.  When it overrules
+// the verdict, *trajectory, *summary and *state become its own (its message
 // says so); otherwise the verdict stands and the message says it was
-// confirmed.  total_seconds covers both solves.
-void CheckVerdictFromSchedule(const SolverOptions& options, Problem* problem,
-                              const Trajectory& guess,
+// confirmed.  total_seconds covers both solves.  Returns whether it
+// overruled.
+bool CheckVerdictFromSchedule(const SolverOptions& options,
+                              std::chrono::steady_clock::time_point began,
+                              Problem* problem, const Trajectory& guess,
                               const std::vector<int>& appended_from,
                               SymbolicCache* cache, Trajectory* trajectory,
                               SolverSummary* summary, SolverState* state);

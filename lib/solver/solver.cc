@@ -68,9 +68,9 @@ bool OverMemoryLimit(const SolverOptions& options, const Problem& problem,
 
 // The state's iterate, when it has one of q's shape.
 void TakeIterate(const SolverState& state, Trajectory* q) {
-  const auto found = state.carry.find("admm/iterate");
-  if (found != state.carry.end() && found->second.size() == q->data().size()) {
-    q->data() = found->second;
+  const std::vector<double>* iterate = internal::CarriedIterate(state.carry);
+  if (iterate != nullptr && iterate->size() == q->data().size()) {
+    q->data() = *iterate;
   }
 }
 
@@ -143,16 +143,16 @@ struct Solver::Impl {
   }
 
   // New rows for the constraints appended since `state` was taken, with
-  // the starting penalty of the solve that wrote it (or of a cold start).
-  bool ExtendState(const Trajectory& q, SolverState* extended) const {
-    double rho = 0.0;
-    const auto found = extended->carry.find("admm/starting_rho");
-    if (found != extended->carry.end() && found->second.size() == 1) {
-      rho = found->second[0];
-    } else {
-      const double length = internal::MeanTravelBound(*problem);
-      rho = std::clamp(options.initial_rho / (length * length), options.min_rho,
-                       options.max_rho);
+  // the starting penalty of the solve that wrote it, or, when the state
+  // lacks it, the one a solve from q would start from.
+  bool ExtendState(const Trajectory& q, SolverState* extended) {
+    double rho = internal::CarriedStartingRho(extended->carry);
+    if (!(rho > 0.0)) {
+      Trajectory start = q;
+      SolverSummary unused;
+      internal::Admm admm(options, &Working(), &start, &unused, nullptr,
+                          &cache);
+      rho = admm.StartingPenalty();
     }
     return internal::ExtendState(*working, q, rho, extended);
   }
@@ -238,6 +238,10 @@ void Solver::ColdStart() { impl_->warm.reset(); }
 std::string Solver::AppendConstraints(const Trajectory& q) {
   if (!is_setup()) return kNotSetUp;
   Impl& impl = *impl_;
+  if (!q.SameShape(impl.problem->NewTrajectory())) {
+    return "AppendConstraints: the trajectory's shape does not match the "
+           "problem";
+  }
   impl.AppendedFrom();
   // The states to extend describe the terms that the earlier constraints
   // have in the solver's copy, so the new copy keeps them (the next solve
@@ -297,8 +301,11 @@ void Solver::Solve(Trajectory* trajectory, SolverSummary* summary) {
     AppendStartTerms(&copy, start, update);  // the solve would append them
     if (OverMemoryLimit(impl.options, copy, summary)) return;
   }
-  const Trajectory guess = start;
+  // The guess a verdict is checked from: this solve's, or that of the cold
+  // solve whose state it resumes (its chain).
+  internal::ScheduleChain chain{start, 0};
   const bool warm = !state.empty();
+  const bool continues = warm && internal::ChainOf(state, start, &chain);
   {
     internal::Admm admm(impl.options, &copy, &start, summary, &state,
                         &impl.cache);
@@ -307,10 +314,19 @@ void Solver::Solve(Trajectory* trajectory, SolverSummary* summary) {
     admm.Run();
     admm.RecordPhaseTimes();
   }
-  if (internal::ChecksVerdictFromSchedule(*summary, warm)) {
-    internal::CheckVerdictFromSchedule(impl.options, &copy, guess,
-                                       impl.AppendedFrom(), &impl.cache, &start,
-                                       summary, &state);
+  // A resumed chain is checked as one solve of all its iterations would be.
+  const bool chained = !warm || (continues && summary->warm_start_status ==
+                                                  WarmStartStatus::kResumed);
+  bool overruled = false;
+  if (internal::ChecksVerdictFromSchedule(*summary, !chained)) {
+    SolverOptions options = impl.options;
+    options.max_iterations += chain.iterations_before;
+    overruled = internal::CheckVerdictFromSchedule(
+        options, began, &copy, chain.guess, impl.AppendedFrom(), &impl.cache,
+        &start, summary, &state);
+  }
+  if (chained && !overruled && !state.empty()) {
+    internal::KeepChain(chain.guess, &state);
   }
   summary->method = impl.options.method;
   summary->num_analyses += impl.prepare_analyses;
