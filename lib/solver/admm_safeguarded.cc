@@ -31,17 +31,24 @@ double InfinityNorm(std::span<const double> v) {
 }  // namespace
 
 // Scales from the initial guess: L and the objective's gradient scale
-// G_0 = |grad f(x_0)|_inf (1 / L when the objective is flat there), so
-// that the penalties, tolerances and multiplier bound are unit-free:
+//   G_0 = max(|grad f(x_0)|_inf, c_bar L)
+// (1 / L when both vanish), c_bar the least-squares objective terms' mean
+// Gauss-Newton curvature: the gradient f has within a move of L.  The
+// gradient alone vanishes where x_0 minimises f (path energy at the
+// straight line, |grad f| ~ 1e-16 of round-off), and a G_0 of round-off
+// made every penalty, tolerance and bound below vanish with it.  With it
+// the penalties, tolerances and multiplier bound are unit-free:
 // s_f = 1 / (G_0 L) makes the scaled objective change by O(1) over a move
-// of L.  A penalty rho_s on the scaled problem is rho = rho_s / s_f here.
+// of L.  A penalty rho_s on the scaled problem (lengths / L, objective
+// s_f f) is rho = rho_s G_0 / L here.
 void Admm::StartSafeguarded() {
   length_scale_ = LengthScale();
   PointEvaluation start;
   const std::vector<double> rho(num_constraints_, 1.0);
   const std::vector<double> u(constraint_rows(), 0.0);
   q_step_.Evaluate(q_, true, rho, u, &start);
-  const double g = InfinityNorm(start.objective_gradient);
+  const double g = std::max(InfinityNorm(start.objective_gradient),
+                            ObjectiveCurvatureScale() * length_scale_);
   gradient_scale_ = std::isfinite(g) && g > 0.0 ? g : 1.0 / length_scale_;
   const double per_scaled = gradient_scale_ * length_scale_;  // 1 / s_f
   const double rho_0 = options_.initial_penalty_factor /

@@ -1,10 +1,12 @@
 // Problems made infeasible on purpose must stop with kInfeasible and name
-// the constraints at fault; feasible look-alikes must converge.
+// the constraints at fault; feasible look-alikes must converge.  Each case
+// runs with both outer methods (the parameter).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <iostream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,12 @@
 #include "vigil/memory_estimate.h"
 
 namespace vigil {
+
+// The method's name in test names and failure messages.
+static void PrintTo(SolverMethod method, std::ostream* os) {
+  *os << ToString(method);
+}
+
 namespace {
 
 using testing::AddPathEnergy;
@@ -23,9 +31,22 @@ bool Lists(const SolverSummary& summary, const std::string& name) {
                    name) != summary.infeasible_constraints.end();
 }
 
-SolverSummary SolveFromStraightLine(Problem* problem, Trajectory* q,
-                                    bool presolve = true) {
-  SolverOptions options;
+// The outer method under test.
+class Infeasibility : public ::testing::TestWithParam<SolverMethod> {
+ protected:
+  SolverOptions Options() const {
+    SolverOptions options;
+    options.method = GetParam();
+    return options;
+  }
+  SolverSummary SolveFromStraightLine(Problem* problem, Trajectory* q,
+                                      bool presolve = true) const;
+};
+
+SolverSummary Infeasibility::SolveFromStraightLine(Problem* problem,
+                                                   Trajectory* q,
+                                                   bool presolve) const {
+  SolverOptions options = Options();
   options.max_iterations = 1000;
   options.presolve = presolve;
   if (std::getenv("VIGIL_SOLVER_LOG")) options.log = &std::cout;
@@ -45,7 +66,7 @@ Problem WaypointProblem(double x) {
 }
 
 // The presolve sees it before iterating; without it, the detector.
-TEST(Infeasibility, UnreachableWaypointIsReported) {
+TEST_P(Infeasibility, UnreachableWaypointIsReported) {
   for (const bool presolve : {true, false}) {
     Problem problem = WaypointProblem(4.5);  // needs 4.4 m in 6 steps of 0.5
     Trajectory q;
@@ -58,7 +79,7 @@ TEST(Infeasibility, UnreachableWaypointIsReported) {
   }
 }
 
-TEST(Infeasibility, ReachableWaypointConverges) {
+TEST_P(Infeasibility, ReachableWaypointConverges) {
   Problem problem = WaypointProblem(2.5);  // 2.4 m in 6 steps: feasible
   Trajectory q;
   const SolverSummary summary = SolveFromStraightLine(&problem, &q);
@@ -76,7 +97,7 @@ Problem MeetingProblem(double max_step) {
   return problem;
 }
 
-TEST(Infeasibility, MeetingTooFarForTheTimeIsReported) {
+TEST_P(Infeasibility, MeetingTooFarForTheTimeIsReported) {
   for (const bool presolve : {true, false}) {
     Problem problem = MeetingProblem(0.3);  // closing speed 0.6 x 8 < 9.9
     Trajectory q;
@@ -91,7 +112,7 @@ TEST(Infeasibility, MeetingTooFarForTheTimeIsReported) {
 // Starts 10 m apart, 0.3 m/step each, goals at the starts, T = 20: meeting
 // within 0.1 at step j needs 9.9 <= 0.6 j and 9.9 <= 0.6 (20 - j), i.e.
 // 16.5 <= j <= 3.5.  The presolve stops before the first iteration.
-TEST(Infeasibility, MeetingNoStepCanReachIsReportedAtOnce) {
+TEST_P(Infeasibility, MeetingNoStepCanReachIsReportedAtOnce) {
   Problem problem(2, 20, 0.3);
   problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(0, 0)));
   problem.AddAgent(MakeAgent("b", {10, 0}, Eigen::Vector2d(10, 0)));
@@ -119,7 +140,7 @@ TEST(Infeasibility, MeetingNoStepCanReachIsReportedAtOnce) {
 // (1 <= 0.6 (20 - j) + 0.1 needs j <= 18).  The straight lines are closest
 // at step 19, out of reach; the presolve excludes it and the solve
 // converges.
-TEST(Infeasibility, MeetingAtTheReachableStepsConverges) {
+TEST_P(Infeasibility, MeetingAtTheReachableStepsConverges) {
   Problem problem(2, 20, 0.3);
   problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(4.5, 0)));
   problem.AddAgent(MakeAgent("b", {10, 0}, Eigen::Vector2d(5.5, 0)));
@@ -139,7 +160,7 @@ TEST(Infeasibility, MeetingAtTheReachableStepsConverges) {
   EXPECT_GT(Verify(problem, trapped).worst, 1e-2);
 }
 
-TEST(Infeasibility, MeetingWithinReachConverges) {
+TEST_P(Infeasibility, MeetingWithinReachConverges) {
   Problem problem = MeetingProblem(1.0);  // 5 m each in 8 steps of 1 m
   Trajectory q;
   const SolverSummary summary = SolveFromStraightLine(&problem, &q);
@@ -147,7 +168,7 @@ TEST(Infeasibility, MeetingWithinReachConverges) {
   EXPECT_LE(Verify(problem, q).worst, 1e-6);
 }
 
-TEST(Infeasibility, GoalOutOfReachOfTheTravelBoundIsReported) {
+TEST_P(Infeasibility, GoalOutOfReachOfTheTravelBoundIsReported) {
   Problem problem(2, 10, 0.5);  // 10 m in 10 steps of 0.5
   problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(10, 0)));
   AddPathEnergy(&problem);
@@ -168,7 +189,7 @@ Problem WaypointAndZoneProblem(Eigen::Vector2d point) {
   return problem;
 }
 
-TEST(Infeasibility, WaypointInsideAZoneIsReported) {
+TEST_P(Infeasibility, WaypointInsideAZoneIsReported) {
   Problem problem = WaypointAndZoneProblem({3, 1.5});
   Trajectory q;
   const SolverSummary summary = SolveFromStraightLine(&problem, &q);
@@ -177,7 +198,7 @@ TEST(Infeasibility, WaypointInsideAZoneIsReported) {
   EXPECT_TRUE(Lists(summary, "box")) << summary.FullReport();
 }
 
-TEST(Infeasibility, WaypointJustOutsideAZoneConverges) {
+TEST_P(Infeasibility, WaypointJustOutsideAZoneConverges) {
   Problem problem = WaypointAndZoneProblem({3, 0.3});
   Trajectory q;
   const SolverSummary summary = SolveFromStraightLine(&problem, &q);
@@ -185,11 +206,11 @@ TEST(Infeasibility, WaypointJustOutsideAZoneConverges) {
   EXPECT_LE(Verify(problem, q).worst, 1e-6);
 }
 
-TEST(Infeasibility, DetectionCanBeSwitchedOff) {
+TEST_P(Infeasibility, DetectionCanBeSwitchedOff) {
   Problem problem(2, 10, 0.5);
   problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(10, 0)));
   AddPathEnergy(&problem);
-  SolverOptions options;
+  SolverOptions options = Options();
   options.detect_infeasibility = false;
   options.max_iterations = 200;
   Trajectory q = problem.StraightLine();
@@ -201,7 +222,7 @@ TEST(Infeasibility, DetectionCanBeSwitchedOff) {
 
 // Every position fixed (T = 1, start and goal given) and 2 m apart with a
 // 1 m travel bound: nothing to optimise, but the culprit is still named.
-TEST(Infeasibility, FixedTrajectoryNamesTheViolatedConstraint) {
+TEST_P(Infeasibility, FixedTrajectoryNamesTheViolatedConstraint) {
   Problem problem(2, 1, 1.0);
   problem.AddAgent(MakeAgent("a", {0, 0}, Eigen::Vector2d(2, 0)));
   Trajectory q;
@@ -212,9 +233,9 @@ TEST(Infeasibility, FixedTrajectoryNamesTheViolatedConstraint) {
 
 // The memory limit refuses before iterating, naming the estimate; a limit
 // above the estimate changes nothing.
-TEST(MemoryLimit, RefusesAboveTheLimitAndSolvesBelowIt) {
+TEST_P(Infeasibility, MemoryLimitRefusesAboveTheLimitAndSolvesBelowIt) {
   Problem problem = WaypointProblem(2.0);
-  SolverOptions options;
+  SolverOptions options = Options();
   options.max_memory_bytes = 1000;  // far below any working set
   Trajectory q = problem.StraightLine();
   const Trajectory start = q;
@@ -273,6 +294,13 @@ TEST(MemoryLimit, CountsTheTermsAppendedForTheStart) {
   Solve(options, &fresh, &q, &summary);
   EXPECT_EQ(summary.status, SolverStatus::kMemoryLimit) << summary.message;
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Methods, Infeasibility,
+    ::testing::Values(SolverMethod::kAdmm, SolverMethod::kAugmentedLagrangian),
+    [](const ::testing::TestParamInfo<SolverMethod>& info) {
+      return std::string(ToString(info.param));
+    });
 
 }  // namespace
 }  // namespace vigil
