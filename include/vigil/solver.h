@@ -153,16 +153,21 @@ struct SolverOptions {
 
   // Safeguarded augmented Lagrangian (method = kAugmentedLagrangian; see
   // docs/algorithm.md, "Safeguarded augmented Lagrangian").  Units: the
-  // objective is scaled by s_f = 1 / |grad f(x_0)|_inf (IPOPT's
-  // gradient-based scaling, made exact), lengths by L, the agents' mean
-  // travel bound, so none of these depends on the problem's units.
-  //   rho_0 = initial_penalty_factor / L^2 (scaled objective)
+  // objective is scaled by s_f = 1 / (G_0 L), G_0 = max(|grad f(x_0)|_inf,
+  // L x its least-squares terms' mean curvature) (IPOPT's gradient-based
+  // scaling, made exact), lengths by L, the agents' mean travel bound, so
+  // none of these depends on the problem's units.  A penalty rho_s on the
+  // scaled problem is rho = rho_s G_0 / L.
+  //   rho_0 = clamp(initial_penalty_factor, min_rho, max_rho) G_0 / L,
+  //           at most max_rho G_0 / L later
   //   inner tolerance eps_k = max(eps_final, initial_inner_tolerance *
   //           inner_tolerance_shrink^(k-1)) (scaled gradient, inf-norm 1
   //           at the start), eps_final from the dual tolerances
   //   a constraint's rho *= penalty_growth when its infeasibility exceeds
   //           its tolerance and infeasibility_decrease times its last value
-  //   multipliers clipped to +-multiplier_bound (scaled objective / L)
+  //   multipliers clipped to +-multiplier_bound G_0 (at max_rho: scaled
+  //           duals, shifts of a row's target, within multiplier_bound /
+  //           max_rho L = 4 L)
   // Each outer iteration takes at most max_outer_inner_iterations
   // Levenberg-Marquardt steps.
   double initial_penalty_factor = 10.0;
@@ -170,7 +175,7 @@ struct SolverOptions {
   double inner_tolerance_shrink = 0.1;
   double penalty_growth = 10.0;
   double infeasibility_decrease = 0.5;
-  double multiplier_bound = 1e8;
+  double multiplier_bound = 4e8;
   int max_outer_inner_iterations = 200;
 
   // Divergence: the solve ends kDiverged when the verifier's worst

@@ -22,6 +22,13 @@ constexpr int kOuterAcceptableIterations = 3;
 // creeps along a valley with |grad F| far from zero.
 constexpr double kObjectiveStall = 1e-6;
 
+// rho = rho_s G_0 / L: the penalty on f of a penalty rho_s on the scaled
+// problem (objective f / (G_0 L), lengths / L).  Every penalty option of
+// the method (initial_penalty_factor, min_rho, max_rho) is a rho_s.
+double PenaltyPerScaled(double gradient_scale, double length_scale) {
+  return gradient_scale / length_scale;
+}
+
 double InfinityNorm(std::span<const double> v) {
   double m = 0.0;
   for (const double x : v) m = std::max(m, std::abs(x));
@@ -39,8 +46,9 @@ double InfinityNorm(std::span<const double> v) {
 // made every penalty, tolerance and bound below vanish with it.  With it
 // the penalties, tolerances and multiplier bound are unit-free:
 // s_f = 1 / (G_0 L) makes the scaled objective change by O(1) over a move
-// of L.  A penalty rho_s on the scaled problem (lengths / L, objective
-// s_f f) is rho = rho_s G_0 / L here.
+// of L; rho_0 = clamp(initial_penalty_factor, min_rho, max_rho) G_0 / L
+// and the detector's and the growth rule's bound max_rho G_0 / L (see
+// PenaltyPerScaled).
 void Admm::StartSafeguarded() {
   length_scale_ = LengthScale();
   PointEvaluation start;
@@ -50,11 +58,10 @@ void Admm::StartSafeguarded() {
   const double g = std::max(InfinityNorm(start.objective_gradient),
                             ObjectiveCurvatureScale() * length_scale_);
   gradient_scale_ = std::isfinite(g) && g > 0.0 ? g : 1.0 / length_scale_;
-  const double per_scaled = gradient_scale_ * length_scale_;  // 1 / s_f
-  const double rho_0 = options_.initial_penalty_factor /
-                       (length_scale_ * length_scale_) * per_scaled;
-  starting_rho_ = std::clamp(rho_0, options_.min_rho * per_scaled,
-                             options_.max_rho * per_scaled);
+  const double per_scaled = PenaltyPerScaled(gradient_scale_, length_scale_);
+  starting_rho_ = std::clamp(options_.initial_penalty_factor, options_.min_rho,
+                             options_.max_rho) *
+                  per_scaled;
   detector_ = InfeasibilityDetector(
       std::min(options_.infeasibility_window, kOuterDetectorWindow),
       options_.infeasibility_threshold, true, options_.max_rho * per_scaled);
@@ -114,7 +121,8 @@ Admm::Next Admm::IterateSafeguarded(int k) {
   PenaltyGrowthRule rule;
   rule.growth = options_.penalty_growth;
   rule.decrease = options_.infeasibility_decrease;
-  rule.max_rho = options_.max_rho * gradient_scale_ * length_scale_;
+  rule.max_rho =
+      options_.max_rho * PenaltyPerScaled(gradient_scale_, length_scale_);
   rule.feasibility_tolerance = options_.feasibility_tolerance;
   {
     ScopedTimer timer(&times_.penalty);

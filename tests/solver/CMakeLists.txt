@@ -10,7 +10,7 @@ vigil_add_test(solver_behaviour_test solver_behaviour_test.cc
                infeasibility_test.cc)
 vigil_add_test(solver_lifecycle_test solver_lifecycle_test.cc
                warm_start_test.cc)
-vigil_add_test(solver_outer_test outer_invariance_test.cc
+vigil_add_test(solver_outer_test outer_invariance_test.cc safeguarded_scaling_test.cc
                outer_cases_test.cc)
 vigil_add_test(solver_paper_test paper_experiments_test.cc)
 vigil_add_test(solver_scaling_test scaling_test.cc)
