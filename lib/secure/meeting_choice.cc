@@ -132,7 +132,8 @@ std::optional<MeetingChoice> ChooseMeeting(const MeetingReach& reach,
                                            const Problem& problem,
                                            const Trajectory& q, const Gap& gap,
                                            double distance,
-                                           int window_half_width) {
+                                           int window_half_width,
+                                           const SplitCost& split_cost) {
   GapSteps steps = CandidateSteps(gap, problem.horizon());
   steps.candidates = Clamp(steps.candidates, steps.allowed);
   if (steps.candidates.first > steps.candidates.last) return std::nullopt;
@@ -140,13 +141,15 @@ std::optional<MeetingChoice> ChooseMeeting(const MeetingReach& reach,
   std::optional<MeetingChoice> best;
   double best_offset = std::numeric_limits<double>::infinity();
   for (int t = steps.candidates.first; t <= steps.candidates.last; ++t) {
+    const int cost = split_cost ? split_cost(t) : 0;
+    if (best && cost > best->split_cost) continue;
     for (int b = 0; b < problem.num_agents(); ++b) {
       if (b == gap.agent) continue;
       const double now = (At(q, gap.agent, t) - At(q, b, t)).norm();
       const double offset = std::abs(t - middle);
       // Distances equal up to rounding (parallel lanes) are ties.
       const double tie = 1e-9 * (1.0 + now);
-      if (best &&
+      if (best && cost == best->split_cost &&
           (now > best->current_distance + tie ||
            (now >= best->current_distance - tie && offset >= best_offset))) {
         continue;  // no better than the best: skip the reachability test
@@ -155,7 +158,7 @@ std::optional<MeetingChoice> ChooseMeeting(const MeetingReach& reach,
       best = MeetingChoice{
           b, t,
           Clamp({t - window_half_width, t + window_half_width}, steps.allowed),
-          now};
+          now, cost};
       best_offset = offset;
     }
   }

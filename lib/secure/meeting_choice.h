@@ -3,6 +3,7 @@
 #ifndef VIGIL_SECURE_MEETING_CHOICE_H_
 #define VIGIL_SECURE_MEETING_CHOICE_H_
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -71,17 +72,24 @@ struct MeetingChoice {
   int step = 0;
   StepWindow window;
   double current_distance = 0.0;  // |q_a(t) - q_b(t)| in q
+  int split_cost = 0;             // split_cost(step); 0 when not given
 };
-// The observer and step that minimise the current distance to the gap's
-// agent over the candidate steps, among those CanMeetAt accepts; ties go to
-// the step nearest the middle of the candidates.  Unset when none.  `reach`
-// must be of `problem` (its zones, starts and goals); build it once for all
-// the gaps of a round: its visibility graph costs O(V^3).
+// How many of the two pieces a split of the gap at step t leaves insecure
+// (0, 1 or 2): the choice's first criterion, when given.
+using SplitCost = std::function<int(int t)>;
+
+// The observer and step that minimise, over the candidate steps, first
+// `split_cost` (when set), then the current distance to the gap's agent,
+// among those CanMeetAt accepts; ties go to the step nearest the middle of
+// the candidates.  Unset when none.  `reach` must be of `problem` (its
+// zones, starts and goals); build it once for all the gaps of a round: its
+// visibility graph costs O(V^3).
 std::optional<MeetingChoice> ChooseMeeting(const MeetingReach& reach,
                                            const Problem& problem,
                                            const Trajectory& q, const Gap& gap,
                                            double distance,
-                                           int window_half_width);
+                                           int window_half_width,
+                                           const SplitCost& split_cost = {});
 std::optional<MeetingChoice> ChooseMeeting(const Problem& problem,
                                            const Trajectory& q, const Gap& gap,
                                            double distance,

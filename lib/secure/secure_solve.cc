@@ -44,16 +44,52 @@ std::string UniqueName(const Problem& problem, int* counter) {
   return name;
 }
 
+// The plan keeps the gap's reach set off every zone grown by `margin`.
+bool GapIsClear(const Problem& problem, const Trajectory& q, int agent,
+                int from, int to, const std::vector<ProtectedZone>& zones,
+                double margin) {
+  const double budget = problem.max_step(agent) * (to - from);
+  for (const ProtectedZone& zone : zones) {
+    const double detour =
+        ShortestDetourThrough(zone.zone.Inflated(margin),
+                              q.position(agent, from), q.position(agent, to))
+            .length;
+    if (!(detour >= budget)) return false;
+  }
+  return true;
+}
+
+// The pieces (from, t) and (t, to) of a closed gap split at t that q does
+// not keep clear of the zones grown by `margin` (an open end has no reach
+// set to measure).  A split whose pieces are already clear needs no further
+// meeting there, so it goes first; the nearest observer alone would favour
+// the steps near a shared start, which leave most of the gap unobserved.
+internal::SplitCost PiecesLeftInsecure(const Problem& problem,
+                                       const Trajectory& q, const Gap& gap,
+                                       const std::vector<ProtectedZone>& zones,
+                                       double margin) {
+  return [&problem, &q, &zones, gap, margin](int t) {
+    int count = 0;
+    for (const auto& [from, to] : {std::pair{gap.from, t}, {t, gap.to}}) {
+      count += from >= 0 && to >= 0 &&
+               !GapIsClear(problem, q, gap.agent, from, to, zones, margin);
+    }
+    return count;
+  };
+}
+
 // Adds the meeting for the first gap (worst first) that one can split.
 std::optional<SecureMeeting> AddMeeting(const AuditReport& audit,
-                                        double distance, int half_width,
-                                        const Trajectory& q, Problem* problem,
-                                        int* counter) {
+                                        const std::vector<ProtectedZone>& zones,
+                                        double margin, double distance,
+                                        int half_width, const Trajectory& q,
+                                        Problem* problem, int* counter) {
   // One visibility graph for all the gaps tried (meetings add no zones).
   const internal::MeetingReach reach(*problem);
   for (const auto& [gap, zone] : InsecureGaps(audit)) {
-    const auto choice =
-        internal::ChooseMeeting(reach, *problem, q, gap, distance, half_width);
+    const auto choice = internal::ChooseMeeting(
+        reach, *problem, q, gap, distance, half_width,
+        PiecesLeftInsecure(*problem, q, gap, zones, margin));
     if (!choice) continue;
     SecureMeeting m{UniqueName(*problem, counter),
                     gap.agent,
@@ -89,21 +125,6 @@ bool HasReachSet(const Problem& problem, int agent, int from, int to) {
     }
   }
   return false;
-}
-
-// The plan keeps the gap's reach set off every zone grown by `margin`.
-bool GapIsClear(const Problem& problem, const Trajectory& q, int agent,
-                int from, int to, const std::vector<ProtectedZone>& zones,
-                double margin) {
-  const double budget = problem.max_step(agent) * (to - from);
-  for (const ProtectedZone& zone : zones) {
-    const double detour =
-        ShortestDetourThrough(zone.zone.Inflated(margin),
-                              q.position(agent, from), q.position(agent, to))
-            .length;
-    if (!(detour >= budget)) return false;
-  }
-  return true;
 }
 
 // Adds a reach-set constraint for every gap between scheduled observations
@@ -275,8 +296,8 @@ void SecureSolve(const SolverOptions& options,
       AddReachSets(observation, zones, secure.reach_margin, tolerance, true, *q,
                    problem, &summary->reach_constraints);
     }
-    const auto added = AddMeeting(*summary->audit, distance, half_width, *q,
-                                  problem, &counter);
+    const auto added = AddMeeting(*summary->audit, zones, secure.reach_margin,
+                                  distance, half_width, *q, problem, &counter);
     if (!added) {
       summary->message =
           "no meeting can split the remaining insecure gaps (too short, or "

@@ -148,6 +148,31 @@ TEST(ChooseMeeting, NearestObserverInTheMiddleOfTheGap) {
   EXPECT_NEAR(choice->current_distance, 2.0, 1e-12);
 }
 
+// The split cost ranks before the distance: the observer drifts away, so
+// the nearest step is the first candidate, but only step 7 leaves both
+// pieces clear.
+TEST(ChooseMeeting, SplitCostRanksBeforeTheDistance) {
+  Problem problem(2, 12, 1.0);
+  problem.AddAgent({"a", Eigen::Vector2d(0, 0), Eigen::Vector2d(6, 0), {}});
+  problem.AddAgent({"b", Eigen::Vector2d(0, 1), Eigen::Vector2d(6, 5), {}});
+  const Trajectory q = problem.StraightLine();
+  const internal::MeetingReach reach(problem);
+  const auto nearest = ChooseMeeting(reach, problem, q, Gap{0, 0, 12}, 0.9, 0);
+  ASSERT_TRUE(nearest.has_value());
+  EXPECT_EQ(nearest->step, 3);  // candidates [3, 9]: the closest
+  const auto uniform = ChooseMeeting(reach, problem, q, Gap{0, 0, 12}, 0.9, 0,
+                                     [](int) { return 1; });
+  ASSERT_TRUE(uniform.has_value());
+  EXPECT_EQ(uniform->step, 3);
+  EXPECT_EQ(uniform->split_cost, 1);
+  const auto clear = ChooseMeeting(reach, problem, q, Gap{0, 0, 12}, 0.9, 0,
+                                   [](int t) { return t == 7 ? 0 : 2; });
+  ASSERT_TRUE(clear.has_value());
+  EXPECT_EQ(clear->step, 7);
+  EXPECT_EQ(clear->split_cost, 0);
+  EXPECT_EQ(clear->window, (StepWindow{7, 7}));
+}
+
 TEST(ChooseMeeting, WindowStaysInsideTheGap) {
   Problem problem(2, 12, 1.0);
   problem.AddAgent({"a", Eigen::Vector2d(0, 0), Eigen::Vector2d(6, 0), {}});
