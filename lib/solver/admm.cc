@@ -66,7 +66,6 @@ Admm::Admm(const SolverOptions& options, Problem* problem,
       num_constraints_(problem->num_constraints()),
       layout_(*problem),
       cache_(*cache),
-      cholesky_(cache->cholesky),
       q_step_(*problem, layout_, inner_options_, &times_),
       penalty_(PenaltyRule::FromSolverOptions(options)),
       detector_(options.infeasibility_window, options.infeasibility_threshold,
@@ -210,15 +209,15 @@ void Admm::BuildStructure(bool may_stop) {
   normal_ = std::move(normal);
   // CHOLMOD's analysis cannot be interrupted: it is refused when it would
   // end past the limit (the q-step then stops before using it).
-  if (!cache_.Matches(*normal_) &&
+  if (!cache_.Reuse(*normal_) &&
       !(may_stop &&
-        stop_.WouldOverrun(cholesky_.PredictedAnalysisSeconds(
+        stop_.WouldOverrun(cache_.cholesky().PredictedAnalysisSeconds(
                                static_cast<double>(normal_->num_nonzeros())),
                            "the symbolic analysis")) &&
       cache_.Analyze(*normal_)) {
     ++times_.num_analyses;
   }
-  q_step_.Bind(jacobian_.get(), rows_.get(), normal_.get(), &cholesky_);
+  q_step_.Bind(jacobian_.get(), rows_.get(), normal_.get(), &cache_.cholesky());
 }
 
 // Appends the terms that constraints add for the current trajectory; rows of
@@ -654,7 +653,7 @@ bool Admm::TryPolish() {
   std::vector<double> z, u;
   ExpandToStackedRows(&z, &u);
   const PolishResult polish =
-      Polish(problem_, layout_, *jacobian_, normal_.get(), &cholesky_,
+      Polish(problem_, layout_, *jacobian_, normal_.get(), &cache_.cholesky(),
              num_constraints_, reachability_, z, u, settings, &times_, &q_);
   summary_.polish_ran = true;
   summary_.polish_succeeded = polish.success;

@@ -133,7 +133,6 @@ class Admm {
   std::unique_ptr<AdmmConstraints> rows_;
   std::unique_ptr<NormalMatrix> normal_;
   SymbolicCache& cache_;
-  SparseCholesky& cholesky_;
   QStepSolver q_step_;
   PenaltyRule penalty_;
   ResidualMeter residuals_;
