@@ -231,7 +231,9 @@ void Admm::RefreshTerms() {
   const bool added = UpdateConstraintTerms(&problem_, q_, update);
   if (!added && jacobian_) return;
   if (!jacobian_ && stop_.reason() != StopReason::kNone) return;
-  verified_.clear();  // a constraint's measure may read its terms
+  // A constraint's measure may read its terms; the objective at verified_
+  // does not, and stays known.
+  report_stale_ = true;
   std::vector<int> old_begin, old_end;
   for (int c = 0; rows_ && c < num_constraints_; ++c) {
     old_begin.push_back(rows_->row_begin(c));
@@ -347,7 +349,7 @@ void Admm::Run() {
   duals_ready_ = true;
   if (StoppedDuringSetUp()) return;
   last_finite_ = q_;
-  if (verified_.empty()) {  // new terms: a user's constraint may measure them
+  if (report_stale_) {  // new terms: a user's constraint may measure them
     VerifyIterate();
     verified_objective_ = summary_.initial_objective;
   }
@@ -497,8 +499,11 @@ bool Admm::VerifyIterateUntil(const std::function<bool()>& stopped) {
   }
   if (!report) return false;
   report_ = std::move(*report);
-  verified_ = q_.data();
-  verified_objective_ = std::numeric_limits<double>::quiet_NaN();
+  report_stale_ = false;
+  if (q_.data() != verified_) {
+    verified_ = q_.data();
+    verified_objective_ = std::numeric_limits<double>::quiet_NaN();
+  }
   verify_seconds_ = times_.verifier - before;
   // In the set-up the plan to return is the start, already evaluated:
   // nothing to keep back until the iterations move it.
@@ -508,10 +513,10 @@ bool Admm::VerifyIterateUntil(const std::function<bool()>& stopped) {
   return true;
 }
 
-// Without an iterate verified before (new terms clear it), the
+// Without a current report (none yet, or new terms made it stale), the
 // verification runs to its end.
 bool Admm::VerifyIterateUnlessStopped() {
-  if (verified_.size() != q_.data().size()) {
+  if (report_stale_ || verified_.size() != q_.data().size()) {
     VerifyIterate();
     return true;
   }
@@ -730,7 +735,7 @@ void Admm::ReturnBestIterate(SolverStatus status) {
   if (!guard_.has_feasible()) return;
   // The last iterate's verification and objective, as the guard recorded
   // them, unless q_ changed since (polished, or stopped inside a q-step).
-  if (q_.data() != verified_) VerifyIterate();
+  if (report_stale_ || q_.data() != verified_) VerifyIterate();
   if (report_.worst <= options_.feasibility_tolerance &&
       VerifiedObjective() <= guard_.best_feasible_objective()) {
     return;
@@ -763,7 +768,7 @@ void Admm::Finish(SolverStatus status, const std::string& message) {
   if (!summary_.warm_start.empty() && summary_.warm_start != "used") {
     summary_.message += "; warm start " + summary_.warm_start;
   }
-  if (q_.data() != verified_) VerifyIterate();
+  if (report_stale_ || q_.data() != verified_) VerifyIterate();
   summary_.final_objective = VerifiedObjective();
   const VerificationReport& report = report_;
   const std::span<const double> violations = ConstraintViolations();

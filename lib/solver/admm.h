@@ -142,6 +142,7 @@ class Admm {
   std::vector<double> violations_;  // verifier, per constraint
   Trajectory last_finite_;
   std::vector<double> verified_;     // the positions report_ was measured on
+  bool report_stale_ = false;        // terms appended since report_
   double verified_objective_ = 0.0;  // f at verified_; NaN: not evaluated
   std::vector<int> row_offsets_;     // see UpdateRowOffsets
   double objective_seconds_ = 0.0;   // one objective evaluation, measured

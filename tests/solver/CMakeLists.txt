@@ -18,5 +18,6 @@ vigil_add_test(solver_quality_test quality_guard_test.cc)
 vigil_add_test(solver_stop_test stop_condition_test.cc stop_phases_test.cc
                phase_times_test.cc)
 vigil_add_test(symbolic_cache_test symbolic_cache_test.cc)
+vigil_add_test(stop_in_setup_test stop_in_setup_test.cc)
 vigil_add_test(sparse_cholesky_test sparse_cholesky_test.cc)
 target_link_libraries(sparse_cholesky_test PRIVATE CHOLMOD::CHOLMOD)
