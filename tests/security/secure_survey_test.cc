@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "support/solver_methods.h"
 #include "vigil/audit.h"
 #include "vigil/scenario.h"
 #include "vigil/secure_solve.h"
@@ -37,12 +38,8 @@ TEST_P(SurveyMethod, BothIsSecureWithinTheBudget) {
   EXPECT_TRUE(Verify(s.problem, q).Feasible(1e-6));
 }
 
-INSTANTIATE_TEST_SUITE_P(SecureSolve, SurveyMethod,
-                         ::testing::Values(SolverMethod::kAdmm,
-                                           SolverMethod::kAugmentedLagrangian),
-                         [](const auto& info) {
-                           return std::string(ToString(info.param));
-                         });
+INSTANTIATE_TEST_SUITE_P(SecureSolve, SurveyMethod, testing::MethodValues(),
+                         testing::MethodName);
 
 }  // namespace
 }  // namespace vigil

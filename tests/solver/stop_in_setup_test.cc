@@ -10,35 +10,28 @@
 
 #include "solver_test_problems.h"
 #include "stop_plan_checks.h"
+#include "support/solver_methods.h"
 
 namespace vigil {
 namespace {
 
 // Path energy that counts its evaluations and raises a flag at the n-th.
-class CountingEnergy : public ObjectiveTerm {
+class CountingEnergy : public testing::PathEnergy {
  public:
-  CountingEnergy(std::unique_ptr<ObjectiveTerm> inner, std::atomic<bool>* flag,
-                 int flag_at)
-      : inner_(std::move(inner)), flag_(flag), flag_at_(flag_at) {}
-  std::string name() const override { return "counting energy"; }
+  CountingEnergy(std::atomic<bool>* flag, int flag_at)
+      : testing::PathEnergy("energy", testing::StepResidual{}, 1.0),
+        flag_(flag),
+        flag_at_(flag_at) {}
   double Evaluate(const Trajectory& q, double* gradient,
                   const EvaluateOptions& options) const override {
     if (*flag_) ++after_flag_;
     if (++evaluations_ == flag_at_) *flag_ = true;
-    return inner_->Evaluate(q, gradient, options);
-  }
-  void AddCurvature(const Trajectory& q, double* blocks,
-                    const EvaluateOptions& options) const override {
-    inner_->AddCurvature(q, blocks, options);
-  }
-  const StencilFunction* residuals() const override {
-    return inner_->residuals();
+    return testing::PathEnergy::Evaluate(q, gradient, options);
   }
   int evaluations() const { return evaluations_; }
   int after_flag() const { return after_flag_; }
 
  private:
-  std::unique_ptr<ObjectiveTerm> inner_;
   std::atomic<bool>* flag_;
   int flag_at_;
   mutable int evaluations_ = 0, after_flag_ = 0;
@@ -56,15 +49,12 @@ struct StoppedRun {
 StoppedRun SolveWithFlagAt(SolverMethod method, int flag_at) {
   std::atomic<bool> flag{false};
   Problem problem = testing::DetourConstraints();
-  auto inner = std::make_unique<testing::PathEnergy>(
-      "energy", testing::StepResidual{}, 1.0);
+  auto term = std::make_unique<CountingEnergy>(&flag, flag_at);
   for (int a = 0; a < problem.num_agents(); ++a) {
     for (int j = 1; j <= problem.horizon(); ++j) {
-      inner->AddStencil({PositionRef{a, j - 1}, PositionRef{a, j}});
+      term->AddStencil({PositionRef{a, j - 1}, PositionRef{a, j}});
     }
   }
-  auto term =
-      std::make_unique<CountingEnergy>(std::move(inner), &flag, flag_at);
   const CountingEnergy* energy = term.get();
   problem.AddObjectiveTerm(std::move(term));
   SolverOptions options;
@@ -109,12 +99,8 @@ TEST_P(StopInSetup, NoEvaluationFollowsTheFlag) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, StopInSetup,
-                         ::testing::Values(SolverMethod::kAdmm,
-                                           SolverMethod::kAugmentedLagrangian),
-                         [](const auto& info) {
-                           return std::string(ToString(info.param));
-                         });
+INSTANTIATE_TEST_SUITE_P(Methods, StopInSetup, testing::MethodValues(),
+                         testing::MethodName);
 
 }  // namespace
 }  // namespace vigil

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "support/solver_methods.h"
 #include "vigil/scenario.h"
 #include "vigil/solver.h"
 
@@ -113,12 +114,8 @@ TEST_P(SecondSolve, OfTheSameProblemAnalysesNothing) {
   EXPECT_EQ(second.data(), first.data());
 }
 
-INSTANTIATE_TEST_SUITE_P(SymbolicCache, SecondSolve,
-                         ::testing::Values(SolverMethod::kAdmm,
-                                           SolverMethod::kAugmentedLagrangian),
-                         [](const auto& info) {
-                           return std::string(ToString(info.param));
-                         });
+INSTANTIATE_TEST_SUITE_P(SymbolicCache, SecondSolve, testing::MethodValues(),
+                         testing::MethodName);
 
 }  // namespace
 }  // namespace vigil
