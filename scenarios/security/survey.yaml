@@ -2,9 +2,9 @@
 # with a survey objective: both agents also spread out to observe a 1 m grid
 # (information map), which pulls their paths apart and towards the vault.
 # Re-solves move the paths, so gaps that were secure can become insecure
-# again: `--secure-method meetings` spends its budget of 8 meetings and
-# fails, `both` locks the gaps it has made secure with reach-set
-# constraints and succeeds (docs/security.md).
+# again: `--secure-method meetings` does not lock them (with `--method
+# admm` its seventh solve does not converge), `both` locks the gaps it has
+# made secure with reach-set constraints and succeeds (docs/security.md).
 format: vigil-scenario/1
 name: survey
 description: courier and guard surveying past a protected vault
