@@ -140,7 +140,6 @@ class Admm {
   std::unique_ptr<AdmmConstraints> rows_;
   std::unique_ptr<NormalMatrix> normal_;
   SymbolicCache& cache_;
-  SparseCholesky& cholesky_;
   QStepSolver q_step_;
   PenaltyRule penalty_;
   ResidualMeter residuals_;
@@ -150,6 +149,7 @@ class Admm {
   std::vector<double> violations_;  // verifier, per constraint
   Trajectory last_finite_;
   std::vector<double> verified_;     // the positions report_ was measured on
+  bool report_stale_ = false;        // terms appended since report_
   double verified_objective_ = 0.0;  // f at verified_; NaN: not evaluated
   std::vector<int> row_offsets_;     // see UpdateRowOffsets
   double objective_seconds_ = 0.0;   // one objective evaluation, measured
