@@ -75,8 +75,8 @@ using IterationCallback =
     std::function<CallbackResult(const IterationSummary& summary)>;
 
 struct SolverOptions {
-  SolverMethod method = SolverMethod::kAugmentedLagrangian;
-  // Outer iterations (ADMM or augmented Lagrangian) and limits.
+  SolverMethod method = SolverMethod::kAdmm;
+  // Outer (ADMM) iterations and limits.
   int max_iterations = 500;
   double time_limit_seconds = std::numeric_limits<double>::infinity();
   // Inner Levenberg-Marquardt iterations per q-step (inexact q-step).
@@ -290,7 +290,7 @@ struct SolverSummary {
   SolverStatus status = SolverStatus::kInvalidInput;
   std::string message;
   // The outer method that ran (the options' method); the reports name it.
-  SolverMethod method = SolverMethod::kAugmentedLagrangian;
+  SolverMethod method = SolverMethod::kAdmm;
   // The iteration count at the end; a resumed solve (kResumed) continues
   // the count of the solve that wrote its state, and so do the histories.
   int iterations = 0;

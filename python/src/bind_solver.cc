@@ -55,9 +55,8 @@ void BindOptions(py::module_& m) {
       "field). Keyword arguments set fields; invalid values raise ValueError "
       "with the library's message ('field = value: rule').")
       .def(py::init(&FromKeywords<SolverOptions>))
-      .def_readwrite(
-          "method", &SolverOptions::method,
-          "SolverMethod: the outer method (default AUGMENTED_LAGRANGIAN).")
+      .def_readwrite("method", &SolverOptions::method,
+                     "SolverMethod: the outer method (default ADMM).")
       .def_readwrite("max_iterations", &SolverOptions::max_iterations,
                      "Outer iterations at most.")
       .def_readwrite("time_limit_seconds", &SolverOptions::time_limit_seconds,

@@ -1,9 +1,8 @@
 """Vigil: multi-agent trajectory planning under observation schedules.
 
 Robots must meet at given places and time windows (observation schedules)
-while they map an area; Vigil plans their trajectories with a safeguarded
-augmented Lagrangian (or the paper's generalised ADMM: SolverMethod) and
-checks plans with an independent verifier and a security audit.
+while they map an area; Vigil plans their trajectories with a generalised
+ADMM and checks plans with an independent verifier and a security audit.
 
     import vigil
     scenario = vigil.load_scenario("scenarios/paper/test2.yaml")

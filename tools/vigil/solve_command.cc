@@ -274,8 +274,8 @@ Runner AddSolveCommand(CLI::App* app) {
       ->check(IntegerIn(1, kMaxThreads));
   solve
       ->add_option("--method", args->method,
-                   "Override solver.method: augmented_lagrangian (the "
-                   "default, docs/algorithm.md) or admm (the paper's ADMM)")
+                   "Override solver.method: admm (the paper's ADMM) or "
+                   "augmented_lagrangian (docs/algorithm.md)")
       ->check(CLI::IsMember({"admm", "augmented_lagrangian"}));
   solve
       ->add_option("--max-iterations", args->max_iterations,
