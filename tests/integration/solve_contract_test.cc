@@ -244,9 +244,17 @@ class SolveWarmStartByMethod : public EveryMethod {};
 
 TEST_P(SolveWarmStartByMethod, StateSuppliesZUAndRho) {
   Problem problem = InformationDetourProblem();
+  // Stop the first solve half-way through a whole cold solve, which takes
+  // a different number of iterations under each method.
+  Trajectory whole = problem.StraightLine();
+  SolverSummary cold;
+  Solve(Options(), &problem, &whole, &cold);
+  ASSERT_EQ(cold.status, SolverStatus::kConverged) << cold.FullReport();
+  const int half = std::min(10, cold.iterations / 2);
+  ASSERT_GE(half, 2) << cold.FullReport();
   Trajectory q = problem.StraightLine();
   SolverOptions first = Options();
-  first.max_iterations = 10;
+  first.max_iterations = half;
   SolverState state;
   SolverSummary part;
   Solve(first, &problem, &q, &part, &state);
@@ -256,7 +264,7 @@ TEST_P(SolveWarmStartByMethod, StateSuppliesZUAndRho) {
   for (const double r : state.rho) log_sum += std::log(r);
   const double saved_mean =
       std::exp(log_sum / static_cast<double>(state.rho.size()));
-  // The penalties moved away from their common start in 10 iterations.
+  // The penalties moved away from their common start in `half` iterations.
   ASSERT_NE(*std::min_element(state.rho.begin(), state.rho.end()),
             *std::max_element(state.rho.begin(), state.rho.end()));
 
@@ -268,10 +276,11 @@ TEST_P(SolveWarmStartByMethod, StateSuppliesZUAndRho) {
   EXPECT_EQ(with_state.warm_start, "used");
   EXPECT_EQ(without_state.warm_start, "");
   // The histories continue the first solve's.
-  ASSERT_GT(with_state.rho_history.size(), 10u);
-  EXPECT_DOUBLE_EQ(with_state.rho_history[10], saved_mean);
+  const auto resumed_at = static_cast<size_t>(half);
+  ASSERT_GT(with_state.rho_history.size(), resumed_at);
+  EXPECT_DOUBLE_EQ(with_state.rho_history[resumed_at], saved_mean);
   EXPECT_NE(without_state.rho_history[0], saved_mean);
-  EXPECT_NE(with_state.objective_history[10],
+  EXPECT_NE(with_state.objective_history[resumed_at],
             without_state.objective_history[0]);
   ASSERT_EQ(with_state.status, SolverStatus::kConverged)
       << with_state.FullReport();
