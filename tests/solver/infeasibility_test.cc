@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "solver_test_problems.h"
+#include "support/solver_methods.h"
 #include "vigil/memory_estimate.h"
 
 namespace vigil {
@@ -295,12 +296,8 @@ TEST(MemoryLimit, CountsTheTermsAppendedForTheStart) {
   EXPECT_EQ(summary.status, SolverStatus::kMemoryLimit) << summary.message;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Methods, Infeasibility,
-    ::testing::Values(SolverMethod::kAdmm, SolverMethod::kAugmentedLagrangian),
-    [](const ::testing::TestParamInfo<SolverMethod>& info) {
-      return std::string(ToString(info.param));
-    });
+INSTANTIATE_TEST_SUITE_P(Methods, Infeasibility, testing::kEveryMethod,
+                         testing::MethodName);
 
 }  // namespace
 }  // namespace vigil

@@ -12,6 +12,7 @@
 #include "solver/stop_condition.h"
 #include "solver_test_problems.h"
 #include "stop_plan_checks.h"
+#include "support/solver_methods.h"
 
 namespace vigil {
 namespace {
@@ -114,12 +115,8 @@ TEST_P(StopAtEveryCheck, EndsWithACompletePlan) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Methods, StopAtEveryCheck,
-    ::testing::Values(SolverMethod::kAdmm, SolverMethod::kAugmentedLagrangian),
-    [](const ::testing::TestParamInfo<SolverMethod>& info) {
-      return info.param == SolverMethod::kAdmm ? "Admm" : "AugmentedLagrangian";
-    });
+INSTANTIATE_TEST_SUITE_P(Methods, StopAtEveryCheck, testing::kEveryMethod,
+                         testing::MethodName);
 
 // A stop at the repair's first check leaves the start as it was; the
 // repair's checks are one per zone and agent, so a stop after the first
